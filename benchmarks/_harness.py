@@ -1,0 +1,79 @@
+"""A tiny benchmark harness: medians of repeated runs, each beside its baseline.
+
+Every ``bench_*.py`` module in this folder defines ``cases()`` returning a list of
+:class:`Bench`. ``run.py`` times each case and its baseline in the same process, one
+after the other, and prints one table. Goals are checked and reported, never asserted
+by the test suite (timings depend on the machine).
+"""
+
+from __future__ import annotations
+
+import gc
+import statistics
+import time
+from dataclasses import dataclass, field
+from typing import Callable, Optional
+
+
+@dataclass
+class Bench:
+    """One measured figure.
+
+    ``goal`` is one of
+      ("speedup", k)   baseline time / kinlab time >= k
+      ("within", k)    kinlab time <= k * baseline time
+      ("max_ms", x)    kinlab time <= x milliseconds (baseline optional, for context)
+    ``per`` divides times to report per element (``unit='ns'``) or keeps whole-call
+    times (``unit='ms'``/``'s'``).
+    """
+
+    name: str
+    run: Callable[[], object]
+    goal: tuple
+    baseline: Optional[Callable[[], object]] = None
+    baseline_name: str = ""
+    per: int = 1
+    unit: str = "ms"
+    repeat: int = 7
+    note: str = ""
+    extra: dict = field(default_factory=dict)
+
+
+def median_time(f, repeat=7, warmup=1, min_time=0.0):
+    """Median wall time (s) of ``repeat`` calls of ``f`` after ``warmup`` calls."""
+    for _ in range(warmup):
+        f()
+    times = []
+    for _ in range(repeat):
+        gc.collect()
+        t0 = time.perf_counter()
+        f()
+        times.append(time.perf_counter() - t0)
+    return statistics.median(times)
+
+
+_SCALE = {"ns": 1e9, "us": 1e6, "ms": 1e3, "s": 1.0}
+
+
+def fmt(t, b):
+    s = _SCALE[b.unit] * t / b.per
+    if s >= 100:
+        return f"{s:,.0f} {b.unit}"
+    if s >= 10:
+        return f"{s:.1f} {b.unit}"
+    return f"{s:.2f} {b.unit}"
+
+
+def evaluate(b, t, tb):
+    kind, k = b.goal
+    if kind == "speedup":
+        ratio = tb / t
+        return ratio >= k, f"{ratio:,.1f}x faster", f">= {k:g}x faster than {b.baseline_name}"
+    if kind == "within":
+        ratio = t / tb
+        return ratio <= k, f"{ratio:.2f}x the time", f"within {k:g}x of {b.baseline_name}"
+    if kind == "max_ms":
+        ms = t * 1e3
+        rel = f"{tb / t:,.1f}x faster" if tb else ""
+        return ms <= k, rel, f"<= {k:g} ms"
+    raise ValueError(kind)

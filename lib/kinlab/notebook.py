@@ -1,0 +1,109 @@
+"""Helpers for the notebooks: one set-up call, and text output that nbval can compare.
+
+nbval compares text outputs exactly, and never images. So the notebooks print numbers
+rounded (:func:`fmt`, :func:`deg`), print round-off-level errors as a bound instead of
+a value that changes in the last digit (:func:`roundoff`), and show matrices as
+rounded LaTeX (:func:`show_matrix`).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = ["setup", "fmt", "deg", "roundoff", "matrix_latex", "show_matrix", "table", "versions"]
+
+
+def setup(sympy=False):
+    """Call once at the top of a notebook (after ``%matplotlib inline``).
+
+    Sets NumPy printing (6 decimals, no ``np.float64(...)`` wrappers, tiny values shown
+    as 0), the projector-friendly matplotlib style of :mod:`kinlab.plotting`, and, with
+    ``sympy=True``, sympy's MathJax printing (LaTeX text rather than PNG images).
+    """
+    np.set_printoptions(precision=6, suppress=True, legacy="1.25")
+    from .plotting.style import use_style
+
+    use_style()
+    if sympy:
+        import sympy as sp
+
+        sp.init_printing(use_latex="mathjax")
+
+
+def _clean(x, digits):
+    r = np.round(np.asarray(x, dtype=float), digits)
+    return r + 0.0  # turn -0.0 into 0.0
+
+
+def fmt(x, digits=4):
+    """A number or array rounded to ``digits`` decimals, as text, without ``-0``."""
+    r = _clean(x, digits)
+    if r.ndim == 0:
+        return f"{float(r):.{digits}f}"
+    return np.array2string(r, precision=digits, suppress_small=True, floatmode="fixed", separator=", ")
+
+
+def deg(x, digits=2):
+    """Radians shown as degrees: ``deg(np.pi / 4) == '45.00°'``."""
+    r = _clean(np.rad2deg(x), digits)
+    if r.ndim == 0:
+        return f"{float(r):.{digits}f}°"
+    return np.array2string(r, precision=digits, floatmode="fixed", separator=", ") + " °"
+
+
+def roundoff(x, tol=1e-12):
+    """``'< 1e-12 (round-off)'`` when ``max|x| < tol``, else the value in 3 significant digits.
+
+    Round-off-level errors differ in their last digits between machines; printing a bound
+    keeps the committed outputs comparable.
+    """
+    m = float(np.max(np.abs(x)))
+    if m < tol:
+        return f"< {tol:.0e} (round-off)"
+    return f"{m:.3g}"
+
+
+def matrix_latex(M, digits=4):
+    """LaTeX ``bmatrix`` of a numeric matrix, rounded, without ``-0``."""
+    M = _clean(M, digits)
+    if M.ndim == 1:
+        M = M[:, None]
+
+    def entry(v):
+        s = f"{v:.{digits}f}".rstrip("0").rstrip(".")
+        return "0" if s in ("-0", "") else s
+
+    rows = [" & ".join(entry(v) for v in row) for row in M]
+    return r"\begin{bmatrix}" + r" \\ ".join(rows) + r"\end{bmatrix}"
+
+
+def show_matrix(M, name=None, digits=4):
+    """Display a numeric matrix as LaTeX (``name = [...]``)."""
+    from IPython.display import Math, display
+
+    body = matrix_latex(M, digits)
+    display(Math((f"{name} = " if name else "") + body))
+
+
+def table(rows, headers):
+    """Display rows as a Markdown table (compared as text by nbval)."""
+    from IPython.display import Markdown, display
+
+    head = "| " + " | ".join(map(str, headers)) + " |"
+    sep = "|" + "|".join("---" for _ in headers) + "|"
+    body = ["| " + " | ".join(map(str, r)) + " |" for r in rows]
+    display(Markdown("\n".join([head, sep] + body)))
+
+
+def versions():
+    """Versions of the stack, as a dict (for the environment check cell)."""
+    import importlib.metadata as md
+    import platform
+
+    out = {"python": platform.python_version()}
+    for pkg in ["kinlab", "numpy", "sympy", "matplotlib", "ipywidgets", "jupyterlab", "ipykernel", "nbval"]:
+        try:
+            out[pkg] = md.version(pkg)
+        except md.PackageNotFoundError:
+            out[pkg] = "not installed"
+    return out

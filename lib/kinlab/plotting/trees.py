@@ -1,0 +1,73 @@
+"""Drawing a hierarchy as a tree: transform trees (notebook 01) and skeletons (03)."""
+
+from __future__ import annotations
+
+from typing import Mapping, Optional, Sequence
+
+from .style import COLORS
+
+__all__ = ["tree_layout", "draw_tree", "NODE_STYLES"]
+
+#: Box styles by node kind: inner nodes are transforms, leaves primitives (the lecture's tree).
+NODE_STYLES = {
+    "transform": dict(boxstyle="round,pad=0.35", fc="#dcecf7", ec=COLORS["blue"], lw=1.5),
+    "primitive": dict(boxstyle="square,pad=0.35", fc="#fbe6c7", ec=COLORS["orange"], lw=1.5),
+    "joint": dict(boxstyle="round,pad=0.3", fc="#e3f4ec", ec=COLORS["green"], lw=1.3),
+    None: dict(boxstyle="round,pad=0.3", fc="white", ec=COLORS["grey"], lw=1.2),
+}
+
+
+def tree_layout(root: str, children: Mapping[str, Sequence[str]]):
+    """Positions ``{node: (x, depth)}``: leaves one unit apart, parents centred over children."""
+    pos = {}
+    next_x = [0.0]
+
+    def place(n, d):
+        kids = list(children.get(n, ()))
+        if not kids:
+            pos[n] = (next_x[0], d)
+            next_x[0] += 1.0
+            return
+        for k in kids:
+            place(k, d + 1)
+        pos[n] = ((pos[kids[0]][0] + pos[kids[-1]][0]) / 2.0, d)
+
+    place(root, 0)
+    return pos
+
+
+def draw_tree(ax, root: str, children: Mapping[str, Sequence[str]], labels: Optional[Mapping[str, str]] = None,
+              kinds: Optional[Mapping[str, str]] = None, fontsize=12, edge_labels: Optional[Mapping[str, str]] = None,
+              x_gap=1.0, y_gap=1.0):
+    """Draw a tree top-down (root at the top) and return the node positions.
+
+    Parameters
+    ----------
+    ax : matplotlib Axes
+    root : str
+    children : mapping node -> list of child nodes
+    labels : mapping node -> text (defaults to the node name)
+    kinds : mapping node -> "transform", "primitive", "joint" or None (box style)
+    edge_labels : mapping child -> text written on the edge from its parent
+    """
+    pos = tree_layout(root, children)
+    labels = labels or {}
+    kinds = kinds or {}
+    P = {n: (x * x_gap, -d * y_gap) for n, (x, d) in pos.items()}
+    for n, kids in children.items():
+        for k in kids:
+            (x0, y0), (x1, y1) = P[n], P[k]
+            ax.plot([x0, x1], [y0, y1], color=COLORS["grey"], lw=1.5, zorder=1)
+            if edge_labels and k in edge_labels:
+                ax.text((x0 + x1) / 2, (y0 + y1) / 2, edge_labels[k], fontsize=fontsize - 2,
+                        ha="center", va="center", color=COLORS["grey"],
+                        bbox=dict(fc="white", ec="none", pad=0.5), zorder=2)
+    for n, (x, y) in P.items():
+        ax.text(x, y, labels.get(n, n), ha="center", va="center", fontsize=fontsize,
+                bbox=NODE_STYLES.get(kinds.get(n), NODE_STYLES[None]), zorder=3)
+    xs = [p[0] for p in P.values()]
+    ys = [p[1] for p in P.values()]
+    ax.set_xlim(min(xs) - 0.8 * x_gap, max(xs) + 0.8 * x_gap)
+    ax.set_ylim(min(ys) - 0.6 * y_gap, max(ys) + 0.6 * y_gap)
+    ax.set_axis_off()
+    return P

@@ -1,0 +1,353 @@
+r"""Quaternion algebra on arrays.
+
+Conventions
+-----------
+* Hamilton quaternions stored **scalar first**: ``q = [s, x, y, z]`` is
+  :math:`s + x\,i + y\,j + z\,k` with :math:`i^2 = j^2 = k^2 = ijk = -1`; this is the
+  lecture's ``[s, v]``.
+* The product ``multiply(p, q)`` is :math:`pq`. As rotations, ``multiply(q2, q1)``
+  applies ``q1`` first, exactly like ``R2 @ R1``.
+* A unit quaternion :math:`q = [\cos\frac\theta2, \sin\frac\theta2\,\hat n]` rotates
+  vectors by :math:`\theta` about the unit axis :math:`\hat n` (right-handed):
+  :math:`v' = q\,[0, v]\,q^{-1}`.
+* ``q`` and ``-q`` are the same rotation. Functions that return a rotation quaternion
+  say which sign they return; :func:`canonical` picks ``s >= 0``.
+* Where a *rotation* is required, a quaternion must be unit to within
+  :data:`UNIT_TOLERANCE`; otherwise ``ValueError`` says how far from unit it is. Inside
+  the tolerance the formulas used are scale-invariant, so round-off in ``|q|`` never
+  leaks into the result. Pass ``normalize=True`` to accept any non-zero quaternion.
+* Interop with SciPy (scalar **last**) goes through :func:`to_scipy` / :func:`from_scipy`.
+* Every function broadcasts over leading dimensions: ``(..., 4)`` quaternions,
+  ``(..., 3)`` vectors.
+
+Examples
+--------
+>>> import numpy as np
+>>> from kinlab import quaternions as Q
+>>> qx = np.array([np.cos(np.pi / 4), np.sin(np.pi / 4), 0, 0])   # 90 deg about x
+>>> Q.rotate(qx, [0.0, 1.0, 0.0]).round(12)                         # y -> z
+array([0., 0., 1.])
+>>> Q.multiply([0, 1, 0, 0], [0, 0, 1, 0])                          # i j = k
+array([0., 0., 0., 1.])
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ._array import as_float, blockwise, check_last
+
+__all__ = [
+    "UNIT_TOLERANCE",
+    "identity",
+    "multiply",
+    "conjugate",
+    "norm",
+    "normalize",
+    "inverse",
+    "dot",
+    "rotate",
+    "canonical",
+    "angle_between",
+    "check_unit",
+    "is_unit",
+    "exp",
+    "log",
+    "power",
+    "random_unit",
+    "to_scipy",
+    "from_scipy",
+]
+
+#: Largest accepted | |q| - 1 | where a unit quaternion (a rotation) is required.
+UNIT_TOLERANCE = 1e-6
+
+
+def _q(q, name="q"):
+    return check_last(as_float(q), (4,), name)
+
+
+def identity(shape=()):
+    """The identity rotation ``[1, 0, 0, 0]``, repeated to ``shape + (4,)``."""
+    out = np.zeros(tuple(np.atleast_1d(shape)) + (4,) if shape != () else (4,))
+    out[..., 0] = 1.0
+    return out
+
+
+def _mul_kernel(p, q):
+    # Cayley-Dickson form: q = a + b j with complex a = s + x i, b = y + z i; then
+    # (a1 + b1 j)(a2 + b2 j) = (a1 a2 - b1 conj(b2)) + (a1 b2 + b1 conj(a2)) j.
+    # Four complex products instead of sixteen real ones; the result is identical to
+    # [s1 s2 - v1.v2, s1 v2 + s2 v1 + v1 x v2] (tests check it against SciPy).
+    pc = p.view(np.complex128)
+    qc = q.view(np.complex128)
+    a1, b1 = pc[:, 0], pc[:, 1]
+    a2, b2 = qc[:, 0], qc[:, 1]
+    out = np.empty(pc.shape, np.complex128)
+    out[:, 0] = a1 * a2 - b1 * np.conj(b2)
+    out[:, 1] = a1 * b2 + b1 * np.conj(a2)
+    return out.view(np.float64)
+
+
+def multiply(p, q):
+    r"""Hamilton product :math:`pq`.
+
+    .. math:: [s_1, v_1]\,[s_2, v_2] = [s_1 s_2 - v_1\cdot v_2,\;
+              s_1 v_2 + s_2 v_1 + v_1 \times v_2]
+
+    Not commutative (:math:`pq - qp = [0, 2\,v_1\times v_2]`), associative. For unit
+    quaternions, ``multiply(q2, q1)`` is the rotation ``q1`` followed by ``q2``.
+
+    Parameters
+    ----------
+    p, q : array_like, shape (..., 4)
+        Any quaternions (not necessarily unit); leading dimensions broadcast.
+
+    Returns
+    -------
+    ndarray, shape (..., 4)
+    """
+    return blockwise(_mul_kernel, [_q(p, "p"), _q(q, "q")], [(4,), (4,)], (4,))
+
+
+def conjugate(q):
+    """Conjugate ``[s, -v]``. For a unit quaternion this is the inverse rotation."""
+    q = _q(q)
+    out = -q
+    out[..., 0] = q[..., 0]
+    return out
+
+
+def norm(q):
+    r"""Norm :math:`\|q\| = \sqrt{s^2 + x^2 + y^2 + z^2}`, shape ``(...)``."""
+    q = _q(q)
+    return np.sqrt(np.einsum("...i,...i->...", q, q))
+
+
+def normalize(q):
+    """``q / |q|``. Raises ``ValueError`` for a zero quaternion (it has no direction)."""
+    q = _q(q)
+    n = norm(q)
+    if np.any(n == 0):
+        raise ValueError("cannot normalize a zero quaternion")
+    return q / n[..., None]
+
+
+def inverse(q):
+    r"""Inverse :math:`q^{-1} = [s, -v] / \|q\|^2`, so that :math:`q q^{-1} = [1, 0, 0, 0]`."""
+    q = _q(q)
+    n2 = np.einsum("...i,...i->...", q, q)
+    if np.any(n2 == 0):
+        raise ValueError("a zero quaternion has no inverse")
+    return conjugate(q) / n2[..., None]
+
+
+def dot(p, q):
+    """Four-dimensional dot product ``p . q``, shape ``(...)`` (the cosine of the angle on S^3)."""
+    return np.einsum("...i,...i->...", _q(p, "p"), _q(q, "q"))
+
+
+def check_unit(q, name="q", tol=UNIT_TOLERANCE):
+    """Raise ``ValueError`` unless every quaternion in ``q`` is unit to within ``tol``.
+
+    The message gives the norm of the worst one and how to fix it.
+    """
+    q = _q(q, name)
+    n = norm(q)
+    bad = np.abs(n - 1.0) > tol
+    if np.any(bad | ~np.isfinite(n)):
+        worst = n.flat[np.argmax(np.where(np.isfinite(n), np.abs(n - 1.0), np.inf).ravel())]
+        count = int(np.count_nonzero(bad | ~np.isfinite(n)))
+        where = "" if q.ndim == 1 else f" ({count} of {n.size} are off; worst shown)"
+        raise ValueError(
+            f"{name} is not a unit quaternion: |{name}| = {worst:.9g}, off by {abs(worst - 1):.3g}"
+            f" (tolerance {tol:g}){where}. A rotation needs |q| = 1: normalise it with"
+            " kinlab.quaternions.normalize, or pass normalize=True."
+        )
+    return q
+
+
+def is_unit(q, tol=UNIT_TOLERANCE):
+    """Boolean array, shape ``(...)``: is ``| |q| - 1 | <= tol``?"""
+    return np.abs(norm(q) - 1.0) <= tol
+
+
+def _rotation_input(q, normalize, name="q"):
+    """Validate a quaternion used as a rotation; return it with |q| = 1 exactly-ish."""
+    q = _q(q, name)
+    if normalize:
+        return globals()["normalize"](q)
+    check_unit(q, name)
+    return q
+
+
+def _rotate_kernel(q, v):
+    n2 = np.einsum("ij,ij->i", q, q)
+    s = q[:, 0]
+    u = q[:, 1:]
+    # v' = v + 2 s (u x v) + 2 u x (u x v), written for |q| possibly 1 +- round-off:
+    # divide by |q|^2 so the result is the rotation of q / |q|.
+    c = np.cross(u, v)
+    cc = np.cross(u, c)
+    f = (2.0 / n2)[:, None]
+    return v + f * (s[:, None] * c + cc)
+
+
+def rotate(q, v, normalize=False):
+    r"""Rotate vectors: :math:`v' = q\,[0, v]\,q^{-1}`.
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        Unit quaternions (``ValueError`` otherwise, unless ``normalize=True``).
+    v : array_like, shape (..., 3)
+        Vectors; leading dimensions broadcast against those of ``q``.
+    normalize : bool
+        Accept any non-zero ``q`` and rotate by ``q / |q|``.
+
+    Returns
+    -------
+    ndarray, shape (..., 3)
+    """
+    q = _rotation_input(q, normalize)
+    v = check_last(as_float(v), (3,), "v")
+    return blockwise(_rotate_kernel, [q, v], [(4,), (3,)], (3,))
+
+
+def canonical(q):
+    """The sign of ``q`` with ``s >= 0`` (``q`` and ``-q`` are the same rotation).
+
+    Ties (``s == 0``, a half turn) are broken by making the first non-zero vector
+    component positive, so the result is unique.
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+
+    Returns
+    -------
+    ndarray, shape (..., 4)
+    """
+    q = _q(q)
+    nz = q != 0
+    first = np.argmax(nz, axis=-1)
+    lead = np.take_along_axis(q, first[..., None], axis=-1)[..., 0]
+    sign = np.where(lead < 0, -1.0, 1.0)
+    return q * sign[..., None]
+
+
+def angle_between(q1, q2, normalize=False):
+    r"""Rotation angle between two orientations, in ``[0, pi]``.
+
+    Equal to :math:`2\arccos|q_1\cdot q_2|` (the handout's shortest-path test uses
+    :math:`q_1\cdot q_2`, the cosine of *half* this angle). Computed as
+    :math:`4\arctan(\|q_1 - q_2'\| / \|q_1 + q_2'\|)` with :math:`q_2' = \pm q_2` on
+    the near side, which stays accurate for tiny angles where ``arccos`` does not.
+
+    Parameters
+    ----------
+    q1, q2 : array_like, shape (..., 4)
+        Unit quaternions.
+
+    Returns
+    -------
+    ndarray, shape (...)
+    """
+    q1 = _rotation_input(q1, normalize, "q1")
+    q2 = _rotation_input(q2, normalize, "q2")
+    q1 = q1 / norm(q1)[..., None]
+    q2 = q2 / norm(q2)[..., None]
+    sign = np.where(np.einsum("...i,...i->...", q1, q2) < 0, -1.0, 1.0)
+    q2 = q2 * sign[..., None]
+    return 4.0 * np.arctan2(norm(q1 - q2), norm(q1 + q2))
+
+
+def exp(v):
+    r"""Exponential of a pure quaternion :math:`[0, v]`: :math:`[\cos|v|, \sin|v|\,v/|v|]`.
+
+    ``exp(theta / 2 * n)`` is the rotation by ``theta`` about the unit axis ``n``.
+
+    Parameters
+    ----------
+    v : array_like, shape (..., 3)
+
+    Returns
+    -------
+    ndarray, shape (..., 4), unit quaternions
+    """
+    v = check_last(as_float(v), (3,), "v")
+    a = np.sqrt(np.einsum("...i,...i->...", v, v))
+    out = np.empty(v.shape[:-1] + (4,))
+    out[..., 0] = np.cos(a)
+    out[..., 1:] = v * np.sinc(a / np.pi)[..., None]  # sin(a)/a, exact at a = 0
+    return out
+
+
+def log(q, normalize=False):
+    r"""Logarithm of a unit quaternion: the vector :math:`v = \frac\theta2\,\hat n`
+    with ``exp(v) == q``.
+
+    The vector part's length is in ``[0, pi]``; it is ``<= pi/2`` exactly when
+    ``s >= 0`` (use :func:`canonical` first for the shortest representative).
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+
+    Returns
+    -------
+    ndarray, shape (..., 3)
+    """
+    q = _rotation_input(q, normalize)
+    vn = np.sqrt(np.einsum("...i,...i->...", q[..., 1:], q[..., 1:]))
+    a = np.arctan2(vn, q[..., 0])
+    # a / sin(a) scaled onto v/|v|: a / vn * |q| ; use sinc for the a -> 0 limit
+    scale = 1.0 / (np.sinc(a / np.pi) * norm(q))
+    return q[..., 1:] * scale[..., None]
+
+
+def power(q, t, normalize=False):
+    r""":math:`q^t = \exp(t \log q)`: the rotation about the same axis by ``t`` times the angle.
+
+    ``q`` is used as given (no sign flip), so ``power(-q, t)`` turns the long way.
+    ``t`` broadcasts against the leading dimensions of ``q``.
+    """
+    q = _rotation_input(q, normalize)
+    t = as_float(t)
+    return exp(log(q) * t[..., None])
+
+
+def random_unit(shape=(), rng=None):
+    """Uniformly distributed unit quaternions (Shoemake's subgroup algorithm), ``s >= 0``.
+
+    Parameters
+    ----------
+    shape : int or tuple
+        Leading shape of the result.
+    rng : numpy.random.Generator or int, optional
+        Generator or seed (seeded runs give the same rotations every time).
+
+    Returns
+    -------
+    ndarray, shape (*shape, 4)
+    """
+    rng = np.random.default_rng(rng)
+    shape = (shape,) if np.isscalar(shape) else tuple(shape)
+    u1, u2, u3 = rng.random((3,) + shape)
+    a, b = np.sqrt(1.0 - u1), np.sqrt(u1)
+    q = np.stack(
+        [a * np.sin(2 * np.pi * u2), a * np.cos(2 * np.pi * u2),
+         b * np.sin(2 * np.pi * u3), b * np.cos(2 * np.pi * u3)], axis=-1)
+    return canonical(q)
+
+
+def to_scipy(q):
+    """Reorder ``[s, x, y, z]`` to SciPy's scalar-last ``[x, y, z, s]``."""
+    q = _q(q)
+    return np.concatenate([q[..., 1:], q[..., :1]], axis=-1)
+
+
+def from_scipy(xyzw):
+    """Reorder SciPy's scalar-last ``[x, y, z, s]`` to kinlab's ``[s, x, y, z]``."""
+    q = _q(xyzw, "xyzw")
+    return np.concatenate([q[..., 3:], q[..., :3]], axis=-1)

@@ -1,0 +1,690 @@
+r"""Rotation matrices, Euler angles, axis-angle, rotation vectors and quaternions.
+
+Conventions (stated once; every docstring below follows them)
+-------------------------------------------------------------
+* Column vectors, right-handed axes, active rotations: ``v' = R @ v``; in ``R2 @ R1``
+  the rotation ``R1`` acts first.
+* Quaternions are ``[s, x, y, z]`` (scalar first). Functions returning a quaternion
+  return the sign with ``s >= 0`` (see :func:`kinlab.quaternions.canonical`).
+* Angles are radians unless an argument says ``degrees=True``.
+* **Euler sequences** use SciPy's spelling. Three letters from ``x, y, z`` with no axis
+  repeated back to back: 6 Tait-Bryan orders (``"xyz"``, ...) and 6 proper Euler orders
+  (``"zxz"``, ...).
+
+  - lower case = **fixed** (extrinsic, world) axes, applied in the order written::
+
+        matrix_from_euler([a, b, c], "xyz") == R_z(c) @ R_y(b) @ R_x(a)
+
+  - upper case = **moving** (intrinsic, body) axes, applied in the order written::
+
+        matrix_from_euler([a, b, c], "XYZ") == R_x(a) @ R_y(b) @ R_z(c)
+
+  so ``"XYZ"`` with angles ``(a, b, c)`` and ``"zyx"`` with ``(c, b, a)`` are the same
+  matrix: rotations about moving axes equal rotations about fixed axes taken in the
+  reverse order. (The handout's equation ``R_x R_y R_z = R_z R_y R_x`` is not this
+  statement and is false; see notebook 05.)
+* Ranges returned by :func:`euler_from_matrix`: first and third angle in ``[-pi, pi)``,
+  middle angle in ``[-pi/2, pi/2]`` (Tait-Bryan) or ``[0, pi]`` (proper Euler), as SciPy.
+* **Gimbal lock.** When the middle angle is at ``+-pi/2`` (Tait-Bryan) or ``0, pi``
+  (proper Euler), the first and third axes line up and only a combination of the first
+  and third angles is defined. :func:`euler_from_matrix` then sets the **third angle to
+  0** (as SciPy does) and gives the first angle the whole combination, and it warns with
+  :class:`GimbalLockWarning` when the middle angle is within ``GIMBAL_LOCK_WARN`` rad of
+  the lock. In every case the returned angles rebuild the input matrix to round-off.
+
+Examples
+--------
+>>> import numpy as np
+>>> from kinlab.rotations import matrix_from_euler, euler_from_matrix
+>>> R = matrix_from_euler([0.1, 0.2, 0.3], "xyz")
+>>> euler_from_matrix(R, "xyz").round(12)
+array([0.1, 0.2, 0.3])
+>>> np.allclose(matrix_from_euler([0.3, 0.2, 0.1], "ZYX"), R)
+True
+"""
+
+from __future__ import annotations
+
+import warnings
+
+import numpy as np
+
+from . import quaternions as _Q
+from ._array import as_float, blockwise, check_last
+from .transforms import rotation_x, rotation_y, rotation_z
+
+__all__ = [
+    "EULER_SEQUENCES",
+    "GIMBAL_LOCK_WARN",
+    "GimbalLockWarning",
+    "parse_euler_sequence",
+    "describe_euler",
+    "equivalent_euler",
+    "elementary_rotation",
+    "matrix_from_euler",
+    "euler_from_matrix",
+    "quaternion_from_euler",
+    "euler_from_quaternion",
+    "matrix_from_axis_angle",
+    "axis_angle_from_matrix",
+    "matrix_from_quaternion",
+    "quaternion_from_matrix",
+    "quaternion_from_axis_angle",
+    "axis_angle_from_quaternion",
+    "matrix_from_rotation_vector",
+    "rotation_vector_from_matrix",
+    "quaternion_from_rotation_vector",
+    "rotation_vector_from_quaternion",
+    "angle_between",
+    "orthonormality_error",
+    "is_rotation_matrix",
+    "check_rotation_matrix",
+    "nearest_rotation",
+    "random_matrices",
+    "wrap_angle",
+]
+
+#: All 24 Euler conventions: 12 fixed-axis (lower case) and 12 moving-axis (upper case).
+EULER_SEQUENCES = tuple(
+    s
+    for case in (str.lower, str.upper)
+    for s in map(case, ["xyz", "yzx", "zxy", "xzy", "yxz", "zyx",
+                        "xyx", "xzx", "yxy", "yzy", "zxz", "zyz"])
+)
+
+#: A GimbalLockWarning is raised when the middle angle is this close (rad) to the lock.
+GIMBAL_LOCK_WARN = 1e-7
+# Below this |cos(middle)| (or |sin(middle)|) the lock is numerically exact and the third
+# angle is set to 0; the rebuild error of that choice is at most about 2e-12.
+_LOCK_EXACT = 1e-12
+
+_AXES = {"x": 0, "y": 1, "z": 2}
+
+
+class GimbalLockWarning(UserWarning):
+    """Euler angles were extracted at (or within round-off of) gimbal lock."""
+
+
+def wrap_angle(a):
+    """Wrap angles (radians) to ``[-pi, pi)``."""
+    a = as_float(a)
+    return (a + np.pi) % (2 * np.pi) - np.pi
+
+
+def parse_euler_sequence(seq):
+    """Check an Euler sequence and describe it.
+
+    Returns
+    -------
+    axes : tuple of int
+        The axes (0 = x, 1 = y, 2 = z) in the order written.
+    intrinsic : bool
+        True for moving (upper case) axes.
+    proper : bool
+        True for proper Euler sequences (first axis = third axis).
+
+    Raises
+    ------
+    ValueError
+        For anything but three letters of one case from ``xyz`` without an axis
+        repeated back to back.
+    """
+    if not isinstance(seq, str) or len(seq) != 3 or not (seq.islower() or seq.isupper()):
+        raise ValueError(
+            f"Euler sequence must be 3 letters, all lower case (fixed axes) or all upper case"
+            f" (moving axes), e.g. 'xyz' or 'ZXZ'; got {seq!r}"
+        )
+    low = seq.lower()
+    if any(c not in _AXES for c in low):
+        raise ValueError(f"Euler sequence may only use x, y, z; got {seq!r}")
+    if low[0] == low[1] or low[1] == low[2]:
+        raise ValueError(
+            f"Euler sequence {seq!r} repeats an axis back to back: two rotations about the"
+            " same axis are one rotation, and the three angles could not reach every orientation"
+        )
+    axes = tuple(_AXES[c] for c in low)
+    return axes, seq.isupper(), axes[0] == axes[2]
+
+
+def equivalent_euler(seq):
+    """The other spelling of the same matrices: ``"xyz" <-> "ZYX"`` (angles reversed)."""
+    parse_euler_sequence(seq)
+    return seq[::-1].swapcase()
+
+
+def describe_euler(seq):
+    """A one-line description of an Euler convention, with its matrix product.
+
+    >>> describe_euler("xyz")
+    "fixed axes x, y, z (extrinsic): R = R_z(c) R_y(b) R_x(a); same matrix as 'ZYX' with the angles reversed"
+    """
+    axes, intrinsic, proper = parse_euler_sequence(seq)
+    n = [c.lower() for c in seq]
+    kind = "proper Euler, " if proper else ""
+    if intrinsic:
+        prod = f"R_{n[0]}(a) R_{n[1]}(b) R_{n[2]}(c)"
+        head = f"moving axes {n[0]}, {n[1]}', {n[2]}'' ({kind}intrinsic)"
+    else:
+        prod = f"R_{n[2]}(c) R_{n[1]}(b) R_{n[0]}(a)"
+        head = f"fixed axes {n[0]}, {n[1]}, {n[2]} ({kind}extrinsic)"
+    return f"{head}: R = {prod}; same matrix as {equivalent_euler(seq)!r} with the angles reversed"
+
+
+def elementary_rotation(axis, angle):
+    """Rotation about one coordinate axis: ``axis`` is ``'x'``, ``'y'``, ``'z'`` or 0, 1, 2.
+
+    Returns ``(..., 3, 3)`` for ``angle (...)``.
+    """
+    i = _AXES[axis.lower()] if isinstance(axis, str) else int(axis)
+    return (rotation_x, rotation_y, rotation_z)[i](angle)
+
+
+def _canonical_frame(seq):
+    """Reduce a convention to the canonical extrinsic 'xyz' or 'xyx'.
+
+    Returns ``(perm, eps, proper, intrinsic)``: for the extrinsic axes (i, j, k) actually
+    applied, ``perm`` maps the canonical axes (0, 1, 2) to (i, j, l) and
+    ``R[perm[r], perm[c]] = C[r, c]`` where ``C`` is the canonical matrix built with the
+    angles multiplied by ``eps`` (the permutation's parity, since P R_x(t) P^T =
+    R_{P x}(det(P) t)).
+    """
+    axes, intrinsic, proper = parse_euler_sequence(seq)
+    i, j, k = axes[::-1] if intrinsic else axes
+    l = 3 - i - j if proper else k
+    perm = (i, j, l)
+    eps = 1.0 if (j - i) % 3 == 1 else -1.0  # (i, j, l) cyclic <=> even permutation
+    return perm, eps, proper, intrinsic
+
+
+def _euler_kernel_factory(perm, eps, proper):
+    p = perm
+
+    def kernel(ang):
+        a, b, c = ang[:, 0], ang[:, 1], ang[:, 2]
+        ca, cb, cc = np.cos(a), np.cos(b), np.cos(c)
+        sa, sb, sc = eps * np.sin(a), eps * np.sin(b), eps * np.sin(c)
+        out = np.empty((len(a), 3, 3))
+        if proper:  # C = R_x(c) R_y(b) R_x(a)
+            ccca = cc * ca
+            scsa = sc * sa
+            C = ((cb, sb * sa, sb * ca),
+                 (sc * sb, ccca - sc * cb * sa, -cc * sa - sc * cb * ca),
+                 (-cc * sb, sc * ca + cc * cb * sa, -scsa + ccca * cb))
+        else:       # C = R_z(c) R_y(b) R_x(a)
+            sbcc = sb * cc
+            sbsc = sb * sc
+            C = ((cb * cc, sa * sbcc - ca * sc, ca * sbcc + sa * sc),
+                 (cb * sc, sa * sbsc + ca * cc, ca * sbsc - sa * cc),
+                 (-sb, sa * cb, ca * cb))
+        for r in range(3):
+            for col in range(3):
+                out[:, p[r], p[col]] = C[r][col]
+        return out
+
+    return kernel
+
+
+def matrix_from_euler(angles, seq, degrees=False):
+    """Rotation matrices from Euler angles in any of the 24 conventions.
+
+    Parameters
+    ----------
+    angles : array_like, shape (..., 3)
+        The three angles in the order of ``seq``.
+    seq : str
+        Lower case = fixed (extrinsic) axes, upper case = moving (intrinsic) axes; see
+        the module docstring. ``matrix_from_euler(a, "xyz") == R_z(a[2]) R_y(a[1]) R_x(a[0])``.
+    degrees : bool
+        Angles in degrees.
+
+    Returns
+    -------
+    ndarray, shape (..., 3, 3)
+
+    Examples
+    --------
+    >>> from kinlab.transforms import rotation_x, rotation_z
+    >>> R = matrix_from_euler([90, 0, 90], "xyz", degrees=True)
+    >>> bool(np.allclose(R, rotation_z(np.pi / 2) @ rotation_x(np.pi / 2)))
+    True
+    """
+    perm, eps, proper, intrinsic = _canonical_frame(seq)
+    ang = check_last(as_float(angles), (3,), "angles")
+    if degrees:
+        ang = np.deg2rad(ang)
+    if intrinsic:
+        ang = ang[..., ::-1]
+    return blockwise(_euler_kernel_factory(perm, eps, proper), [ang], [(3,)], (3, 3))
+
+
+def _extract_canonical(C, proper, zero_first):
+    """Angles (a, b, c) of the canonical C = R_x|z(c) R_y(b) R_x(a); see module docs."""
+    C00, C01, C02 = C[..., 0, 0], C[..., 0, 1], C[..., 0, 2]
+    C10, C11, C12 = C[..., 1, 0], C[..., 1, 1], C[..., 1, 2]
+    C20, C21, C22 = C[..., 2, 0], C[..., 2, 1], C[..., 2, 2]
+    if proper:
+        sin_b = np.hypot(C01, C02)
+        b = np.arctan2(sin_b, C00)
+        off = sin_b            # distance-like measure from the lock (b = 0 or pi)
+        a = np.arctan2(C01, C02)
+        ca, sa = np.cos(a), np.sin(a)
+        c = np.arctan2(C21 * ca - C22 * sa, C11 * ca - C12 * sa)
+        # exact lock: R = R_y(b) R_x(a)  (c = 0)  or  R = R_x(c) R_y(b)  (a = 0)
+        a_lock = np.arctan2(-C12, C11)
+        c_lock = np.arctan2(C21, C11)
+    else:
+        cos_b = np.hypot(C00, C10)
+        b = np.arctan2(-C20, cos_b)
+        off = cos_b
+        a = np.arctan2(C21, C22)
+        ca, sa = np.cos(a), np.sin(a)
+        c = np.arctan2(C02 * sa - C01 * ca, C11 * ca - C12 * sa)
+        a_lock = np.arctan2(-C12, C11)   # R = R_y(b) R_x(a)
+        c_lock = np.arctan2(-C01, C11)   # R = R_z(c) R_y(b)
+    exact = off < _LOCK_EXACT
+    if zero_first:
+        a = np.where(exact, 0.0, a)
+        c = np.where(exact, c_lock, c)
+    else:
+        a = np.where(exact, a_lock, a)
+        c = np.where(exact, 0.0, c)
+    return a, b, c, off
+
+
+def euler_from_matrix(R, seq, degrees=False, warn=True, check=True):
+    """Euler angles of rotation matrices, in any of the 24 conventions.
+
+    Parameters
+    ----------
+    R : array_like, shape (..., 3, 3)
+        Rotation matrices.
+    seq : str
+        Convention (see the module docstring).
+    degrees : bool
+        Return degrees.
+    warn : bool
+        Emit :class:`GimbalLockWarning` for matrices at or near gimbal lock.
+    check : bool
+        Refuse matrices that are not rotations (see :func:`check_rotation_matrix`).
+
+    Returns
+    -------
+    ndarray, shape (..., 3)
+        First and third angle in ``[-pi, pi)``; middle angle in ``[-pi/2, pi/2]``
+        (Tait-Bryan) or ``[0, pi]`` (proper Euler). At gimbal lock the third angle is 0.
+        ``matrix_from_euler(euler_from_matrix(R, seq), seq)`` equals ``R`` to round-off
+        everywhere, at and near the lock included.
+    """
+    perm, eps, proper, intrinsic = _canonical_frame(seq)
+    R = as_float(R)
+    if check:
+        check_rotation_matrix(R)
+    else:
+        check_last(R, (3, 3), "R")
+    p = np.array(perm)
+    C = R[..., p[:, None], p[None, :]]
+    # the user's third angle is the canonical c (extrinsic) or a (intrinsic, reversed)
+    a, b, c, off = _extract_canonical(C, proper, zero_first=intrinsic)
+    ang = np.stack([a, b, c], axis=-1) * eps
+    if proper and eps < 0:
+        # bring the middle angle back to [0, pi]: (a, b, c) ~ (a + pi, -b, c + pi)
+        ang = ang * np.array([1.0, -1.0, 1.0]) + np.array([np.pi, 0.0, np.pi])
+        lock = off < _LOCK_EXACT
+        # keep the documented choice "third angle = 0" at an exact lock
+        fix = 2 if not intrinsic else 0
+        ang[..., fix] = np.where(lock, 0.0, ang[..., fix])
+        ang[..., 2 - fix] = np.where(lock, ang[..., 2 - fix] - np.pi, ang[..., 2 - fix])
+    ang[..., 0] = wrap_angle(ang[..., 0])
+    ang[..., 2] = wrap_angle(ang[..., 2])
+    if intrinsic:
+        ang = ang[..., ::-1]
+    if warn:
+        near = off < np.sin(GIMBAL_LOCK_WARN)
+        if np.any(near):
+            n = int(np.count_nonzero(near))
+            where = "at gimbal lock" if np.size(near) == 1 else f"at gimbal lock in {n} of {np.size(near)} cases"
+            lockval = "0 or 180 deg" if proper else "+-90 deg"
+            warnings.warn(
+                f"Euler angles {seq!r} {where}: the middle angle is within {GIMBAL_LOCK_WARN:g} rad of"
+                f" {lockval}, where the first and third axes line up and only their combination is"
+                " defined. Where the lock is exact the third angle is set to 0 and the first carries"
+                " the combination; the angles still rebuild the matrix exactly.",
+                GimbalLockWarning,
+                stacklevel=2,
+            )
+    return np.rad2deg(ang) if degrees else ang
+
+
+def quaternion_from_euler(angles, seq, degrees=False):
+    """Unit quaternions ``(..., 4)`` (``s >= 0``) from Euler angles ``(..., 3)``.
+
+    Same conventions as :func:`matrix_from_euler`: the quaternion of that matrix.
+    """
+    axes, intrinsic, _ = parse_euler_sequence(seq)
+    ang = check_last(as_float(angles), (3,), "angles")
+    if degrees:
+        ang = np.deg2rad(ang)
+    qs = []
+    for n, ax in enumerate(axes):
+        h = ang[..., n] / 2
+        e = np.zeros(h.shape + (4,))
+        e[..., 0] = np.cos(h)
+        e[..., 1 + ax] = np.sin(h)
+        qs.append(e)
+    q = qs[0]
+    for e in qs[1:]:
+        q = _Q.multiply(q, e) if intrinsic else _Q.multiply(e, q)
+    return _Q.canonical(q)
+
+
+def euler_from_quaternion(q, seq, degrees=False, warn=True, normalize=False):
+    """Euler angles ``(..., 3)`` of unit quaternions ``(..., 4)``; see :func:`euler_from_matrix`."""
+    return euler_from_matrix(matrix_from_quaternion(q, normalize=normalize), seq,
+                             degrees=degrees, warn=warn, check=False)
+
+
+def _unit_axis(axis, angle=None):
+    axis = check_last(as_float(axis), (3,), "axis")
+    n = np.sqrt(np.einsum("...i,...i->...", axis, axis))
+    zero = n == 0
+    if np.any(zero):
+        if angle is None or np.any(np.broadcast_to(zero, np.broadcast_shapes(zero.shape, np.shape(angle)))
+                                   & (np.broadcast_to(as_float(angle), np.broadcast_shapes(zero.shape, np.shape(angle))) != 0)):
+            raise ValueError("axis has zero length: a rotation axis needs a direction")
+    return axis / np.where(zero, 1.0, n)[..., None]
+
+
+def matrix_from_axis_angle(axis, angle):
+    r"""Rodrigues' formula: rotation by ``angle`` about ``axis``.
+
+    .. math:: R = I + \sin\theta\,[n]_\times + (1 - \cos\theta)\,[n]_\times^2
+
+    Parameters
+    ----------
+    axis : array_like, shape (..., 3)
+        Rotation axes; normalised here (a zero axis raises ``ValueError`` unless the
+        angle is 0).
+    angle : array_like, shape (...)
+        Angles in radians (right-handed about the axis).
+
+    Returns
+    -------
+    ndarray, shape (..., 3, 3)
+    """
+    angle = as_float(angle)
+    n = _unit_axis(axis, angle)
+    lead = np.broadcast_shapes(n.shape[:-1], angle.shape)
+    n = np.broadcast_to(n, lead + (3,))
+    th = np.broadcast_to(angle, lead)
+    K = np.zeros(lead + (3, 3))
+    K[..., 0, 1], K[..., 0, 2] = -n[..., 2], n[..., 1]
+    K[..., 1, 0], K[..., 1, 2] = n[..., 2], -n[..., 0]
+    K[..., 2, 0], K[..., 2, 1] = -n[..., 1], n[..., 0]
+    s = np.sin(th)[..., None, None]
+    c1 = (1.0 - np.cos(th))[..., None, None]
+    return np.eye(3) + s * K + c1 * (K @ K)
+
+
+def _mat_kernel_factory(check):
+    def kernel(q):
+        s, x, y, z = q[:, 0], q[:, 1], q[:, 2], q[:, 3]
+        n2 = s * s + x * x + y * y + z * z
+        if check and not np.all(np.abs(n2 - 1.0) <= 2 * _Q.UNIT_TOLERANCE):
+            _Q.check_unit(q)
+        f = 2.0 / n2
+        xf, yf, zf = x * f, y * f, z * f
+        sx, sy, sz = s * xf, s * yf, s * zf
+        xx, xy, xz = x * xf, x * yf, x * zf
+        yy, yz, zz = y * yf, y * zf, z * zf
+        out = np.empty((len(s), 9))
+        out[:, 0] = 1.0 - (yy + zz)
+        out[:, 1] = xy - sz
+        out[:, 2] = xz + sy
+        out[:, 3] = xy + sz
+        out[:, 4] = 1.0 - (xx + zz)
+        out[:, 5] = yz - sx
+        out[:, 6] = xz - sy
+        out[:, 7] = yz + sx
+        out[:, 8] = 1.0 - (xx + yy)
+        return out.reshape(-1, 3, 3)
+    return kernel
+
+
+def matrix_from_quaternion(q, normalize=False):
+    r"""Rotation matrices of unit quaternions ``q = [s, a, b, c]`` (column vectors).
+
+    .. math:: R = \begin{bmatrix}
+        1-2b^2-2c^2 & 2ab-2sc & 2ac+2sb\\
+        2ab+2sc & 1-2a^2-2c^2 & 2bc-2sa\\
+        2ac-2sb & 2bc+2sa & 1-2a^2-2b^2\end{bmatrix}
+
+    (The handout prints the transpose, with a typo in entry (2, 3); notebook 07.)
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        Unit quaternions: ``ValueError`` if ``| |q| - 1 |`` exceeds
+        :data:`kinlab.quaternions.UNIT_TOLERANCE`, unless ``normalize=True``. The formula
+        used divides by ``|q|^2``, so the result is orthonormal to round-off.
+    normalize : bool
+        Accept any non-zero quaternion (the rotation of ``q / |q|``).
+
+    Returns
+    -------
+    ndarray, shape (..., 3, 3)
+    """
+    q = check_last(as_float(q), (4,), "q")
+    if normalize:
+        q = _Q.normalize(q)
+    return blockwise(_mat_kernel_factory(not normalize), [q], [(4,)], (3, 3))
+
+
+def _quat_from_matrix_kernel(R):
+    R00, R01, R02 = R[:, 0, 0], R[:, 0, 1], R[:, 0, 2]
+    R10, R11, R12 = R[:, 1, 0], R[:, 1, 1], R[:, 1, 2]
+    R20, R21, R22 = R[:, 2, 0], R[:, 2, 1], R[:, 2, 2]
+    tr = R00 + R11 + R22
+    # Shepperd (1978): 4 q_m q for the largest of q_m^2 in {s, x, y, z}; each candidate is
+    # proportional to q, and the one with the largest diagonal term is well conditioned.
+    K = np.empty((4, len(tr), 4))
+    K[0] = np.stack([1 + tr, R21 - R12, R02 - R20, R10 - R01], -1)
+    K[1] = np.stack([R21 - R12, 1 + R00 - R11 - R22, R01 + R10, R02 + R20], -1)
+    K[2] = np.stack([R02 - R20, R01 + R10, 1 - R00 + R11 - R22, R12 + R21], -1)
+    K[3] = np.stack([R10 - R01, R02 + R20, R12 + R21, 1 - R00 - R11 + R22], -1)
+    pick = np.argmax(np.stack([tr, R00, R11, R22], -1), axis=-1)
+    q = K[pick, np.arange(len(tr))]
+    q /= np.sqrt(np.einsum("ij,ij->i", q, q))[:, None]
+    return q
+
+
+def quaternion_from_matrix(R, check=True):
+    """Unit quaternions (``s >= 0``) of rotation matrices, by Shepperd's method.
+
+    Parameters
+    ----------
+    R : array_like, shape (..., 3, 3)
+    check : bool
+        Refuse non-rotations (see :func:`check_rotation_matrix`).
+
+    Returns
+    -------
+    ndarray, shape (..., 4)
+        Canonical sign: ``s >= 0``, and for half turns (``s = 0``) the first non-zero
+        vector component positive.
+    """
+    R = as_float(R)
+    if check:
+        check_rotation_matrix(R)
+    else:
+        check_last(R, (3, 3), "R")
+    return _Q.canonical(blockwise(_quat_from_matrix_kernel, [R], [(3, 3)], (4,)))
+
+
+def quaternion_from_axis_angle(axis, angle):
+    r"""``[cos(theta/2), sin(theta/2) n]`` for the unit axis ``n`` (``axis`` is normalised).
+
+    Returns the quaternion as the formula gives it (``s < 0`` for ``|angle| > pi``), so
+    ``angle`` and ``angle + 2 pi`` give ``q`` and ``-q``: the double cover.
+
+    Parameters
+    ----------
+    axis : array_like, shape (..., 3)
+    angle : array_like, shape (...)
+
+    Returns
+    -------
+    ndarray, shape (..., 4)
+    """
+    angle = as_float(angle)
+    n = _unit_axis(axis, angle)
+    h = angle / 2
+    lead = np.broadcast_shapes(n.shape[:-1], angle.shape)
+    out = np.empty(lead + (4,))
+    out[..., 0] = np.cos(h)
+    out[..., 1:] = np.sin(h)[..., None] * n
+    return out
+
+
+def axis_angle_from_quaternion(q, normalize=False):
+    """Axis and angle of unit quaternions.
+
+    Returns
+    -------
+    axis : ndarray, shape (..., 3)
+        Unit axis. At angle 0 the axis is undefined and ``[1, 0, 0]`` is returned; at
+        angle pi both ``n`` and ``-n`` are valid and the one whose first non-zero
+        component is positive is returned.
+    angle : ndarray, shape (...)
+        In ``[0, pi]``.
+    """
+    q = _Q._rotation_input(q, normalize)
+    q = _Q.canonical(q / _Q.norm(q)[..., None])
+    v = q[..., 1:]
+    vn = np.sqrt(np.einsum("...i,...i->...", v, v))
+    angle = 2.0 * np.arctan2(vn, q[..., 0])
+    zero = vn == 0
+    axis = np.where(zero[..., None], np.array([1.0, 0.0, 0.0]), v / np.where(zero, 1.0, vn)[..., None])
+    return axis, angle
+
+
+def axis_angle_from_matrix(R, check=True):
+    """Axis ``(..., 3)`` and angle ``(...)`` in ``[0, pi]`` of rotation matrices.
+
+    The axis is the eigenvector with eigenvalue 1 and ``cos(angle) = (trace - 1) / 2``;
+    computed through :func:`quaternion_from_matrix` for accuracy near 0 and pi. See
+    :func:`axis_angle_from_quaternion` for the axis returned at 0 and pi.
+    """
+    return axis_angle_from_quaternion(quaternion_from_matrix(R, check=check))
+
+
+def quaternion_from_rotation_vector(r):
+    """Unit quaternions of rotation vectors ``r = angle * axis`` ``(..., 3)`` (the exponential map)."""
+    return _Q.exp(check_last(as_float(r), (3,), "r") / 2.0)
+
+
+def rotation_vector_from_quaternion(q, normalize=False):
+    """Rotation vectors ``angle * axis`` with angle in ``[0, pi]``, shape ``(..., 3)``."""
+    q = _Q._rotation_input(q, normalize)
+    return 2.0 * _Q.log(_Q.canonical(q / _Q.norm(q)[..., None]))
+
+
+def matrix_from_rotation_vector(r):
+    """Rotation matrices ``(..., 3, 3)`` of rotation vectors ``(..., 3)``."""
+    return matrix_from_quaternion(quaternion_from_rotation_vector(r))
+
+
+def rotation_vector_from_matrix(R, check=True):
+    """Rotation vectors ``(..., 3)`` of rotation matrices (angle in ``[0, pi]``)."""
+    return rotation_vector_from_quaternion(quaternion_from_matrix(R, check=check))
+
+
+def angle_between(R1, R2):
+    r"""Geodesic angle in ``[0, pi]`` between rotation matrices: the angle of :math:`R_1^\mathsf{T} R_2`.
+
+    Uses :math:`\theta = \operatorname{atan2}(\tfrac12\|\mathrm{vee}(A - A^\mathsf{T})\|,
+    \tfrac12(\operatorname{tr}A - 1))`, accurate at both ends, instead of the
+    ``arccos`` of the trace alone.
+
+    Parameters
+    ----------
+    R1, R2 : array_like, shape (..., 3, 3)
+
+    Returns
+    -------
+    ndarray, shape (...)
+    """
+    R1 = check_last(as_float(R1), (3, 3), "R1")
+    R2 = check_last(as_float(R2), (3, 3), "R2")
+    A = np.swapaxes(R1, -1, -2) @ R2
+    w = np.stack([A[..., 2, 1] - A[..., 1, 2], A[..., 0, 2] - A[..., 2, 0],
+                  A[..., 1, 0] - A[..., 0, 1]], -1)
+    s = 0.5 * np.sqrt(np.einsum("...i,...i->...", w, w))
+    c = 0.5 * (A[..., 0, 0] + A[..., 1, 1] + A[..., 2, 2] - 1.0)
+    return np.arctan2(s, c)
+
+
+def orthonormality_error(M):
+    r"""Largest entry of :math:`|M^\mathsf{T} M - I|`, shape ``(...)`` (0 for a rotation)."""
+    M = check_last(as_float(M), (3, 3), "M")
+    E = np.swapaxes(M, -1, -2) @ M - np.eye(3)
+    return np.abs(E).max(axis=(-1, -2))
+
+
+def is_rotation_matrix(R, tol=1e-6):
+    """Boolean ``(...)``: orthonormal to within ``tol`` and determinant +1."""
+    R = check_last(as_float(R), (3, 3), "R")
+    return (orthonormality_error(R) <= tol) & (np.linalg.det(R) > 0)
+
+
+def check_rotation_matrix(R, tol=1e-6, name="R"):
+    """Raise ``ValueError`` unless every matrix in ``R`` is a rotation (see :func:`is_rotation_matrix`).
+
+    The message gives the worst orthonormality error and determinant, and the fix.
+    """
+    R = check_last(as_float(R), (3, 3), name)
+    err = orthonormality_error(R)
+    det = np.linalg.det(R)
+    bad = ~((err <= tol) & (det > 0))
+    if np.any(bad):
+        k = int(np.argmax(np.where(bad, err + (det <= 0), -1.0).ravel()))
+        count = int(np.count_nonzero(bad))
+        where = "" if R.ndim == 2 else f" ({count} of {bad.size} matrices; worst shown)"
+        raise ValueError(
+            f"{name} is not a rotation matrix: max |R^T R - I| = {err.flat[k]:.3g}, det = {det.flat[k]:.6g}"
+            f" (need orthonormal columns and det = +1, tolerance {tol:g}){where}."
+            " kinlab.rotations.nearest_rotation gives the closest rotation."
+        )
+    return R
+
+
+def nearest_rotation(M):
+    r"""The rotation closest to ``M`` in the Frobenius norm (the polar factor), via the SVD.
+
+    :math:`M = U \Sigma V^\mathsf{T} \Rightarrow R = U\,\mathrm{diag}(1, 1, \det UV^\mathsf{T})\,V^\mathsf{T}`.
+    For a matrix of rank 1 or 0 (such as the halfway lerp of two rotations 180 deg
+    apart) the answer is not unique; a ``RuntimeWarning`` says so and one of them is
+    returned.
+
+    Parameters
+    ----------
+    M : array_like, shape (..., 3, 3)
+
+    Returns
+    -------
+    ndarray, shape (..., 3, 3)
+    """
+    M = check_last(as_float(M), (3, 3), "M")
+    U, S, Vt = np.linalg.svd(M)
+    if np.any(S[..., 1] <= 1e-12 * np.maximum(S[..., 0], 1e-300)):
+        warnings.warn("nearest_rotation: the matrix has rank < 2, so its nearest rotation is"
+                      " not unique; one of them is returned", RuntimeWarning, stacklevel=2)
+    d = np.sign(np.linalg.det(U @ Vt))
+    d = np.where(d == 0, 1.0, d)
+    U = U.copy()
+    U[..., :, 2] *= d[..., None]
+    return U @ Vt
+
+
+def random_matrices(shape=(), rng=None):
+    """Uniformly distributed random rotation matrices ``(*shape, 3, 3)`` (seedable)."""
+    return matrix_from_quaternion(_Q.random_unit(shape, rng))

@@ -1,0 +1,13 @@
+"""sympy counterparts of the numeric library: derivations the notebooks show and check.
+
+Submodules, re-exported here:
+
+* :mod:`.matrices` translation, scaling and rotation matrices (2-D and 3-D, homogeneous),
+  and small helpers (``simplify_matrix``, ``is_zero_matrix``, ``numeric``)
+
+The functions build exactly the matrices of :mod:`kinlab.transforms` (same conventions:
+column vectors, right-handed, angles in radians), so a symbolic result can be checked
+against the numeric one with :func:`numeric`.
+"""
+
+from .matrices import *  # noqa: F401,F403

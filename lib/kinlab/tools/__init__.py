@@ -1,0 +1,1 @@
+"""Maintenance tools run by the Makefile (not used by the notebooks)."""

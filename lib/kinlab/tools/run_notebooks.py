@@ -1,0 +1,70 @@
+"""Re-execute notebooks in place, the same way every time (``make notebooks``).
+
+Each notebook gets a fresh kernel (a restart), all cells run in order with a per-cell
+timeout, the outputs and execution counts are written back, and volatile metadata
+(timings, widget state) is dropped exactly as the git filter
+``nbstripout --keep-output --keep-count`` would. The environment is pinned
+(``PYTHONHASHSEED=0``, the Agg backend) so that text outputs are reproducible and
+nbval can compare them.
+
+Usage::
+
+    python -m kinlab.tools.run_notebooks notebooks/00_start_here.ipynb [...]
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import time
+from pathlib import Path
+
+CELL_TIMEOUT = 120
+
+
+def clean(nb):
+    """Drop volatile metadata, keeping outputs and counts (as the git filter does)."""
+    from nbstripout import strip_output
+
+    return strip_output(nb, keep_output=True, keep_count=True, keep_id=False)
+
+
+def run(path, timeout=CELL_TIMEOUT):
+    import nbformat
+    from nbclient import NotebookClient
+
+    path = Path(path)
+    nb = nbformat.read(path, as_version=4)
+    client = NotebookClient(
+        nb,
+        timeout=timeout,
+        kernel_name="python3",
+        resources={"metadata": {"path": str(path.parent.resolve())}},
+        record_timing=False,
+        store_widget_state=False,
+    )
+    t0 = time.perf_counter()
+    client.execute()
+    elapsed = time.perf_counter() - t0
+    nb = clean(nb)
+    nbformat.write(nb, path)
+    return elapsed
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("notebooks", nargs="+")
+    parser.add_argument("--timeout", type=int, default=CELL_TIMEOUT)
+    args = parser.parse_args(argv)
+    os.environ["PYTHONHASHSEED"] = "0"
+    os.environ["MPLBACKEND"] = "Agg"
+    os.environ.setdefault("PYDEVD_DISABLE_FILE_VALIDATION", "1")
+    for p in args.notebooks:
+        elapsed = run(p, args.timeout)
+        print(f"{p}: executed in {elapsed:.1f} s")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,122 @@
+"""The explorer framework shared by every widget."""
+
+from __future__ import annotations
+
+import io
+import time
+from typing import Dict, Optional
+
+__all__ = ["Explorer", "angle_slider", "float_slider"]
+
+
+def angle_slider(description, value=0.0, min=-180.0, max=180.0, step=1.0, **kwargs):
+    """A slider in degrees (widgets show degrees; the library works in radians)."""
+    import ipywidgets as w
+
+    return w.FloatSlider(value=value, min=min, max=max, step=step, description=description,
+                         readout_format=".0f", continuous_update=True,
+                         style={"description_width": "initial"}, **kwargs)
+
+
+def float_slider(description, value=0.0, min=0.0, max=1.0, step=0.01, fmt=".2f", **kwargs):
+    """A plain float slider with the workbook's defaults."""
+    import ipywidgets as w
+
+    return w.FloatSlider(value=value, min=min, max=max, step=step, description=description,
+                         readout_format=fmt, continuous_update=True,
+                         style={"description_width": "initial"}, **kwargs)
+
+
+class Explorer:
+    """Base class: a figure, controls, a read-out, and an in-place ``update``.
+
+    Subclasses build their figure and artists in ``__init__`` (calling
+    ``super().__init__(fig, controls)`` at the end) and implement
+    ``update(**values)``, which moves artists and may set ``self.readout_text``.
+
+    Attributes
+    ----------
+    figure : matplotlib.figure.Figure
+        Drawn with Agg; shown in the widget as a PNG image.
+    controls : dict of name -> ipywidgets widget
+        Their ``value`` s are passed to ``update`` by name.
+    last_update_ms : float
+        Time of the last update plus redraw (callback, Agg draw, PNG), for the
+        benchmarks.
+    """
+
+    def __init__(self, fig, controls: Dict[str, object], readout: bool = True, columns: int = 2):
+        self.figure = fig
+        self.controls = dict(controls)
+        self.readout_text = ""
+        self.last_update_ms = float("nan")
+        self._columns = columns
+        self._image = None
+        self._readout = None
+        self._box = None
+        self._want_readout = readout
+        for c in self.controls.values():
+            c.observe(self._on_change, names="value")
+        self.update(**self.values())
+
+    # -- to implement -------------------------------------------------------------
+    def update(self, **values):  # pragma: no cover - abstract
+        raise NotImplementedError
+
+    # -- machinery ----------------------------------------------------------------
+    def values(self):
+        return {k: c.value for k, c in self.controls.items()}
+
+    def set(self, **values):
+        """Set control values programmatically (as dragging would), then redraw once."""
+        for c in self.controls.values():
+            c.unobserve(self._on_change, names="value")
+        try:
+            for k, v in values.items():
+                self.controls[k].value = v
+        finally:
+            for c in self.controls.values():
+                c.observe(self._on_change, names="value")
+        self._on_change(None)
+        return self
+
+    def draw(self):
+        """Agg draw of the figure (no PNG encoding)."""
+        self.figure.canvas.draw()
+
+    def png(self) -> bytes:
+        buf = io.BytesIO()
+        self.figure.savefig(buf, format="png")
+        return buf.getvalue()
+
+    def _on_change(self, _change):
+        t0 = time.perf_counter()
+        self.update(**self.values())
+        if self._image is not None:
+            self._image.value = self.png()
+            if self._readout is not None:
+                self._readout.value = self.readout_text
+        else:
+            self.draw()
+        self.last_update_ms = (time.perf_counter() - t0) * 1e3
+
+    def widget(self):
+        """The ipywidgets layout: controls on top, figure, read-out below."""
+        if self._box is None:
+            import ipywidgets as w
+
+            self._image = w.Image(value=self.png(), format="png", layout=w.Layout(max_width="100%"))
+            rows = list(self.controls.values())
+            grid = w.GridBox(rows, layout=w.Layout(
+                grid_template_columns=" ".join(["1fr"] * self._columns), grid_gap="2px 12px"))
+            parts = [grid, self._image]
+            if self._want_readout:
+                self._readout = w.HTML(value=self.readout_text)
+                parts.append(self._readout)
+            self._box = w.VBox(parts)
+        return self._box
+
+    def _ipython_display_(self):
+        from IPython.display import display
+
+        display(self.widget())
