@@ -1,8 +1,10 @@
 r"""Interpolating orientations: the methods that fail, and the ones that work.
 
-Every function takes a parameter ``t`` (``k`` or ``u`` on the slides) that broadcasts
-against the leading dimensions of the keys: ``slerp(q1, q2, np.linspace(0, 1, 50)[:, None])``
-gives a ``(50, 4)`` path for keys of shape ``(4,)``. ``t = 0`` gives the first key and
+Every function takes a parameter ``t`` (``k`` or ``u`` on the slides) whose shape
+broadcasts against the leading dimensions of the keys: for two keys of shape ``(4,)``,
+``slerp(q1, q2, np.linspace(0, 1, 50))`` is a ``(50, 4)`` path; for stacks of keys
+``(N, 4)`` and ``t`` of shape ``(N,)`` it is pairwise; ``t[:, None]`` of shape ``(T, 1)``
+gives ``(T, N, 4)``. ``t = 0`` gives the first key and
 ``t = 1`` the second. (The handout's translation formula ``t = k t_1 + (1-k) t_2`` runs
 backwards; here it is always ``(1 - t) a + t b``.)
 
@@ -108,8 +110,6 @@ def nlerp(q1, q2, t, shortest=True):
 
 def _slerp_kernel_factory(shortest):
     def kernel(q1, q2, t):
-        q1 = q1 / np.sqrt(np.einsum("ij,ij->i", q1, q1))[:, None]
-        q2 = q2 / np.sqrt(np.einsum("ij,ij->i", q2, q2))[:, None]
         d = np.einsum("ij,ij->i", q1, q2)
         if shortest:
             q2 = np.where((d < 0)[:, None], -q2, q2)
@@ -121,18 +121,18 @@ def _slerp_kernel_factory(shortest):
         # weights sin((1-t) om)/sin(om) and sin(t om)/sin(om) written with sinc, exact at
         # om = 0 (no 0/0) and exactly (1, 0) / (0, 1) at t = 0 / 1
         den = np.sinc(om / np.pi)
-        w1 = (1.0 - t) * np.sinc((1.0 - t) * om / np.pi)
-        w2 = t * np.sinc(t * om / np.pi)
-        out = w1[:, None] * q1 + w2[:, None] * q2
         bad = den < 1e-9  # only reachable with shortest=False and opposite keys
+        den = np.where(bad, 1.0, den)
+        # divide the weights (not the sum) so that t = 0 returns q1 bit for bit
+        w1 = (1.0 - t) * np.sinc((1.0 - t) * om / np.pi) / den
+        w2 = t * np.sinc(t * om / np.pi) / den
+        out = w1[:, None] * q1 + w2[:, None] * q2
         if np.any(bad):
             # the great circle through q1 and -q1 is not unique: turn through a fixed
             # quaternion perpendicular to q1, the full 360 deg the long way round.
             perp = np.stack([-q1[:, 1], q1[:, 0], -q1[:, 3], q1[:, 2]], -1)
             alt = np.cos(np.pi * t)[:, None] * q1 + np.sin(np.pi * t)[:, None] * perp
-            out = np.where(bad[:, None], alt, out / np.where(bad, 1.0, den)[:, None])
-        else:
-            out = out / den[:, None]
+            out = np.where(bad[:, None], alt, out)
         return out
     return kernel
 
@@ -156,7 +156,9 @@ def slerp(q1, q2, t, shortest=True):
     Parameters
     ----------
     q1, q2 : array_like, shape (..., 4)
-        Unit quaternions (``ValueError`` otherwise).
+        Unit quaternions (``ValueError`` beyond
+        :data:`kinlab.quaternions.UNIT_TOLERANCE`; within it they are used as given, so
+        the ends stay bit-exact).
     t : array_like, shape (...)
         Broadcasts against the keys' leading dimensions; values outside [0, 1]
         extrapolate along the same great circle.
@@ -191,8 +193,8 @@ def slerp_naive(q1, q2, t):
     q1 = _Q._q(q1, "q1")
     q2 = _Q._q(q2, "q2")
     t = as_float(t)[..., None]
-    th = np.arccos(np.einsum("...i,...i->...", q1, q2))[..., None]
     with np.errstate(invalid="ignore", divide="ignore"):
+        th = np.arccos(np.einsum("...i,...i->...", q1, q2))[..., None]
         return np.sin((1 - t) * th) / np.sin(th) * q1 + np.sin(t * th) / np.sin(th) * q2
 
 

@@ -288,7 +288,8 @@ def log(q, normalize=False):
     with ``exp(v) == q``.
 
     The vector part's length is in ``[0, pi]``; it is ``<= pi/2`` exactly when
-    ``s >= 0`` (use :func:`canonical` first for the shortest representative).
+    ``s >= 0`` (use :func:`canonical` first for the shortest representative). For
+    ``q = -1`` (a full turn) the direction is undefined and ``[pi, 0, 0]`` is returned.
 
     Parameters
     ----------
@@ -299,11 +300,16 @@ def log(q, normalize=False):
     ndarray, shape (..., 3)
     """
     q = _rotation_input(q, normalize)
-    vn = np.sqrt(np.einsum("...i,...i->...", q[..., 1:], q[..., 1:]))
-    a = np.arctan2(vn, q[..., 0])
-    # a / sin(a) scaled onto v/|v|: a / vn * |q| ; use sinc for the a -> 0 limit
-    scale = 1.0 / (np.sinc(a / np.pi) * norm(q))
-    return q[..., 1:] * scale[..., None]
+    v = q[..., 1:]
+    vn = np.sqrt(np.einsum("...i,...i->...", v, v))
+    a = np.arctan2(vn, q[..., 0])          # half the rotation angle, in [0, pi]
+    pos = vn > 0
+    out = v * (a / np.where(pos, vn, 1.0))[..., None]
+    # q = -1 exactly (a full turn): log is pi * n for any unit n; return pi * x
+    full = ~pos & (q[..., 0] < 0)
+    if np.any(full):
+        out = np.where(full[..., None], np.array([np.pi, 0.0, 0.0]), out)
+    return out
 
 
 def power(q, t, normalize=False):

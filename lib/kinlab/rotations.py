@@ -425,12 +425,16 @@ def matrix_from_axis_angle(axis, angle):
     return np.eye(3) + s * K + c1 * (K @ K)
 
 
+class _NotUnit(Exception):
+    """Raised inside a block; the caller reports on the whole input."""
+
+
 def _mat_kernel_factory(check):
     def kernel(q):
         s, x, y, z = q[:, 0], q[:, 1], q[:, 2], q[:, 3]
         n2 = s * s + x * x + y * y + z * z
         if check and not np.all(np.abs(n2 - 1.0) <= 2 * _Q.UNIT_TOLERANCE):
-            _Q.check_unit(q)
+            raise _NotUnit
         f = 2.0 / n2
         xf, yf, zf = x * f, y * f, z * f
         sx, sy, sz = s * xf, s * yf, s * zf
@@ -476,7 +480,12 @@ def matrix_from_quaternion(q, normalize=False):
     q = check_last(as_float(q), (4,), "q")
     if normalize:
         q = _Q.normalize(q)
-    return blockwise(_mat_kernel_factory(not normalize), [q], [(4,)], (3, 3))
+    try:
+        return blockwise(_mat_kernel_factory(not normalize), [q], [(4,)], (3, 3))
+    except _NotUnit:
+        _Q.check_unit(q)  # raises with the worst norm over the whole input
+        # both tests agree except within round-off of the tolerance: accept
+        return blockwise(_mat_kernel_factory(False), [q], [(4,)], (3, 3))
 
 
 def _quat_from_matrix_kernel(R):
@@ -558,7 +567,11 @@ def axis_angle_from_quaternion(q, normalize=False):
         In ``[0, pi]``.
     """
     q = _Q._rotation_input(q, normalize)
-    q = _Q.canonical(q / _Q.norm(q)[..., None])
+    q = q / _Q.norm(q)[..., None]
+    # a half turn computed in floating point has |s| ~ 1e-17 of either sign; treat it
+    # as exactly 0 so the documented choice of axis sign applies
+    q = np.where((np.abs(q[..., 0]) < 1e-14)[..., None], q * np.array([0.0, 1, 1, 1]), q)
+    q = _Q.canonical(q)
     v = q[..., 1:]
     vn = np.sqrt(np.einsum("...i,...i->...", v, v))
     angle = 2.0 * np.arctan2(vn, q[..., 0])
