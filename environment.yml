@@ -1,7 +1,8 @@
 # Conda (conda-forge) alternative to `make lab` / `make test`:
 #   conda env create -f environment.yml && conda activate kinlab
 #   jupyter lab notebooks/00_start_here.ipynb
-# The package list mirrors pyproject.toml (dependencies plus the test and dev extras);
+# The package list mirrors pyproject.toml (dependencies plus the test, bench and dev extras;
+# conda-forge calls numpy-quaternion `quaternion` and jupyterlab-rise `jupyterlab_rise`);
 # tests/test_packaging.py checks that the two agree.
 name: kinlab
 channels:
@@ -24,6 +25,8 @@ dependencies:
   - pytest-xdist >=3.6,<4
   - hypothesis >=6.100,<7
   - scipy >=1.14,<2
+  # extra: bench
+  - quaternion >=2024.0,<2026
   # extra: dev
   - nbstripout >=0.8,<0.10
   - pip:

@@ -10,7 +10,8 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["setup", "fmt", "deg", "roundoff", "matrix_latex", "show_matrix", "table", "versions"]
+__all__ = ["setup", "fmt", "deg", "roundoff", "matrix_latex", "show_matrix", "table", "versions",
+           "check_environment"]
 
 
 def setup(sympy=False):
@@ -107,3 +108,39 @@ def versions():
         except md.PackageNotFoundError:
             out[pkg] = "not installed"
     return out
+
+
+def check_environment():
+    """Check that the stack imports and its versions are in the ranges kinlab declares.
+
+    Returns a list of problems (empty when all is well): missing packages, versions
+    outside the ranges in kinlab's metadata, or an ipywidgets without its front-end
+    package.
+    """
+    import importlib
+    import importlib.metadata as md
+
+    from packaging.requirements import Requirement
+
+    problems = []
+    for req in md.requires("kinlab") or []:
+        if "extra ==" in req:
+            continue
+        r = Requirement(req)
+        try:
+            have = md.version(r.name)
+        except md.PackageNotFoundError:
+            problems.append(f"{r.name} is not installed (need {r.specifier})")
+            continue
+        if r.specifier and not r.specifier.contains(have, prereleases=True):
+            problems.append(f"{r.name} {have} is outside the tested range {r.specifier}")
+    for module in ["numpy", "sympy", "matplotlib", "ipywidgets", "IPython"]:
+        try:
+            importlib.import_module(module)
+        except Exception as exc:  # noqa: BLE001 - report any import failure
+            problems.append(f"import {module} failed: {exc}")
+    try:
+        md.version("jupyterlab_widgets")
+    except md.PackageNotFoundError:
+        problems.append("jupyterlab_widgets (the ipywidgets front end for JupyterLab) is missing")
+    return problems

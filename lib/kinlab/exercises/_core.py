@@ -43,7 +43,10 @@ def _show(x) -> str:
         except (TypeError, ValueError):
             pass
     if isinstance(x, (float, np.floating)):
-        return f"{float(x):.6g}"
+        x = float(x)
+        if x == 0 or 1e-4 <= abs(x) < 1e6:
+            return np.format_float_positional(x, precision=6, trim="0")
+        return f"{x:.6g}"
     if callable(x):
         return getattr(x, "__name__", "a function")
     return repr(x)

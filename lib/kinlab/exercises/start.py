@@ -1,0 +1,61 @@
+"""Checkers for notebook 00 (the worked exercise and the warm-up)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..transforms import rotation_2d, rotation_z
+from ._core import Case, make_checker
+
+__all__ = ["check_rotation_z_degrees", "check_rotate_point_2d"]
+
+
+def _ref_rotation_z_degrees(angle_deg):
+    return rotation_z(np.deg2rad(angle_deg))
+
+
+def _transposed(case, expected, got):
+    g = np.asarray(got, dtype=float)
+    if g.shape == (3, 3) and np.allclose(g, expected.T) and not np.allclose(g, expected):
+        return "your matrix is the transpose of R_z: that rotates the other way (-angle)"
+    a = case.args[0]
+    if g.shape == (3, 3) and np.allclose(g, rotation_z(a)):
+        return "the angle is in degrees: convert with np.deg2rad before calling cos and sin"
+    return None
+
+
+check_rotation_z_degrees = make_checker(
+    _ref_rotation_z_degrees,
+    cases=[Case(0.0, label="no turn"), Case(90.0, label="quarter turn"), Case(180.0, label="half turn"),
+           Case(-30.0, label="negative angle")],
+    random_cases=lambda rng: [Case(float(a)) for a in rng.uniform(-360, 360, 6)],
+    name="rotation_z_degrees",
+    arg_names=["angle_deg"],
+    hint="R_z(a) = [[cos a, -sin a, 0], [sin a, cos a, 0], [0, 0, 1]] with a in radians",
+    hints=_transposed,
+)
+
+
+def _ref_rotate_point_2d(point, angle):
+    return rotation_2d(angle) @ np.asarray(point, dtype=float)
+
+
+def _rotate_hints(case, expected, got):
+    g = np.asarray(got, dtype=float)
+    p, a = case.args
+    if g.shape == (2,) and np.allclose(g, rotation_2d(-a) @ np.asarray(p, float)):
+        return "you turned clockwise: counter-clockwise is x' = x cos a - y sin a, y' = x sin a + y cos a"
+    return None
+
+
+check_rotate_point_2d = make_checker(
+    _ref_rotate_point_2d,
+    cases=[Case(np.array([1.0, 0.0]), np.pi / 2, label="x axis, quarter turn"),
+           Case(np.array([0.0, 2.0]), np.pi, label="half turn"),
+           Case(np.array([3.0, -1.0]), 0.0, label="no turn")],
+    random_cases=lambda rng: [Case(rng.normal(size=2), float(rng.uniform(-np.pi, np.pi))) for _ in range(6)],
+    name="rotate_point_2d",
+    arg_names=["point", "angle"],
+    hint="rotate counter-clockwise by `angle` radians about the origin; return a length-2 array",
+    hints=_rotate_hints,
+)
