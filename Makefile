@@ -14,7 +14,7 @@ export PYTHONHASHSEED := 0
 export MPLBACKEND := Agg
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
 
-.PHONY: lab test unit nbval bench notebooks git-filter clean help
+.PHONY: lab test unit nbval bench notebooks student slides html test-browser browser-deps git-filter clean help
 
 help:
 	@sed -n '2,5p' Makefile
@@ -54,6 +54,29 @@ nbval: $(STAMP)
 # volatile metadata. The only way committed outputs are (re)generated.
 notebooks: $(STAMP)
 	$(BIN)/python -m kinlab.tools.run_notebooks $(NOTEBOOKS)
+
+# The student edition: solutions replaced by stubs, checkers kept, outputs cleared.
+student: $(STAMP)
+	$(BIN)/python -m kinlab.tools.student $(NOTEBOOKS) --out build/student
+
+# reveal.js decks from the committed outputs (reveal.js and MathJax load from a CDN).
+slides: $(STAMP)
+	$(BIN)/python -m kinlab.tools.site slides $(NOTEBOOKS) --out build/slides
+
+# A static site of the rendered notebooks from their committed outputs (no re-execution).
+html: $(STAMP)
+	$(BIN)/python -m kinlab.tools.site html $(NOTEBOOKS) --out build/html
+
+# JupyterLab in headless Chromium: every widget notebook run, every slider dragged, RISE opened.
+# Uses Debian's chromium (installed here with apt-get when missing), never `playwright install`.
+browser-deps: $(STAMP)
+	@command -v chromium >/dev/null 2>&1 || { \
+	  if [ "$$(id -u)" = 0 ]; then apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium; \
+	  else sudo apt-get update -qq && sudo DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium; fi; }
+	$(BIN)/python -m pip install --quiet -e ".[browser]"
+
+test-browser: browser-deps
+	$(BIN)/python -m pytest browser_tests -p no:cacheprovider -v
 
 bench: $(STAMP)
 	$(BIN)/python -m pip install --quiet -e ".[bench]"

@@ -1,7 +1,7 @@
 # Conda (conda-forge) alternative to `make lab` / `make test`:
 #   conda env create -f environment.yml && conda activate kinlab
 #   jupyter lab notebooks/00_start_here.ipynb
-# The package list mirrors pyproject.toml (dependencies plus the test, bench and dev extras;
+# The package list mirrors pyproject.toml (dependencies plus the test, bench, dev and browser extras;
 # conda-forge calls numpy-quaternion `quaternion` and jupyterlab-rise `jupyterlab_rise`);
 # tests/test_packaging.py checks that the two agree.
 name: kinlab
@@ -29,5 +29,7 @@ dependencies:
   - quaternion >=2024.0,<2026
   # extra: dev
   - nbstripout >=0.8,<0.10
+  # extra: browser (the browser tests also need Debian's chromium or another Chromium)
+  - playwright >=1.50,<2
   - pip:
       - -e .

@@ -21,7 +21,7 @@ def _split(req):
 def pyproject_deps():
     data = tomllib.loads((REPO / "pyproject.toml").read_text())
     reqs = list(data["project"]["dependencies"])
-    for extra in ("test", "bench", "dev"):
+    for extra in ("test", "bench", "dev", "browser"):
         reqs += data["project"]["optional-dependencies"][extra]
     out = {}
     for r in reqs:

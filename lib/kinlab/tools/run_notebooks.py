@@ -1,7 +1,8 @@
 """Re-execute notebooks in place, the same way every time (``make notebooks``).
 
 Each notebook gets a fresh kernel (a restart), all cells run in order with a per-cell
-timeout, the outputs and execution counts are written back, and volatile metadata
+timeout, the outputs and execution counts are written back together with the slide
+metadata of :mod:`kinlab.tools.slides`, and volatile metadata
 (timings, widget state) is dropped exactly as the git filter
 ``nbstripout --keep-output --keep-count`` would. The environment is pinned
 (``PYTHONHASHSEED=0``, the Agg backend) so that text outputs are reproducible and
@@ -34,8 +35,10 @@ def run(path, timeout=CELL_TIMEOUT):
     import nbformat
     from nbclient import NotebookClient
 
+    from .slides import assign
+
     path = Path(path)
-    nb = nbformat.read(path, as_version=4)
+    nb = assign(nbformat.read(path, as_version=4))
     client = NotebookClient(
         nb,
         timeout=timeout,

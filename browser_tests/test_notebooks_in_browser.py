@@ -1,0 +1,121 @@
+"""Every notebook with widgets, run in JupyterLab in a real browser; and the RISE slideshow."""
+
+from __future__ import annotations
+
+import json
+import time
+from pathlib import Path
+
+import pytest
+
+REPO = Path(__file__).resolve().parents[1]
+SHOTS = REPO / "build" / "browser"
+WIDGET_MIME = "application/vnd.jupyter.widget-view+json"
+
+
+def widget_notebooks():
+    out = []
+    for p in sorted((REPO / "notebooks").glob("[0-9][0-9]_*.ipynb")):
+        nb = json.loads(p.read_text())
+        if any(WIDGET_MIME in o.get("data", {}) for c in nb["cells"] if c["cell_type"] == "code"
+               for o in c.get("outputs", [])):
+            out.append(p.name)
+    return out
+
+
+KERNEL_READY = """() => {
+  const w = window.jupyterapp && window.jupyterapp.shell.currentWidget;
+  if (!w || !w.sessionContext || !w.sessionContext.session) return false;
+  const k = w.sessionContext.session.kernel;
+  return !!k && k.connectionStatus === 'connected' && k.status === 'idle';
+}"""
+
+ALL_EXECUTED = """() => {
+  const w = window.jupyterapp.shell.currentWidget;
+  const k = w.sessionContext.session.kernel;
+  const pending = w.content.widgets.filter(c => c.model.type === 'code'
+      && c.model.sharedModel.getSource().trim() && c.model.executionCount === null);
+  return k.status === 'idle' && pending.length === 0;
+}"""
+
+SNAPSHOT = """(el) => {
+  const imgs = Array.from(el.querySelectorAll('img')).map(i => i.src + ':' + i.naturalWidth);
+  const canv = Array.from(el.querySelectorAll('canvas')).map(c => c.toDataURL().length + c.toDataURL().slice(-64));
+  const text = Array.from(el.querySelectorAll('.widget-html-content, .widget-label'))
+      .filter(t => !t.closest('.widget-readout')).map(t => t.textContent);
+  return {imgs, canv, text};
+}"""
+
+
+def open_and_run(page, lab, name):
+    page.goto(f"{lab['url']}/lab/tree/{name}?token={lab['token']}")
+    page.wait_for_function(KERNEL_READY, timeout=90_000)
+    page.evaluate("() => window.jupyterapp.commands.execute('notebook:clear-all-cell-outputs')")
+    page.evaluate("() => window.jupyterapp.commands.execute('notebook:run-all-cells')")
+    time.sleep(1.0)
+    page.wait_for_function(ALL_EXECUTED, timeout=120_000, polling=500)
+    time.sleep(1.5)  # let widget views render
+
+
+def drag(page, handle, dx):
+    handle.scroll_into_view_if_needed()
+    box = handle.bounding_box()
+    x, y = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
+    page.mouse.move(x, y)
+    page.mouse.down()
+    page.mouse.move(x + dx, y, steps=6)
+    page.mouse.up()
+
+
+@pytest.mark.parametrize("name", widget_notebooks())
+def test_widgets_render_and_respond(lab, browser, name):
+    page = browser.new_page()
+    try:
+        open_and_run(page, lab, name)
+        panel = page.locator(".jp-NotebookPanel:visible")
+        text = panel.inner_text()
+        assert "Error displaying widget" not in text
+        assert "Traceback" not in text, "a cell raised in the browser"
+        sliders = panel.locator(".widget-slider")
+        n = sliders.count()
+        assert n > 0, "a widget notebook without sliders?"
+        for i in range(n):
+            slider = sliders.nth(i)
+            handle = slider.locator(".noUi-handle").first
+            area = slider.locator("xpath=ancestor::div[contains(@class, 'jp-OutputArea-output')][1]")
+            before = area.evaluate(SNAPSHOT)
+            has_figure = bool(before["imgs"] or before["canv"])
+            if has_figure:
+                assert all(not s.endswith(":0") for s in before["imgs"]), "an image did not load"
+            changed = False
+            for dx in (60, -120):
+                drag(page, handle, dx)
+                deadline = time.time() + 8
+                while time.time() < deadline:
+                    after = area.evaluate(SNAPSHOT)
+                    figure_changed = after["imgs"] != before["imgs"] or after["canv"] != before["canv"]
+                    if (figure_changed if has_figure else after["text"] != before["text"]):
+                        changed = True
+                        break
+                    time.sleep(0.2)
+                if changed:
+                    break
+            label = slider.inner_text().strip().splitlines()[0] if slider.inner_text().strip() else f"#{i}"
+            assert changed, f"{name}: dragging slider {label!r} did not change its figure"
+        page.screenshot(path=str(SHOTS / f"{Path(name).stem}.png"), full_page=True)
+    finally:
+        page.close()
+
+
+def test_rise_slideshow_opens(lab, browser):
+    page = browser.new_page()
+    try:
+        page.goto(f"{lab['url']}/rise/00_start_here.ipynb?token={lab['token']}")
+        page.wait_for_selector(".reveal .slides section", timeout=90_000)
+        time.sleep(3.0)  # let the first slide lay out
+        n_slides = page.locator(".reveal .slides > section").count()
+        assert n_slides >= 5
+        assert "Kinematics and Orientations" in page.locator(".reveal .slides").inner_text()
+        page.screenshot(path=str(SHOTS / "rise_00_start_here.png"))
+    finally:
+        page.close()

@@ -1,0 +1,77 @@
+"""Student edition and slide metadata (issue: classroom features)."""
+
+import copy
+import json
+import re
+from pathlib import Path
+
+import nbformat
+import pytest
+
+from kinlab.tools import slides, student
+
+REPO = Path(__file__).resolve().parents[1]
+NOTEBOOKS = sorted((REPO / "notebooks").glob("[0-9][0-9]_*.ipynb"))
+
+
+def test_strip_solutions_keeps_indentation_and_code_around():
+    src = "def f(x):\n    y = 1\n    ### BEGIN SOLUTION\n    return x + y\n    ### END SOLUTION\n"
+    out, removed = student.strip_solutions(src)
+    assert out == ("def f(x):\n    y = 1\n    # YOUR CODE HERE\n"
+                   '    raise NotImplementedError("Exercise: write your code here")\n')
+    assert removed == ["    return x + y"]
+    md, _ = student.strip_solutions("Answer:\n### BEGIN SOLUTION\n42\n### END SOLUTION", markdown=True)
+    assert md == "Answer:\n*Your answer here.*"
+
+
+@pytest.mark.parametrize("src", ["### BEGIN SOLUTION\nx", "x\n### END SOLUTION",
+                                 "### BEGIN SOLUTION\n### BEGIN SOLUTION\n### END SOLUTION"])
+def test_unbalanced_markers_are_errors(src):
+    with pytest.raises(student.SolutionMarkerError):
+        student.strip_solutions(src, where="nb cell 3")
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.name)
+def test_student_edition_has_no_solution_text(path):
+    nb = nbformat.read(path, as_version=4)
+    snb, n = student.student_notebook(nb, path.name)
+    text = "\n".join(c.source for c in snb.cells)
+    for line in student.solution_lines(nb):
+        assert line not in text, f"solution text survives: {line!r}"
+    assert student.BEGIN not in text and student.END not in text
+    assert text.count("raise NotImplementedError(\"Exercise") >= n
+    assert all(c.outputs == [] and c.execution_count is None for c in snb.cells if c.cell_type == "code")
+
+
+def test_every_notebook_with_exercises_has_a_solution_and_a_checker():
+    for path in NOTEBOOKS:
+        nb = nbformat.read(path, as_version=4)
+        sources = [c.source for c in nb.cells if c.cell_type == "code"]
+        n = sum(s.count(student.BEGIN) for s in sources)
+        checks = sum(len(re.findall(r"^\s*(?:_ = )?check_\w+\(", s, re.M)) for s in sources)
+        if n:
+            assert checks >= n, f"{path.name}: {n} solutions but {checks} checker calls"
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.name)
+def test_student_edition_runs_top_to_bottom(path, tmp_path):
+    from nbclient import NotebookClient
+
+    nb = nbformat.read(path, as_version=4)
+    snb, n = student.student_notebook(nb, path.name)
+    client = NotebookClient(snb, timeout=120, kernel_name="python3",
+                            resources={"metadata": {"path": str(path.parent)}})
+    client.execute()  # raises CellExecutionError if any cell fails
+    outputs = json.dumps([c.outputs for c in snb.cells if c.cell_type == "code"])
+    assert outputs.count("not implemented yet") >= n
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.name)
+def test_slide_metadata_follows_the_rule(path):
+    nb = nbformat.read(path, as_version=4)
+    expected = slides.assign(copy.deepcopy(nb))
+    got = [c.metadata.get("slideshow", {}).get("slide_type") for c in nb.cells]
+    want = [c.metadata["slideshow"]["slide_type"] for c in expected.cells]
+    assert got == want, "run `make notebooks` to refresh slide metadata"
+    assert nb.metadata.get("rise") == slides.RISE_SETTINGS
+    assert got[0] == "slide"
