@@ -98,17 +98,11 @@ def compare_allclose(expected, got, atol=1e-9, rtol=1e-9) -> Optional[str]:
 
 def compare_angles(expected, got, atol=1e-9) -> Optional[str]:
     """Like :func:`compare_allclose` but angles equal modulo 2 pi count as equal."""
-    try:
-        g = np.asarray(got, dtype=float)
-    except (TypeError, ValueError):
-        return f"expected angles, got {type(got).__name__}"
-    e = np.asarray(expected, dtype=float)
-    if g.shape != e.shape:
-        return f"expected shape {e.shape}, got shape {g.shape}"
-    d = (g - e + np.pi) % (2 * np.pi) - np.pi
-    if np.all(np.abs(d) <= atol):
-        return None
-    return compare_allclose(e, e + d, atol=atol)
+    msg = compare_allclose(expected, got, atol=atol)
+    if msg is None or msg.startswith(("expected numbers", "expected shape", "the result")):
+        return msg
+    d = (np.asarray(got, dtype=float) - np.asarray(expected, dtype=float) + np.pi) % (2 * np.pi) - np.pi
+    return None if np.all(np.abs(d) <= atol) else msg
 
 
 def compare_rotation_quaternion(expected, got, atol=1e-9) -> Optional[str]:
