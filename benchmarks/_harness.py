@@ -35,6 +35,7 @@ class Bench:
     per: int = 1
     unit: str = "ms"
     repeat: int = 7
+    warmup: int = 1
     note: str = ""
     extra: dict = field(default_factory=dict)
 
@@ -75,5 +76,6 @@ def evaluate(b, t, tb):
     if kind == "max_ms":
         ms = t * 1e3
         rel = f"{tb / t:,.1f}x faster" if tb else ""
-        return ms <= k, rel, f"<= {k:g} ms"
+        goal = f"<= {k / 1000:g} s" if b.unit == "s" else f"<= {k:g} ms"
+        return ms <= k, rel, goal
     raise ValueError(kind)

@@ -54,8 +54,8 @@ def main(argv=None):
     print(header)
     print("|---|---|---|---|---|---|---|")
     for b in load_cases(args.only):
-        t = median_time(b.run, repeat=b.repeat)
-        tb = median_time(b.baseline, repeat=b.repeat) if b.baseline else None
+        t = median_time(b.run, repeat=b.repeat, warmup=b.warmup)
+        tb = median_time(b.baseline, repeat=b.repeat, warmup=b.warmup) if b.baseline else None
         ok, ratio, goal = evaluate(b, t, tb)
         row = (f"| {b.name} | {fmt(t, b)} | {b.baseline_name or '-'} | "
                f"{fmt(tb, b) if tb else '-'} | {ratio} | {goal} | {'yes' if ok else 'NO'} |")
