@@ -11,3 +11,5 @@ against the numeric one with :func:`numeric`.
 """
 
 from .matrices import *  # noqa: F401,F403
+from .euler import *  # noqa: F401,F403
+from .axis_angle import *  # noqa: F401,F403
