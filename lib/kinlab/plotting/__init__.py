@@ -14,3 +14,5 @@ Functions return the artists they create so that widgets can move them in place
 from .style import *  # noqa: F401,F403
 from .spatial import *  # noqa: F401,F403
 from .trees import *  # noqa: F401,F403
+from .gimbal import *  # noqa: F401,F403
+from .cube import *  # noqa: F401,F403

@@ -5,8 +5,12 @@ with Agg into an ``ipywidgets.Image``, a row of controls, and a read-out. Moving
 control calls the explorer's ``update(**values)``, which moves the existing artists
 (``set_data``, ``set_verts``) and redraws; nothing is re-plotted. Displaying an explorer
 in a notebook shows the widget; ``explorer.figure`` is the figure itself for static use.
+
+Explorers: :class:`~kinlab.widgets.gimbal.GimbalExplorer` (notebook 05).
 """
 
 from .base import Explorer, angle_slider, float_slider
+from .gimbal import *  # noqa: F401,F403
+from .gimbal import __all__ as _gimbal_all
 
-__all__ = ["Explorer", "angle_slider", "float_slider"]
+__all__ = ["Explorer", "angle_slider", "float_slider"] + list(_gimbal_all)
