@@ -32,6 +32,11 @@ from ._core import (
     make_checker,
 )
 
+from . import axis_angle, euler, matrix_interpolation  # noqa: E402
+from .axis_angle import *  # noqa: F401,F403,E402
+from .euler import *  # noqa: F401,F403,E402
+from .matrix_interpolation import *  # noqa: F401,F403,E402
+
 __all__ = [
     "Case",
     "CheckResult",
