@@ -6,6 +6,8 @@ Submodules, all re-exported here:
 * :mod:`.spatial` 3-D: axes set-up, coordinate frames, meshes (airplane, F), spheres
   and marker paths on them
 * :mod:`.trees`   drawing a hierarchy (transform tree, skeleton) as a tree
+* :mod:`.gimbal`  a three-ring gimbal with an object inside, the lock highlighted (notebook 05)
+* :mod:`.cube`    a cube mapped by any 3x3 matrix: matrix lerp shrinking and shearing (notebook 04)
 
 Functions return the artists they create so that widgets can move them in place
 (``set_data``, ``set_verts``) instead of re-plotting.

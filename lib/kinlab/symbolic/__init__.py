@@ -4,6 +4,9 @@ Submodules, re-exported here:
 
 * :mod:`.matrices` translation, scaling and rotation matrices (2-D and 3-D, homogeneous),
   and small helpers (``simplify_matrix``, ``is_zero_matrix``, ``numeric``)
+* :mod:`.euler` Euler matrices of the 24 conventions, gimbal lock (``gimbal_lock``), the
+  entry Jacobian and the angular-velocity Jacobian with its determinant (notebook 05)
+* :mod:`.axis_angle` Rodrigues' formula derived step by step, unit-axis identities (notebook 06)
 
 The functions build exactly the matrices of :mod:`kinlab.transforms` (same conventions:
 column vectors, right-handed, angles in radians), so a symbolic result can be checked
