@@ -78,6 +78,10 @@ class GimbalExplorer(Explorer):
         }
         self._seq = None
         super().__init__(fig, controls)
+        # Lay the figure out once, then freeze it: the constrained-layout pass costs about a
+        # third of every redraw, and nothing that moves changes the layout.
+        fig.canvas.draw()
+        fig.set_layout_engine("none")
 
     def _relabel(self, seq):
         low = seq.lower()
