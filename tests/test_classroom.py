@@ -75,3 +75,24 @@ def test_slide_metadata_follows_the_rule(path):
     assert got == want, "run `make notebooks` to refresh slide metadata"
     assert nb.metadata.get("rise") == slides.RISE_SETTINGS
     assert got[0] == "slide"
+
+
+def test_run_notebooks_clean_is_deterministic():
+    from nbformat.v4 import new_code_cell, new_notebook, new_output
+
+    from kinlab.tools.run_notebooks import WIDGET_MIME, clean
+
+    nb = new_notebook()
+    c = new_code_cell("print(1)")
+    c.execution_count = 1
+    c.outputs = [new_output("stream", name="stdout", text="a\n"), new_output("stream", name="stdout", text="b\n"),
+                 new_output("display_data", data={WIDGET_MIME: {"model_id": "f00", "version_major": 2,
+                                                                "version_minor": 0}, "text/plain": "VBox()"}),
+                 new_output("stream", name="stderr", text="warn\n")]
+    c.metadata["execution"] = {"iopub.status.busy": "2026-12-12"}
+    nb.cells = [c]
+    out = clean(nb).cells[0]
+    assert [o.output_type for o in out.outputs] == ["stream", "display_data", "stream"]
+    assert out.outputs[0].text == "a\nb\n"
+    assert out.outputs[1].data[WIDGET_MIME]["model_id"] == "kinlab-cell000-output1"
+    assert "execution" not in out.metadata

@@ -120,6 +120,10 @@ def test_notebook_committed_with_outputs_and_counts(path):
                 assert i + 1 < len(src) and src[i + 1].strip().startswith("#"), \
                     "NBVAL_IGNORE_OUTPUT needs its reason as a comment on the next line"
         assert not any(o.get("output_type") == "error" for o in c["outputs"])
+        for o in c["outputs"]:
+            view = o.get("data", {}).get("application/vnd.jupyter.widget-view+json")
+            if view:
+                assert view["model_id"].startswith("kinlab-cell"), "regenerate with `make notebooks`"
     md = [c for c in nb["cells"] if c["cell_type"] == "markdown"]
     assert md and "".join(md[0]["source"]).lstrip().startswith("# "), "first cell is the title"
 

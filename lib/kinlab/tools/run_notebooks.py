@@ -24,11 +24,37 @@ from pathlib import Path
 CELL_TIMEOUT = 120
 
 
+WIDGET_MIME = "application/vnd.jupyter.widget-view+json"
+
+
 def clean(nb):
-    """Drop volatile metadata, keeping outputs and counts (as the git filter does)."""
+    """Make a freshly executed notebook byte-stable, keeping outputs and counts.
+
+    * volatile metadata is dropped exactly as the git filter does (nbstripout);
+    * consecutive stream outputs are merged (how the kernel chunks stdout is timing);
+    * widget views point to model ids that change every run and whose state is not
+      saved; they are renumbered deterministically (the text fallback stays).
+    """
     from nbstripout import strip_output
 
-    return strip_output(nb, keep_output=True, keep_count=True, keep_id=False)
+    nb = strip_output(nb, keep_output=True, keep_count=True, keep_id=False)
+    for i, cell in enumerate(nb.cells):
+        if cell.cell_type != "code":
+            continue
+        merged = []
+        for out in cell.outputs:
+            prev = merged[-1] if merged else None
+            if (out.output_type == "stream" and prev is not None and prev.output_type == "stream"
+                    and prev.name == out.name):
+                prev.text = prev.text + out.text
+            else:
+                merged.append(out)
+        cell.outputs = merged
+        for j, out in enumerate(cell.outputs):
+            view = out.get("data", {}).get(WIDGET_MIME)
+            if view is not None:
+                view["model_id"] = f"kinlab-cell{i:03d}-output{j}"
+    return nb
 
 
 def run(path, timeout=CELL_TIMEOUT):
