@@ -30,7 +30,7 @@ $(STAMP): pyproject.toml
 # (nbval compares them). `nbstripout --install` would not store these flags.
 git-filter:
 	@if git rev-parse --git-dir >/dev/null 2>&1; then \
-	  git config filter.nbstripout.clean ".venv/bin/python -m nbstripout --keep-output --keep-count" ; \
+	  git config filter.nbstripout.clean ".venv/bin/python -m nbstripout --keep-output --keep-count --extra-keys 'cell.metadata.execution metadata.widgets'" ; \
 	  git config filter.nbstripout.smudge cat ; \
 	  git config diff.ipynb.textconv ".venv/bin/python -m nbstripout --keep-output --keep-count -t" ; \
 	fi

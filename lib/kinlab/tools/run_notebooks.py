@@ -25,6 +25,8 @@ CELL_TIMEOUT = 120
 
 
 WIDGET_MIME = "application/vnd.jupyter.widget-view+json"
+#: also dropped by the git filter (see the Makefile): timings and saved widget state
+EXTRA_KEYS = ["cell.metadata.execution", "metadata.widgets"]
 
 
 def clean(nb):
@@ -37,7 +39,7 @@ def clean(nb):
     """
     from nbstripout import strip_output
 
-    nb = strip_output(nb, keep_output=True, keep_count=True, keep_id=False)
+    nb = strip_output(nb, keep_output=True, keep_count=True, keep_id=False, extra_keys=EXTRA_KEYS)
     for i, cell in enumerate(nb.cells):
         if cell.cell_type != "code":
             continue
