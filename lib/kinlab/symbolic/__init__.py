@@ -4,6 +4,8 @@ Submodules, re-exported here:
 
 * :mod:`.matrices` translation, scaling and rotation matrices (2-D and 3-D, homogeneous),
   and small helpers (``simplify_matrix``, ``is_zero_matrix``, ``numeric``)
+* :mod:`.arm` the 2-D arm of the lecture: composite matrices of the forearm and the
+  upper arm, the seven construction steps, the elbow-attachment difference
 
 The functions build exactly the matrices of :mod:`kinlab.transforms` (same conventions:
 column vectors, right-handed, angles in radians), so a symbolic result can be checked
@@ -11,3 +13,4 @@ against the numeric one with :func:`numeric`.
 """
 
 from .matrices import *  # noqa: F401,F403
+from .arm import *  # noqa: F401,F403
