@@ -6,6 +6,8 @@ Submodules, all re-exported here:
 * :mod:`.spatial` 3-D: axes set-up, coordinate frames, meshes (airplane, F), spheres
   and marker paths on them
 * :mod:`.trees`   drawing a hierarchy (transform tree, skeleton) as a tree
+* :mod:`.planar`  2-D: polygons, points, frames, arrows, the lecture's arm and its
+  construction steps, shapes under composed transforms
 
 Functions return the artists they create so that widgets can move them in place
 (``set_data``, ``set_verts``) instead of re-plotting.
@@ -14,3 +16,4 @@ Functions return the artists they create so that widgets can move them in place
 from .style import *  # noqa: F401,F403
 from .spatial import *  # noqa: F401,F403
 from .trees import *  # noqa: F401,F403
+from .planar import *  # noqa: F401,F403

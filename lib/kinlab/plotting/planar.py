@@ -1,0 +1,636 @@
+"""2-D drawing: polygons, points, frames, arrows, the lecture's arm, and the figures of
+notebooks 01 (hierarchies) and 02 (transformations).
+
+Every ``draw_*`` function returns an artist object whose ``update(...)`` moves the
+existing matplotlib artists (``set_xy``, ``set_data``, ``set_positions``), so widgets and
+animations never re-plot. Figure functions (``*_figure``) return ``(fig, axes, ...)`` and
+leave ``plt.show()`` to the notebook cell. Coordinates are in the arm's length units
+(the upper arm is 2.0 long, the forearm 1.5).
+"""
+
+from __future__ import annotations
+
+from typing import Optional, Sequence
+
+import numpy as np
+
+from .. import arm as _arm
+from ..transforms import transform_points, transform_vectors, translation
+from .style import AXIS_COLORS, COLORS, use_style
+
+__all__ = [
+    "ARM_COLORS",
+    "F_SHAPE",
+    "setup_2d",
+    "PolygonArtist",
+    "draw_polygon",
+    "PointsArtist",
+    "draw_points",
+    "ArrowArtist",
+    "draw_arrow",
+    "Frame2DArtist",
+    "draw_frame_2d",
+    "ArmArtist",
+    "draw_arm",
+    "arm_limits",
+    "arm_steps_figure",
+    "arm_steps_animation",
+    "animation_html",
+    "arm_poses_figure",
+    "arm_overlay_figure",
+    "workspace_figure",
+    "shape_steps_figure",
+    "points_directions_figure",
+]
+
+#: Colours of the arm's parts, the same in every figure and widget.
+ARM_COLORS = {
+    "A": COLORS["orange"],       # forearm
+    "B": COLORS["blue"],         # upper arm
+    "points": COLORS["black"],
+    "end": COLORS["vermillion"],
+    "gap": COLORS["vermillion"],
+    "ghost": COLORS["grey"],
+}
+
+#: The letter F (no symmetry: every rotation and reflection shows), corner at the origin.
+F_SHAPE = np.array([[0.0, 0.0], [0.3, 0.0], [0.3, 0.6], [0.8, 0.6], [0.8, 0.9], [0.3, 0.9],
+                    [0.3, 1.2], [1.0, 1.2], [1.0, 1.5], [0.0, 1.5]])
+F_SHAPE.setflags(write=False)
+
+UNITS = "units"
+
+
+def setup_2d(ax, xlim=None, ylim=None, title=None, xlabel=f"x ({UNITS})", ylabel=f"y ({UNITS})",
+             origin=True):
+    """Equal-aspect, labelled 2-D axes; thin lines through the origin when ``origin``."""
+    if xlim is not None:
+        ax.set_xlim(*xlim)
+    if ylim is not None:
+        ax.set_ylim(*ylim)
+    ax.set_aspect("equal", adjustable="box")
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    if title:
+        ax.set_title(title)
+    if origin:
+        ax.axhline(0, color=COLORS["grey"], lw=0.8, zorder=0)
+        ax.axvline(0, color=COLORS["grey"], lw=0.8, zorder=0)
+    return ax
+
+
+class PolygonArtist:
+    """A filled polygon; ``update(points)`` moves it with ``set_xy``."""
+
+    def __init__(self, ax, points, color=COLORS["blue"], alpha=0.55, label=None, lw=2.0, ls="-",
+                 zorder=2, fill=True):
+        from matplotlib.patches import Polygon
+
+        P = np.asarray(points, float)
+        self.patch = Polygon(P, closed=True, facecolor=color if fill else "none", edgecolor=color,
+                             alpha=None, lw=lw, ls=ls, zorder=zorder, label=label)
+        if fill:
+            from matplotlib.colors import to_rgba
+
+            self.patch.set_facecolor(to_rgba(color, alpha))
+        ax.add_patch(self.patch)
+
+    def update(self, points):
+        self.patch.set_xy(np.asarray(points, float))
+        return self
+
+
+def draw_polygon(ax, points, **kwargs):
+    """Draw a closed polygon ``(n, 2)``; see :class:`PolygonArtist`."""
+    return PolygonArtist(ax, points, **kwargs)
+
+
+class PointsArtist:
+    """Markers with optional text labels; ``update(points)`` moves both."""
+
+    def __init__(self, ax, points, labels: Optional[Sequence[str]] = None, color=COLORS["black"], marker="o",
+                 ms=8, offsets=None, fontsize=14, zorder=6, label=None):
+        P = np.atleast_2d(np.asarray(points, float))
+        (self.line,) = ax.plot(P[:, 0], P[:, 1], ls="none", marker=marker, ms=ms, color=color,
+                               zorder=zorder, label=label, markeredgecolor="white", markeredgewidth=1.0)
+        self.offsets = np.zeros_like(P) + (0.0, 0.3) if offsets is None else np.asarray(offsets, float)
+        self.texts = []
+        for k, name in enumerate(labels or []):
+            self.texts.append(ax.text(*(P[k] + self.offsets[k]), name, fontsize=fontsize, ha="center",
+                                      va="center", color=color, zorder=zorder + 1))
+        self.update(P)
+
+    def update(self, points):
+        P = np.atleast_2d(np.asarray(points, float))
+        self.line.set_data(P[:, 0], P[:, 1])
+        for k, t in enumerate(self.texts):
+            t.set_position(P[k] + self.offsets[k])
+        return self
+
+
+def draw_points(ax, points, labels=None, **kwargs):
+    """Draw points ``(n, 2)`` with labels; see :class:`PointsArtist`."""
+    return PointsArtist(ax, points, labels, **kwargs)
+
+
+class ArrowArtist:
+    """An arrow from ``tail`` along ``vector``; ``update(tail, vector)`` moves it."""
+
+    def __init__(self, ax, tail, vector, color=COLORS["black"], lw=2.5, ls="-", label=None, zorder=4,
+                 head=18):
+        from matplotlib.patches import FancyArrowPatch
+
+        t = np.asarray(tail, float)
+        self.patch = FancyArrowPatch(t, t + np.asarray(vector, float), arrowstyle="-|>", mutation_scale=head,
+                                     color=color, lw=lw, ls=ls, zorder=zorder, label=label,
+                                     shrinkA=0, shrinkB=0)
+        ax.add_patch(self.patch)
+
+    def update(self, tail, vector):
+        t = np.asarray(tail, float)
+        self.patch.set_positions(tuple(t), tuple(t + np.asarray(vector, float)))
+        return self
+
+
+def draw_arrow(ax, tail, vector, **kwargs):
+    """Draw an arrow; see :class:`ArrowArtist`."""
+    return ArrowArtist(ax, tail, vector, **kwargs)
+
+
+class Frame2DArtist:
+    """The x and y axes of a 2-D frame ``M`` (3x3): arrows from ``M``'s origin along its
+    columns; ``update(M)`` moves them."""
+
+    def __init__(self, ax, M=np.eye(3), length=0.6, labels=("x", "y"), colors=AXIS_COLORS[:2], lw=2.2,
+                 name=None, fontsize=12):
+        self.length = length
+        self.arrows = [ArrowArtist(ax, (0, 0), (1, 0), color=c, lw=lw, zorder=7, head=14) for c in colors]
+        self.texts = [ax.text(0, 0, lab, color=c, fontsize=fontsize, ha="center", va="center", zorder=7)
+                      for lab, c in zip(labels or (), colors)]
+        self.name = ax.text(0, 0, name, fontsize=fontsize, ha="right", va="top", zorder=7) if name else None
+        self.update(M)
+
+    def update(self, M):
+        M = np.asarray(M, float)
+        o = M[:2, 2]
+        for k, a in enumerate(self.arrows):
+            a.update(o, self.length * M[:2, k])
+        for k, t in enumerate(self.texts):
+            t.set_position(o + 1.25 * self.length * M[:2, k])
+        if self.name is not None:
+            self.name.set_position(o - 0.08)
+        return self
+
+
+def draw_frame_2d(ax, M=np.eye(3), **kwargs):
+    """Draw a 2-D frame; see :class:`Frame2DArtist`."""
+    return Frame2DArtist(ax, M, **kwargs)
+
+
+class ArmArtist:
+    """The arm of :mod:`kinlab.arm`: B under A (so B can hide behind A), the points p, q
+    (on B) and r (on A), the hand end e, optionally the shoulder and elbow frames and a
+    dashed line showing an elbow gap.
+
+    ``update_matrices(M_A, M_B)`` poses the pieces by their world matrices (any matrices,
+    for the naive model and the construction steps); ``update(T, u, v)`` by the knobs.
+    """
+
+    def __init__(self, ax, M_A=np.eye(3), M_B=np.eye(3), points=True, end=True, frames=False, gap=True,
+                 alpha=0.6, ghost=False, legend_labels=True, fontsize=14):
+        ca = ARM_COLORS["ghost"] if ghost else ARM_COLORS["A"]
+        cb = ARM_COLORS["ghost"] if ghost else ARM_COLORS["B"]
+        kw = dict(alpha=0.12, ls="--", lw=1.3) if ghost else dict(alpha=alpha)
+        lab = legend_labels and not ghost
+        self.B = PolygonArtist(ax, _arm.UPPER_ARM, color=cb, zorder=2, label="B (upper arm)" if lab else None, **kw)
+        self.A = PolygonArtist(ax, _arm.FOREARM, color=ca, zorder=3, label="A (forearm)" if lab else None, **kw)
+        self.points = None
+        if points and not ghost:
+            names = ["p", "q", "r"]
+            self.points = PointsArtist(ax, np.zeros((3, 2)), names, fontsize=fontsize, ms=7)
+        self.end = None
+        if end and not ghost:
+            self.end = PointsArtist(ax, np.zeros((1, 2)), color=ARM_COLORS["end"], marker="*", ms=16,
+                                    label="hand end e" if lab else None)
+        self.gap_line = None
+        self.gap_text = None
+        if gap and not ghost:
+            (self.gap_line,) = ax.plot([], [], ls=":", color=ARM_COLORS["gap"], lw=2.5, zorder=8)
+            self.gap_text = ax.text(0, 0, "", color=ARM_COLORS["gap"], fontsize=fontsize - 1, zorder=8,
+                                    ha="left", va="bottom",
+                                    bbox=dict(fc="white", ec="none", alpha=0.8, pad=1.0))
+        self.frames = None
+        if frames and not ghost:
+            self.frames = (Frame2DArtist(ax, length=0.55, labels=None),
+                           Frame2DArtist(ax, length=0.55, labels=None))
+        self.gap = 0.0
+        self.update_matrices(M_A, M_B)
+
+    def update_matrices(self, M_A, M_B):
+        M_A, M_B = np.asarray(M_A, float), np.asarray(M_B, float)
+        A, B = _arm.pose_pieces(M_A, M_B)
+        self.A.update(A)
+        self.B.update(B)
+        pw = transform_points(M_B, _arm.p)
+        qw = transform_points(M_B, _arm.q)
+        rw = transform_points(M_A, _arm.r)
+        self.world = {"p": pw, "q": qw, "r": rw, "e": transform_points(M_A, _arm.e)}
+        if self.points is not None:
+            nB = transform_vectors(M_B, (0.0, 1.0))
+            nA = transform_vectors(M_A, (0.0, 1.0))
+            nB, nA = nB / np.linalg.norm(nB), nA / np.linalg.norm(nA)
+            self.points.offsets = np.stack([-0.58 * nB, 0.58 * nB, -0.58 * nA])
+            self.points.update(np.stack([pw, qw, rw]))
+        if self.end is not None:
+            self.end.update(self.world["e"][None])
+        self.gap = float(np.linalg.norm(rw - qw))
+        if self.gap_line is not None:
+            if self.gap > 1e-9:
+                self.gap_line.set_data([qw[0], rw[0]], [qw[1], rw[1]])
+                self.gap_text.set_position((qw + rw) / 2 + (0.15, 0.0))
+                self.gap_text.set_text(f"gap {self.gap:.2f}")
+            else:
+                self.gap_line.set_data([], [])
+                self.gap_text.set_text("")
+        if self.frames is not None:
+            self.frames[0].update(M_B @ translation(_arm.p))   # upper-arm frame: origin p
+            self.frames[1].update(M_A @ translation(_arm.r))   # lower-arm frame: origin r (= q)
+        return self
+
+    def update(self, T, u, v):
+        return self.update_matrices(*_arm.matrices(T, u, v))
+
+    def artists(self):
+        """Every matplotlib artist this object moves."""
+        out = [self.A.patch, self.B.patch]
+        if self.points is not None:
+            out += [self.points.line, *self.points.texts]
+        if self.end is not None:
+            out.append(self.end.line)
+        if self.gap_line is not None:
+            out += [self.gap_line, self.gap_text]
+        if self.frames is not None:
+            for f in self.frames:
+                out += [a.patch for a in f.arrows] + f.texts + ([f.name] if f.name else [])
+        return out
+
+
+def draw_arm(ax, T=None, u=0.0, v=0.0, *, matrices=None, **kwargs):
+    """Draw the arm posed by knobs ``T, u, v`` or by ``matrices=(M_A, M_B)``.
+
+    Returns an :class:`ArmArtist` (``update(T, u, v)``, ``update_matrices(M_A, M_B)``).
+    """
+    if matrices is None:
+        matrices = _arm.matrices((0.0, 0.0) if T is None else T, u, v)
+    return ArmArtist(ax, *matrices, **kwargs)
+
+
+def arm_limits(M_A, M_B, margin=0.5, include_origin=True):
+    """Equal-ish axis limits ``(xlim, ylim)`` that contain every pose of ``M_A, M_B (..., 3, 3)``."""
+    A, B = _arm.pose_pieces(M_A, M_B)
+    P = np.concatenate([A.reshape(-1, 2), B.reshape(-1, 2)] + ([np.zeros((1, 2))] if include_origin else []))
+    lo, hi = P.min(0) - margin, P.max(0) + margin
+    return (lo[0], hi[0]), (lo[1], hi[1])
+
+
+def _grid(n, ncols):
+    ncols = min(ncols, n)
+    return int(np.ceil(n / ncols)), ncols
+
+
+def _product_label(labels):
+    labels = [s for s in labels if s != "I"]
+    return "$" + " ".join(labels) + "$" if labels else "$I$"
+
+
+def arm_steps_figure(T, u, v, ncols=4, size=(15.0, 8.4)):
+    """The seven construction steps as small multiples.
+
+    Each panel shows A and B after the step, the previous pose dashed, the step's own
+    matrix in the title and the accumulated matrices of A and B in a box. The eighth
+    panel is the key. Returns ``(fig, axes, steps)``.
+    """
+    import matplotlib.pyplot as plt
+
+    use_style()
+    steps = _arm.construction_steps(T, u, v)
+    MA, MB = _arm.cumulative_matrices(steps)
+    xlim, ylim = arm_limits(MA, MB)
+    nrows, ncols = _grid(len(steps) + 1, ncols)
+    fig, axes = plt.subplots(nrows, ncols, figsize=size, sharex=True, sharey=True)
+    axes = np.atleast_1d(axes).ravel()
+    labA, labB = [], []
+    for k, s in enumerate(steps):
+        ax = axes[k]
+        if "A" in s.moves:
+            labA.insert(0, s.label)
+        if "B" in s.moves:
+            labB.insert(0, s.label)
+        if k > 0:
+            ArmArtist(ax, MA[k - 1], MB[k - 1], ghost=True)
+        ArmArtist(ax, MA[k], MB[k], legend_labels=False, fontsize=12, gap=False)
+        head = "start" if s.kind == "start" else f"${s.label}$ on {' and '.join(s.moves)}"
+        setup_2d(ax, xlim, ylim, title=f"{s.number}. {head}",
+                 xlabel=f"x ({UNITS})" if k >= (nrows - 1) * ncols else "",
+                 ylabel=f"y ({UNITS})" if k % ncols == 0 else "")
+        ax.text(0.03, 0.97, f"A: {_product_label(labA)}\nB: {_product_label(labB)}", transform=ax.transAxes,
+                ha="left", va="top", fontsize=11, bbox=dict(fc="white", ec=COLORS["grey"], alpha=0.9))
+    key = axes[len(steps)]
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch
+
+    handles = [Patch(fc=ARM_COLORS["A"], alpha=0.6, label="A (forearm)"),
+               Patch(fc=ARM_COLORS["B"], alpha=0.6, label="B (upper arm)"),
+               Patch(fc="none", ec=ARM_COLORS["ghost"], ls="--", label="pose before the step"),
+               Line2D([], [], marker="o", ls="none", color="k", label="points p, q, r"),
+               Line2D([], [], marker="*", ms=14, ls="none", color=ARM_COLORS["end"], label="hand end e")]
+    key.legend(handles=handles, loc="center", frameon=False, fontsize=12)
+    key.set_axis_off()
+    for ax in axes[len(steps) + 1:]:
+        ax.set_axis_off()
+    fig.suptitle(f"Building the arm: T = ({T[0]:g}, {T[1]:g}), u = {np.rad2deg(u):.0f}°, "
+                 f"v = {np.rad2deg(v):.0f}°   (each step multiplies on the left)")
+    return fig, axes, steps
+
+
+def arm_steps_animation(T, u, v, frames_per_step=6, hold=2, size=(7.0, 4.8), dpi=64, interval=120):
+    """An animation of the construction: each step played from 0 to its full amount.
+
+    Frame ``f`` of step ``k`` poses A by ``step_k.matrix(s) @ (A after step k-1)``
+    (B likewise). Drawn on an Agg figure outside pyplot; use ``anim.to_jshtml()``.
+    Returns the ``matplotlib.animation.FuncAnimation``.
+    """
+    from matplotlib.animation import FuncAnimation
+
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    use_style()
+    steps = _arm.construction_steps(T, u, v)
+    MA, MB = _arm.cumulative_matrices(steps)
+    fig = Figure(figsize=size, dpi=dpi, layout="constrained")
+    FigureCanvasAgg(fig)
+    ax = fig.add_subplot()
+    xlim, ylim = arm_limits(MA, MB)
+    setup_2d(ax, xlim, ylim, title=" ")
+    artist = ArmArtist(ax, MA[0], MB[0], fontsize=12, gap=False)
+    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=11)
+    fig.canvas.draw()
+    fig.set_layout_engine("none")  # lay out once; every frame keeps the same axes box
+    schedule = [(0, 1.0)] * hold
+    for k in range(1, len(steps)):
+        schedule += [(k, s) for s in np.linspace(0, 1, frames_per_step + 1)[1:]] + [(k, 1.0)] * hold
+
+    def frame(i):
+        k, s = schedule[i]
+        a, b = steps[k].partial(s)
+        if k == 0:
+            artist.update_matrices(MA[0], MB[0])
+        else:
+            artist.update_matrices(a @ MA[k - 1], b @ MB[k - 1])
+        st = steps[k]
+        head = st.caption if st.kind == "start" else f"step {st.number}: ${st.label}$ on {' and '.join(st.moves)}"
+        ax.set_title(head, fontsize=13)
+        return artist.artists()
+
+    return FuncAnimation(fig, frame, frames=len(schedule), interval=interval, blit=False)
+
+
+def animation_html(anim, default_mode="once"):
+    """``anim.to_jshtml()`` with frames at the figure's own dpi (not ``savefig.dpi``).
+
+    The HTML embeds every frame as a PNG; display it with ``IPython.display.HTML``.
+    """
+    import matplotlib as mpl
+
+    with mpl.rc_context({"savefig.dpi": "figure", "animation.embed_limit": 40.0}):
+        return anim.to_jshtml(default_mode=default_mode)
+
+
+def arm_poses_figure(poses, titles, ncols=3, size=None, limits=None, ghost=None, frames=False, suptitle=None,
+                     legend=True):
+    """Small multiples of arm poses given by matrices.
+
+    Parameters
+    ----------
+    poses : sequence of (M_A, M_B)
+    titles : sequence of str
+    ghost : (M_A, M_B), optional
+        A reference pose drawn dashed in every panel.
+    limits : (xlim, ylim), optional
+        Shared limits (default: fitted to all poses).
+
+    Each panel marks an elbow gap, when there is one, with a dotted line and its length.
+    Returns ``(fig, axes, artists)``.
+    """
+    import matplotlib.pyplot as plt
+
+    use_style()
+    n = len(poses)
+    nrows, ncols = _grid(n, ncols)
+    size = size or (4.6 * ncols + 0.6, 4.3 * nrows + 0.4)
+    fig, axes = plt.subplots(nrows, ncols, figsize=size, sharex=True, sharey=True, squeeze=False)
+    axes = axes.ravel()
+    if limits is None:
+        MA = np.stack([np.asarray(a, float) for a, _ in poses] + ([ghost[0]] if ghost else []))
+        MB = np.stack([np.asarray(b, float) for _, b in poses] + ([ghost[1]] if ghost else []))
+        limits = arm_limits(MA, MB)
+    artists = []
+    for k, ((M_A, M_B), title) in enumerate(zip(poses, titles)):
+        ax = axes[k]
+        if ghost is not None:
+            ArmArtist(ax, *ghost, ghost=True)
+        artists.append(ArmArtist(ax, M_A, M_B, frames=frames, legend_labels=(k == 0)))
+        setup_2d(ax, *limits, title=title, xlabel=f"x ({UNITS})" if k >= (nrows - 1) * ncols else "",
+                 ylabel=f"y ({UNITS})" if k % ncols == 0 else "")
+    for ax in axes[n:]:
+        ax.set_axis_off()
+    if legend:
+        fig.legend(*axes[0].get_legend_handles_labels(), loc="outside lower center", ncols=3, fontsize=12)
+    if suptitle:
+        fig.suptitle(suptitle)
+    return fig, axes[:n], artists
+
+
+def arm_overlay_figure(M_A, M_B, highlight=None, wall_x=None, target=None, title=None, size=(8.0, 6.0),
+                       limits=None, highlight_label="highlighted poses", path_label="path of the hand end e"):
+    """Many poses ``M_A, M_B (N, 3, 3)`` drawn on one axes, faint, with the path of the hand end.
+
+    ``highlight`` (N bools) draws those poses in vermillion (e.g. the ones inside a wall);
+    ``wall_x`` draws a wall filling ``x >= wall_x``; ``target`` marks a point (e.g. a hip).
+    Returns ``(fig, ax)``.
+    """
+    import matplotlib.pyplot as plt
+    from matplotlib.colors import to_rgba
+    from matplotlib.patches import Polygon
+
+    use_style()
+    M_A, M_B = np.asarray(M_A, float), np.asarray(M_B, float)
+    A, B = _arm.pose_pieces(M_A, M_B)
+    hl = np.zeros(len(A), bool) if highlight is None else np.asarray(highlight, bool)
+    fig, ax = plt.subplots(figsize=size)
+    limits = limits or arm_limits(M_A, M_B)
+    for k in range(len(A)):
+        c = ARM_COLORS["gap"] if hl[k] else ARM_COLORS["A"]
+        ax.add_patch(Polygon(A[k], closed=True, fc=to_rgba(c, 0.10), ec=to_rgba(c, 0.55), lw=1.0, zorder=3))
+        ax.add_patch(Polygon(B[k], closed=True, fc=to_rgba(ARM_COLORS["B"], 0.05),
+                             ec=to_rgba(ARM_COLORS["B"], 0.35), lw=1.0, zorder=2))
+    end = transform_points(M_A, _arm.e)
+    ax.plot(end[:, 0], end[:, 1], color=COLORS["black"], lw=2.0, zorder=5, label=path_label)
+    if hl.any():
+        ax.plot(end[hl, 0], end[hl, 1], "o", color=ARM_COLORS["gap"], ms=5, zorder=6, label=highlight_label)
+    if wall_x is not None:
+        (x0, x1), (y0, y1) = limits
+        x1 = max(x1, wall_x + 0.5)
+        limits = ((x0, x1), (y0, y1))
+        ax.axvspan(wall_x, x1, color=COLORS["grey"], alpha=0.35, zorder=1, hatch="//", label="wall")
+        ax.axvline(wall_x, color=COLORS["black"], lw=2.5, zorder=1)
+    if target is not None:
+        ax.plot(*np.asarray(target, float), marker="X", ms=15, color=COLORS["green"], ls="none", zorder=7,
+                label="target")
+    setup_2d(ax, *limits, title=title)
+    ax.legend(loc="best", fontsize=11)
+    return fig, ax
+
+
+def workspace_figure(T=(0.0, 0.0), n=41, example=None, size=(11.0, 6.6)):
+    """Where the hand end can go: ``e`` for an ``n x n`` grid of ``(u, v)``, with the two
+    circles of radius ``|L1 - L2|`` and ``L1 + L2`` about the shoulder.
+
+    ``example = [(u1, v1), (u2, v2), ...]`` draws those poses on top (e.g. the two
+    elbow solutions that reach the same point). Returns ``(fig, ax)``.
+    """
+    import matplotlib.pyplot as plt
+    from matplotlib.patches import Circle
+
+    use_style()
+    T = np.asarray(T, float)
+    g = np.linspace(-np.pi, np.pi, n)
+    U, V = np.meshgrid(g, g, indexing="ij")
+    E = _arm.end_effector(T, U, V).reshape(-1, 2)
+    fig, ax = plt.subplots(figsize=size)
+    ax.plot(E[:, 0], E[:, 1], ".", ms=3, color=COLORS["grey"], label=f"hand end e, {n}x{n} grid of (u, v)")
+    L1, L2 = _arm.UPPER_LENGTH, _arm.FOREARM_LENGTH
+    for rad, ls, lab in [(L1 + L2, "-", f"reach L1 + L2 = {L1 + L2:g}"), (abs(L1 - L2), "--", f"|L1 - L2| = {abs(L1 - L2):g}")]:
+        ax.add_patch(Circle(T, rad, fill=False, ec=COLORS["green"], lw=2.0, ls=ls, label=lab, zorder=4))
+    colors = [COLORS["blue"], COLORS["purple"], COLORS["orange"], COLORS["sky"]]
+    for k, (u, v) in enumerate(example or []):
+        J = _arm.joint_positions(T, u, v)
+        ax.plot(J[:, 0], J[:, 1], "-o", color=colors[k % len(colors)], lw=3, ms=7, zorder=5,
+                label=f"u = {np.rad2deg(u):.1f}°, v = {np.rad2deg(v):.1f}°")
+    R = L1 + L2 + 0.4
+    setup_2d(ax, (T[0] - R, T[0] + R), (T[1] - R, T[1] + R), title="Workspace of the two-link arm")
+    ax.legend(loc="upper left", fontsize=10, bbox_to_anchor=(1.0, 1.0))
+    return fig, ax
+
+
+def _draw_shape_sequence(ax, shape, matrices, marks, color):
+    """Draw ``shape`` and its images after M_k, M_{k-1} M_k, ... (right-most first)."""
+    shape = np.asarray(shape, float)
+    n = len(matrices)
+    PolygonArtist(ax, shape, color=COLORS["grey"], alpha=0.15, ls="--", lw=1.5, zorder=2, label="start")
+    M = np.eye(3)
+    tracks = [] if marks is None else [[np.asarray(m, float)] for m in marks]
+    for j, Mj in enumerate(reversed(matrices)):
+        M = np.asarray(Mj, float) @ M
+        last = j == n - 1
+        PolygonArtist(ax, transform_points(M, shape), color=color, alpha=0.55 if last else 0.12,
+                      ls="-" if last else ":", lw=2.2 if last else 1.4, zorder=3 if last else 2,
+                      label="result" if last else ("after each matrix" if j == 0 else None))
+        for t, m in zip(tracks, marks or []):
+            t.append(transform_points(M, np.asarray(m, float)))
+    for t in tracks:
+        t = np.array(t)
+        ax.plot(t[:, 0], t[:, 1], "-o", color=COLORS["black"], lw=1.3, ms=5, zorder=6)
+        ax.plot(*t[-1], "o", color=COLORS["vermillion"], ms=9, zorder=7, gid="mark-end")
+    return M
+
+
+def shape_steps_figure(shape, sequences, titles, marks=None, ncols=3, size=None, limits=None, colors=None,
+                       suptitle=None):
+    """Small multiples of a 2-D shape under products of matrices.
+
+    Parameters
+    ----------
+    shape : (n, 2)
+        E.g. :data:`F_SHAPE`.
+    sequences : list of lists of (3, 3)
+        Panel ``k`` applies the product ``M1 @ M2 @ ... @ Mm`` of ``sequences[k]``; the
+        figure draws the shape after each factor, **right-most first**, so the order in
+        which a column-vector product acts is visible.
+    marks : list of (2,) points, optional
+        Points whose path (after each factor) is drawn, e.g. the origin or a pivot.
+
+    Returns ``(fig, axes, finals)`` with ``finals[k]`` the product of panel ``k``.
+    """
+    import matplotlib.pyplot as plt
+
+    use_style()
+    n = len(sequences)
+    nrows, ncols = _grid(n, ncols)
+    size = size or (4.8 * ncols + 0.5, 4.6 * nrows + 0.5)
+    fig, axes = plt.subplots(nrows, ncols, figsize=size, sharex=True, sharey=True, squeeze=False)
+    axes = axes.ravel()
+    colors = colors or [COLORS["blue"], COLORS["vermillion"], COLORS["green"], COLORS["purple"]]
+    finals = []
+    pts = [np.asarray(shape, float)]
+    for k, seq in enumerate(sequences):
+        finals.append(_draw_shape_sequence(axes[k], shape, seq, marks, colors[k % len(colors)]))
+        M = np.eye(3)
+        for Mj in reversed(seq):
+            M = np.asarray(Mj, float) @ M
+            pts.append(transform_points(M, shape))
+    if limits is None:
+        P = np.concatenate(pts + ([np.asarray(marks, float)] if marks else []) + [np.zeros((1, 2))])
+        lo, hi = P.min(0) - 0.4, P.max(0) + 0.4
+        limits = ((lo[0], hi[0]), (lo[1], hi[1]))
+    for k, title in enumerate(titles):
+        setup_2d(axes[k], *limits, title=title, xlabel=f"x ({UNITS})" if k >= (nrows - 1) * ncols else "",
+                 ylabel=f"y ({UNITS})" if k % ncols == 0 else "")
+    axes[0].legend(loc="lower left", fontsize=10)
+    for ax in axes[n:]:
+        ax.set_axis_off()
+    if suptitle:
+        fig.suptitle(suptitle)
+    return fig, axes[:n], finals
+
+
+def points_directions_figure(M, point, direction, size=(12.5, 5.2)):
+    """A point (w = 1) and a direction (w = 0) before and after the transform ``M`` (3x3).
+
+    Left: the point P and the direction d drawn from P. Right: ``M P`` and ``M d`` (w = 0,
+    correct) drawn from ``M P``, and, dashed, d transformed as if it were a point
+    (w = 1), which picks up the translation. Returns ``(fig, axes, values)`` with the
+    transformed point and both versions of the direction.
+    """
+    import matplotlib.pyplot as plt
+
+    use_style()
+    M = np.asarray(M, float)
+    P = np.asarray(point, float)
+    d = np.asarray(direction, float)
+    P2 = transform_points(M, P)
+    d_ok = transform_vectors(M, d)
+    d_bad = transform_points(M, d)
+    fig, axes = plt.subplots(1, 2, figsize=size, sharex=True, sharey=True)
+    ax = axes[0]
+    ax.plot(*P, "o", color=COLORS["blue"], ms=10, label="point P (w = 1)")
+    ArrowArtist(ax, P, d, color=COLORS["green"], label="direction d (w = 0), drawn at P")
+    ax = axes[1]
+    ax.plot(*P, "o", color=COLORS["grey"], ms=8, alpha=0.5)
+    ArrowArtist(ax, P, d, color=COLORS["grey"], lw=1.5)
+    ax.plot(*P2, "o", color=COLORS["blue"], ms=10, label="M P")
+    ArrowArtist(ax, P2, d_ok, color=COLORS["green"], label="M d with w = 0 (right)")
+    ArrowArtist(ax, P2, d_bad, color=COLORS["vermillion"], ls="--", label="M d with w = 1 (wrong)")
+    pts = np.array([P, P + d, P2, P2 + d_ok, P2 + d_bad, [0.0, 0.0]])
+    lo, hi = pts.min(0) - 0.6, pts.max(0) + 0.6
+    setup_2d(axes[0], (lo[0], hi[0]), (lo[1], hi[1]), title="before")
+    setup_2d(axes[1], (lo[0], hi[0]), (lo[1], hi[1]), title="after M (rotate, then translate)", ylabel="")
+    for ax in axes:
+        from matplotlib.lines import Line2D
+
+        h, lab = ax.get_legend_handles_labels()
+        h = [Line2D([], [], color=x.get_edgecolor(), ls=x.get_linestyle(), lw=2.5)
+             if not isinstance(x, Line2D) else x for x in h]
+        ax.legend(h, lab, loc="upper left", fontsize=10)
+    return fig, axes, {"MP": P2, "Md (w=0)": d_ok, "Md (w=1)": d_bad}
