@@ -1,0 +1,197 @@
+"""Explorers for the lecture's 2-D arm (notebook 01).
+
+* :class:`ArmExplorer`: sliders for the knobs ``T_x, T_y, u, v``; the arm, its shoulder
+  and elbow frames, the reachable ring, and a read-out of the end effector and of the
+  elbow gap (always 0: the hierarchy keeps the elbow attached).
+* :class:`ArmStepsExplorer`: one slider that scrubs through the seven construction
+  steps (``3.5`` = step 3 done, step 4 half done).
+
+Both move existing artists (``set_xy``, ``set_data``, ``set_positions``, ``set_text``)
+and redraw by *blitting*: the static part of the figure (axes, ticks, grid, legend) is
+rendered once and cached; an update restores it and draws only the moving artists.
+``explorer.figure`` stays an ordinary figure (``savefig`` draws everything).
+"""
+
+from __future__ import annotations
+
+import html
+import io
+
+import numpy as np
+
+from .. import arm as _arm
+from ..plotting.planar import ARM_COLORS, ArmArtist, setup_2d
+from ..plotting.style import COLORS, widget_figure
+from .base import Explorer, angle_slider, float_slider
+
+__all__ = ["ArmExplorer", "ArmStepsExplorer"]
+
+
+class _Blitted(Explorer):
+    """An Explorer that redraws only its moving artists over a cached background."""
+
+    def _init_blit(self, dynamic):
+        self._dynamic = sorted(dynamic, key=lambda a: a.get_zorder())
+        self._background = None
+
+    def draw(self):
+        """Restore the cached static background and draw the moving artists (Agg)."""
+        canvas = self.figure.canvas
+        if self._background is None:
+            canvas.draw()                           # lay out with everything visible,
+            self.figure.set_layout_engine("none")   # then keep that layout fixed
+            for a in self._dynamic:
+                a.set_visible(False)
+            canvas.draw()
+            self._background = canvas.copy_from_bbox(self.figure.bbox)
+            for a in self._dynamic:
+                a.set_visible(True)
+        canvas.restore_region(self._background)
+        for a in self._dynamic:
+            self.figure.draw_artist(a)
+
+    def png(self) -> bytes:
+        """The current picture as PNG (blit draw, then encode the Agg buffer)."""
+        from PIL import Image
+
+        self.draw()
+        canvas = self.figure.canvas
+        w, h = canvas.get_width_height(physical=True)
+        img = Image.frombuffer("RGBA", (w, h), canvas.buffer_rgba(), "raw", "RGBA", 0, 1).convert("RGB")
+        buf = io.BytesIO()
+        img.save(buf, format="png", compress_level=1)   # speed over size: it is sent once per move
+        return buf.getvalue()
+
+
+class ArmExplorer(_Blitted):
+    """Drag the knobs of the two-link arm and read off where its hand end goes.
+
+    Parameters
+    ----------
+    T : (2,) float
+        Initial shoulder position.
+    u, v : float
+        Initial shoulder and elbow angles **in degrees** (widgets show degrees).
+    size : (w, h) inches
+    reach : bool
+        Draw the ring the hand end can reach (radii |L1 - L2| and L1 + L2 about T).
+
+    Attributes
+    ----------
+    end_effector : ndarray (2,)
+        World position of A's hand end e after the last update.
+    elbow_gap : float
+        ``|M_A r - M_B q|`` after the last update (0 up to round-off).
+
+    Examples
+    --------
+    >>> ex = ArmExplorer()
+    >>> ex.set(u=90.0, v=0.0).end_effector.round(6)
+    array([0. , 3.5])
+    """
+
+    T_RANGE = 1.5
+
+    def __init__(self, T=(0.0, 0.0), u=30.0, v=45.0, size=(7.4, 6.2), dpi=100, reach=True):
+        from matplotlib.patches import Circle
+
+        fig = widget_figure(size=size, dpi=dpi)
+        ax = fig.add_subplot()
+        lim = _arm.UPPER_LENGTH + _arm.FOREARM_LENGTH + self.T_RANGE + 0.4
+        setup_2d(ax, (-lim, lim), (-lim, lim), title="The arm: A's elbow r stays on B's q")
+        self.ax = ax
+        self.rings = []
+        if reach:
+            for rad, ls in [(_arm.UPPER_LENGTH + _arm.FOREARM_LENGTH, "-"),
+                            (abs(_arm.UPPER_LENGTH - _arm.FOREARM_LENGTH), "--")]:
+                c = Circle((0, 0), rad, fill=False, ec=COLORS["green"], lw=1.5, ls=ls, alpha=0.7, zorder=1)
+                ax.add_patch(c)
+                self.rings.append(c)
+            self.rings[0].set_label("reach of e")
+        self.arm = ArmArtist(ax, frames=True)
+        self.text = ax.text(0.02, 0.98, "", transform=ax.transAxes, ha="left", va="top", fontsize=12,
+                            zorder=9, bbox=dict(fc="white", ec=COLORS["grey"], alpha=0.9))
+        ax.legend(loc="lower right", fontsize=10)
+        self.end_effector = np.zeros(2)
+        self.elbow_gap = 0.0
+        controls = {
+            "Tx": float_slider("shoulder T_x", T[0], -self.T_RANGE, self.T_RANGE, 0.05),
+            "Ty": float_slider("shoulder T_y", T[1], -self.T_RANGE, self.T_RANGE, 0.05),
+            "u": angle_slider("shoulder u (°)", u),
+            "v": angle_slider("elbow v (°)", v),
+        }
+        self._init_blit(self.arm.artists() + self.rings + [self.text])
+        super().__init__(fig, controls)
+
+    def update(self, Tx, Ty, u, v):
+        T = np.array([Tx, Ty], float)
+        self.arm.update(T, np.deg2rad(u), np.deg2rad(v))
+        for c in self.rings:
+            c.set_center((Tx, Ty))
+        e = self.arm.world["e"]
+        self.end_effector = e
+        self.elbow_gap = self.arm.gap
+        gap = "< 1e-12" if self.elbow_gap < 1e-12 else f"{self.elbow_gap:.2e}"
+        self.text.set_text(f"end effector e = ({e[0]:+.2f}, {e[1]:+.2f})\n"
+                           f"elbow gap |M_A r - M_B q| {gap}")
+        self.readout_text = (f"<b>end effector</b> M<sub>A</sub> e = ({e[0]:.3f}, {e[1]:.3f}) &nbsp;·&nbsp; "
+                             f"distance from the shoulder {np.linalg.norm(e - T):.3f} &nbsp;·&nbsp; "
+                             f"elbow gap {html.escape(gap)}")
+
+
+class ArmStepsExplorer(_Blitted):
+    """Scrub through the seven construction steps with one slider.
+
+    The slider value ``x`` in [1, 7] means: steps 1..floor(x) done, and the fraction
+    ``x - floor(x)`` of the next step. The box shows the accumulated matrices of A and B.
+
+    Parameters
+    ----------
+    T, u, v : knobs of the finished arm (``u, v`` in **degrees**).
+    """
+
+    def __init__(self, T=(1.0, 0.5), u=40.0, v=60.0, size=(7.4, 5.6), dpi=100):
+        fig = widget_figure(size=size, dpi=dpi)
+        ax = fig.add_subplot()
+        self.steps = _arm.construction_steps(np.asarray(T, float), np.deg2rad(u), np.deg2rad(v))
+        self.MA, self.MB = _arm.cumulative_matrices(self.steps)
+        from ..plotting.planar import arm_limits
+
+        setup_2d(ax, *arm_limits(self.MA, self.MB))
+        self.ax = ax
+        self.title = ax.text(0.5, 1.02, "step 7: " + self.steps[-1].caption, transform=ax.transAxes,
+                             ha="center", va="bottom", fontsize=13)
+        self.ghost = ArmArtist(ax, self.MA[0], self.MB[0], ghost=True)
+        self.arm = ArmArtist(ax, self.MA[0], self.MB[0], gap=False)
+        self.box = ax.text(0.02, 0.98, "", transform=ax.transAxes, ha="left", va="top", fontsize=12, zorder=9,
+                           bbox=dict(fc="white", ec=COLORS["grey"], alpha=0.9))
+        ax.legend(loc="lower right", fontsize=10)
+        controls = {"step": float_slider("step", 1.0, 1.0, float(len(self.steps)), 0.05, fmt=".2f")}
+        self._init_blit(self.arm.artists() + [self.ghost.A.patch, self.ghost.B.patch, self.box, self.title])
+        super().__init__(fig, controls, readout=True, columns=1)
+
+    def pose(self, x):
+        """``(M_A, M_B, k, f)`` at slider value ``x``: k steps done, fraction f of step k+1."""
+        n = len(self.steps)
+        x = float(np.clip(x, 1.0, n))
+        k = int(np.floor(x + 1e-9))
+        f = x - k
+        if k >= n or f < 1e-9:
+            return self.MA[k - 1], self.MB[k - 1], k, 0.0
+        a, b = self.steps[k].partial(f)
+        return a @ self.MA[k - 1], b @ self.MB[k - 1], k, f
+
+    def update(self, step):
+        M_A, M_B, k, f = self.pose(step)
+        self.arm.update_matrices(M_A, M_B)
+        before = k - 1 if f else max(k - 2, 0)          # the pose before the step on screen
+        self.ghost.update_matrices(self.MA[before], self.MB[before])
+        shown = self.steps[k] if f else self.steps[k - 1]
+        self.title.set_text(f"step {shown.number}: {shown.caption}" + (f" ({100 * f:.0f}%)" if f else ""))
+        labA = [s.label for s in self.steps[:k] if "A" in s.moves][::-1]
+        labB = [s.label for s in self.steps[:k] if "B" in s.moves][::-1]
+        self.box.set_text(f"after step {k}:\nA: $" + (" ".join(labA) or "I") + "$\nB: $"
+                          + (" ".join(labB) or "I") + "$")
+        w = self.arm.world
+        self.readout_text = (f"r at ({w['r'][0]:.2f}, {w['r'][1]:.2f}), q at ({w['q'][0]:.2f}, {w['q'][1]:.2f}), "
+                             f"|r - q| = {np.linalg.norm(w['r'] - w['q']):.2f}")
