@@ -1,0 +1,137 @@
+r"""Checkers for notebook 01 (hierarchies): extend the arm with a hand.
+
+The hand C is a third link. In its own coordinates it has a wrist point :data:`s` and a
+fingertip :data:`f`. It hangs from the forearm A: C's point s is attached to A's hand
+end ``kinlab.arm.e``, and the new knob ``w`` (wrist angle, radians) turns C about it.
+The student writes
+
+* ``hand_matrix(T, u, v, w)``: C's world matrix (3x3), and
+* ``fingertip(T, u, v, w)``: the world position (2,) of the fingertip f.
+
+The reference is the hierarchy one level deeper,
+:math:`M_C = M_A\,T(\mathbf e)\,R(w)\,T(-\mathbf s)`.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .. import arm as _arm
+from ..transforms import transform_points, translation
+from ._core import Case, make_checker
+
+__all__ = ["HAND_LENGTH", "HAND", "check_hand_matrix", "check_fingertip"]  # and the points s, f
+
+#: Length of the hand, wrist s to fingertip f.
+HAND_LENGTH = 0.6
+#: Wrist point of the hand C (C's own coordinates).
+s = np.array([0.5, 0.5])
+#: Fingertip of the hand C (C's own coordinates).
+f = np.array([0.5 + HAND_LENGTH, 0.5])
+s.setflags(write=False)
+f.setflags(write=False)
+#: Outline of the hand C (own coordinates), for drawing.
+HAND = _arm._capsule(s, f, 0.17, 0.12)
+
+ARGS = ("T", "u", "v", "w")
+
+
+def _hand_local(w, first=s, second=None):
+    second = _arm.e if second is None else second
+    return translation(second) @ _arm.rotation(w) @ translation(-np.asarray(first))
+
+
+def _reference_matrix(T, u, v, w):
+    return _arm.forearm_matrix(T, u, v) @ _hand_local(w)
+
+
+def _reference_tip(T, u, v, w):
+    return transform_points(_reference_matrix(T, u, v, w), f)
+
+
+def _mistakes(T, u, v, w):
+    """The classic wrong hand matrices, each with the hint that explains it."""
+    M_A, M_B = _arm.matrices(T, u, v)
+    local = _hand_local(w)
+    return [
+        (local @ M_A, "the hand's own transform T(e) R(w) T(-s) must go on the RIGHT of M_A: "
+                      "M_C = M_A T(e) R(w) T(-s). A child's local transform acts first, so it sits "
+                      "next to the point."),
+        (M_A @ translation(-s) @ _arm.rotation(w) @ translation(_arm.e),
+         "read the product right to left: first T(-s) brings the wrist s to the origin, then R(w) "
+         "turns the hand, then T(e) moves s onto A's end e. So it is T(e) R(w) T(-s), not T(-s) R(w) T(e)."),
+        (M_B @ local, "the hand hangs from the forearm A, not from the upper arm B: start from M_A."),
+        (M_A @ translation(s) @ _arm.rotation(w) @ translation(-_arm.e),
+         "s is the hand's point and e is A's point: bring s to the origin with T(-s), and move it to e with T(e)."),
+        (M_A @ translation(_arm.e) @ _arm.rotation(w),
+         "you forgot T(-s): without it the hand turns about its own origin, not about its wrist s."),
+        (_arm.rotation(w) @ M_A @ translation(_arm.e) @ translation(-s),
+         "R(w) on the left turns the hand about the WORLD origin; the wrist rotation belongs between "
+         "T(e) and T(-s)."),
+    ]
+
+
+def _hint_matrix(case, expected, got):
+    try:
+        g = np.asarray(got, dtype=float)
+    except (TypeError, ValueError):
+        return None
+    if g.shape != (3, 3):
+        return "return the 3x3 homogeneous matrix of the hand (a numpy array)."
+    for wrong, hint in _mistakes(*case.args):
+        if np.allclose(g, wrong, atol=1e-9):
+            return hint
+    return None
+
+
+def _hint_tip(case, expected, got):
+    try:
+        g = np.asarray(got, dtype=float)
+    except (TypeError, ValueError):
+        return None
+    if g.shape == (3,):
+        return "return the point as (x, y): drop the homogeneous w = 1."
+    if g.shape != (2,):
+        return None
+    for wrong, hint in _mistakes(*case.args):
+        if np.allclose(g, transform_points(wrong, f), atol=1e-9):
+            return hint
+    if np.allclose(g, transform_points(_reference_matrix(*case.args), s), atol=1e-9):
+        return "that is where the wrist s is; the fingertip is the hand's point f."
+    return None
+
+
+def _fixed_cases():
+    return [
+        Case(np.array([0.0, 0.0]), 0.0, 0.0, 0.0, label="all knobs zero: the arm lies along +x"),
+        Case(np.array([0.0, 0.0]), 0.0, 0.0, np.pi / 2, label="wrist only, 90°"),
+        Case(np.array([1.0, -0.5]), np.pi / 2, 0.0, 0.0, label="shoulder 90°, moved"),
+        Case(np.array([0.5, 0.5]), np.pi / 6, -np.pi / 3, np.pi / 4, label="all three angles"),
+    ]
+
+
+def _random_cases(rng):
+    return [Case(rng.uniform(-2, 2, 2), *rng.uniform(-np.pi, np.pi, 3), label="random knobs") for _ in range(8)]
+
+
+check_hand_matrix = make_checker(
+    _reference_matrix,
+    cases=_fixed_cases(),
+    random_cases=_random_cases,
+    name="hand_matrix",
+    arg_names=ARGS,
+    hint="M_C is the forearm's world matrix times the hand's own transform: attach s to e, turn by w.",
+    hints=_hint_matrix,
+    doc="Check hand_matrix(T, u, v, w) -> the hand's 3x3 world matrix, on fixed and random knobs.",
+)
+
+check_fingertip = make_checker(
+    _reference_tip,
+    cases=_fixed_cases(),
+    random_cases=_random_cases,
+    name="fingertip",
+    arg_names=ARGS,
+    hint="the fingertip is the hand's point f moved by the hand's world matrix.",
+    hints=_hint_tip,
+    doc="Check fingertip(T, u, v, w) -> the world position (2,) of the fingertip f.",
+)
