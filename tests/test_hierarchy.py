@@ -152,4 +152,6 @@ def test_draw_uses_transform_and_primitive_boxes():
     assert "TIP" in texts and "base" in texts
     assert texts["TIP"].get_bbox_patch().get_facecolor()[:3] == pytest.approx(
         matplotlib.colors.to_rgb(NODE_STYLES["primitive"]["fc"]))
+    assert [t.get_text() for t in ax.get_legend().get_texts()] == ["transformation (inner node)",
+                                                                   "geometric primitive (leaf)"]
     plt.close(fig)

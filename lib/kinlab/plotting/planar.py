@@ -298,6 +298,13 @@ def _grid(n, ncols):
     return int(np.ceil(n / ncols)), ncols
 
 
+def _panel_size(limits, nrows, ncols, panel_w=4.0, extra_h=0.8):
+    """Figure size for equal-aspect panels of the given limits (little white space)."""
+    (x0, x1), (y0, y1) = limits
+    aspect = (y1 - y0) / (x1 - x0)
+    return (panel_w * ncols + 0.8, (panel_w * aspect + 0.7) * nrows + extra_h)
+
+
 def _product_label(labels):
     labels = [s for s in labels if s != "I"]
     return "$" + " ".join(labels) + "$" if labels else "$I$"
@@ -353,7 +360,7 @@ def arm_steps_figure(T, u, v, ncols=4, size=(15.0, 8.4)):
     return fig, axes, steps
 
 
-def arm_steps_animation(T, u, v, frames_per_step=6, hold=2, size=(7.0, 4.8), dpi=64, interval=120):
+def arm_steps_animation(T, u, v, frames_per_step=3, hold=1, size=(7.0, 4.8), dpi=60, interval=220):
     """An animation of the construction: each step played from 0 to its full amount.
 
     Frame ``f`` of step ``k`` poses A by ``step_k.matrix(s) @ (A after step k-1)``
@@ -368,15 +375,15 @@ def arm_steps_animation(T, u, v, frames_per_step=6, hold=2, size=(7.0, 4.8), dpi
     use_style()
     steps = _arm.construction_steps(T, u, v)
     MA, MB = _arm.cumulative_matrices(steps)
-    fig = Figure(figsize=size, dpi=dpi, layout="constrained")
+    # a fixed layout (no layout engine): savefig then draws each frame once, not twice
+    fig = Figure(figsize=size, dpi=dpi, layout="none")
     FigureCanvasAgg(fig)
+    fig.subplots_adjust(left=0.1, right=0.7, bottom=0.13, top=0.9)
     ax = fig.add_subplot()
     xlim, ylim = arm_limits(MA, MB)
     setup_2d(ax, xlim, ylim, title=" ")
     artist = ArmArtist(ax, MA[0], MB[0], fontsize=12, gap=False)
-    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=11)
-    fig.canvas.draw()
-    fig.set_layout_engine("none")  # lay out once; every frame keeps the same axes box
+    ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), fontsize=11)
     schedule = [(0, 1.0)] * hold
     for k in range(1, len(steps)):
         schedule += [(k, s) for s in np.linspace(0, 1, frames_per_step + 1)[1:]] + [(k, 1.0)] * hold
@@ -428,13 +435,13 @@ def arm_poses_figure(poses, titles, ncols=3, size=None, limits=None, ghost=None,
     use_style()
     n = len(poses)
     nrows, ncols = _grid(n, ncols)
-    size = size or (4.6 * ncols + 0.6, 4.3 * nrows + 0.4)
-    fig, axes = plt.subplots(nrows, ncols, figsize=size, sharex=True, sharey=True, squeeze=False)
-    axes = axes.ravel()
     if limits is None:
         MA = np.stack([np.asarray(a, float) for a, _ in poses] + ([ghost[0]] if ghost else []))
         MB = np.stack([np.asarray(b, float) for _, b in poses] + ([ghost[1]] if ghost else []))
         limits = arm_limits(MA, MB)
+    size = size or _panel_size(limits, nrows, ncols, extra_h=0.3 + 0.5 * legend + 0.5 * bool(suptitle))
+    fig, axes = plt.subplots(nrows, ncols, figsize=size, sharex=True, sharey=True, squeeze=False)
+    axes = axes.ravel()
     artists = []
     for k, ((M_A, M_B), title) in enumerate(zip(poses, titles)):
         ax = axes[k]
@@ -568,22 +575,25 @@ def shape_steps_figure(shape, sequences, titles, marks=None, ncols=3, size=None,
     use_style()
     n = len(sequences)
     nrows, ncols = _grid(n, ncols)
-    size = size or (4.8 * ncols + 0.5, 4.6 * nrows + 0.5)
-    fig, axes = plt.subplots(nrows, ncols, figsize=size, sharex=True, sharey=True, squeeze=False)
-    axes = axes.ravel()
-    colors = colors or [COLORS["blue"], COLORS["vermillion"], COLORS["green"], COLORS["purple"]]
-    finals = []
     pts = [np.asarray(shape, float)]
-    for k, seq in enumerate(sequences):
-        finals.append(_draw_shape_sequence(axes[k], shape, seq, marks, colors[k % len(colors)]))
+    for seq in sequences:
         M = np.eye(3)
         for Mj in reversed(seq):
             M = np.asarray(Mj, float) @ M
             pts.append(transform_points(M, shape))
+            if marks:
+                pts.append(transform_points(M, np.asarray(marks, float)))
     if limits is None:
         P = np.concatenate(pts + ([np.asarray(marks, float)] if marks else []) + [np.zeros((1, 2))])
         lo, hi = P.min(0) - 0.4, P.max(0) + 0.4
         limits = ((lo[0], hi[0]), (lo[1], hi[1]))
+    size = size or _panel_size(limits, nrows, ncols, panel_w=4.4, extra_h=0.2 + 0.35 * bool(suptitle))
+    fig, axes = plt.subplots(nrows, ncols, figsize=size, sharex=True, sharey=True, squeeze=False)
+    axes = axes.ravel()
+    colors = colors or [COLORS["blue"], COLORS["vermillion"], COLORS["green"], COLORS["purple"]]
+    finals = []
+    for k, seq in enumerate(sequences):
+        finals.append(_draw_shape_sequence(axes[k], shape, seq, marks, colors[k % len(colors)]))
     for k, title in enumerate(titles):
         setup_2d(axes[k], *limits, title=title, xlabel=f"x ({UNITS})" if k >= (nrows - 1) * ncols else "",
                  ylabel=f"y ({UNITS})" if k % ncols == 0 else "")
