@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from kinlab.hierarchy import Node, chain
-from kinlab.transforms import homogeneous, rotation_2d, rotation_z, rotation_x, transform_points, translation
+from kinlab.transforms import homogeneous, rotation_2d, rotation_x, rotation_z, translation
 
 
 def planar_chain():

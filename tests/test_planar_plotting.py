@@ -97,7 +97,6 @@ def test_arm_steps_animation_frames_end_at_the_finished_arm():
     np.testing.assert_allclose(A_patch.get_xy()[:-1], transform_points(M_A, arm.FOREARM), atol=1e-12)
     html = P.animation_html(anim)
     assert html.count("data:image/png;base64") == n
-    anim.event_source = None
 
 
 def test_arm_poses_figure_titles_and_gap_annotation():

@@ -44,7 +44,7 @@ def test_blitted_picture_equals_a_full_redraw():
     ex.figure.canvas.draw()
     full = np.asarray(ex.figure.canvas.buffer_rgba())
     # the same picture up to anti-aliasing where moving and static artists overlap
-    assert np.mean(np.any(blit != full, axis=-1)) < 0.01
+    assert np.mean(np.any(blit != full, axis=-1)) < 0.005   # a stale background differs in ~3 %
 
 
 def test_png_and_widget():

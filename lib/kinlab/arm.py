@@ -35,7 +35,7 @@ from typing import Mapping, Tuple
 
 import numpy as np
 
-from ._array import as_float, check_last
+from ._array import as_float
 from .transforms import homogeneous, rotation_2d, transform_points, translation
 
 __all__ = [

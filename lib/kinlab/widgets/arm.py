@@ -20,7 +20,7 @@ import io
 import numpy as np
 
 from .. import arm as _arm
-from ..plotting.planar import ARM_COLORS, ArmArtist, setup_2d
+from ..plotting.planar import ArmArtist, setup_2d
 from ..plotting.style import COLORS, widget_figure
 from .base import Explorer, angle_slider, float_slider
 
