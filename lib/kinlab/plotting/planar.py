@@ -236,10 +236,12 @@ class ArmArtist:
         rw = transform_points(M_A, _arm.r)
         self.world = {"p": pw, "q": qw, "r": rw, "e": transform_points(M_A, _arm.e)}
         if self.points is not None:
-            nB = transform_vectors(M_B, (0.0, 1.0))
+            # labels beside the pieces: p and q on either side of B, r below A and a little
+            # towards the hand, so that q and r stay apart even when the arm is folded
+            nB, dA = transform_vectors(M_B, (0.0, 1.0)), transform_vectors(M_A, (1.0, 0.0))
             nA = transform_vectors(M_A, (0.0, 1.0))
-            nB, nA = nB / np.linalg.norm(nB), nA / np.linalg.norm(nA)
-            self.points.offsets = np.stack([-0.58 * nB, 0.58 * nB, -0.58 * nA])
+            nB, nA, dA = (x / np.linalg.norm(x) for x in (nB, nA, dA))
+            self.points.offsets = np.stack([-0.58 * nB, 0.58 * nB, -0.58 * nA + 0.35 * dA])
             self.points.update(np.stack([pw, qw, rw]))
         if self.end is not None:
             self.end.update(self.world["e"][None])
