@@ -2,8 +2,8 @@
 
 ``explorer.set(...)`` is what dragging a slider runs when the explorer is not shown
 (the knob callback, then the Agg draw: the blitted redraw of the moving artists).
-The second figure adds the PNG encoding that the displayed widget sends to the
-browser. The baseline is the approach the issue rules out: clear the axes and re-plot
+The second figure is the path of a displayed widget: the same callback and Agg draw,
+then the PNG encoding that is sent to the browser (``ipywidgets.Image.value``). The baseline is the approach the issue rules out: clear the axes and re-plot
 the arm for every slider move.
 """
 
@@ -52,6 +52,7 @@ def cases():
     ex = ArmExplorer()
     knobs = _knob_cycle()
     ex_png = ArmExplorer()
+    ex_png.widget()             # as when displayed: each move now also encodes the PNG for the browser
     knobs_png = _knob_cycle()
 
     def update():
@@ -59,7 +60,6 @@ def cases():
 
     def update_png():
         ex_png.set(**next(knobs_png))
-        return ex_png.png()
 
     return [
         Bench("arm widget update (callback + Agg draw)", update, ("max_ms", 30),

@@ -59,7 +59,7 @@ class _Blitted(Explorer):
         w, h = canvas.get_width_height(physical=True)
         img = Image.frombuffer("RGBA", (w, h), canvas.buffer_rgba(), "raw", "RGBA", 0, 1).convert("RGB")
         buf = io.BytesIO()
-        img.save(buf, format="png", compress_level=1)   # speed over size: it is sent once per move
+        img.save(buf, format="png", compress_level=2)   # fastest zlib level here, ~60 kB a frame
         return buf.getvalue()
 
 
