@@ -8,6 +8,8 @@ Submodules, all re-exported here:
 * :mod:`.trees`   drawing a hierarchy (transform tree, skeleton) as a tree
 * :mod:`.gimbal`  a three-ring gimbal with an object inside, the lock highlighted (notebook 05)
 * :mod:`.cube`    a cube mapped by any 3x3 matrix: matrix lerp shrinking and shearing (notebook 04)
+* :mod:`.planar`  2-D: polygons, points, frames, arrows, the lecture's arm and its
+  construction steps, shapes under composed transforms
 
 Functions return the artists they create so that widgets can move them in place
 (``set_data``, ``set_verts``) instead of re-plotting.
@@ -18,3 +20,4 @@ from .spatial import *  # noqa: F401,F403
 from .trees import *  # noqa: F401,F403
 from .gimbal import *  # noqa: F401,F403
 from .cube import *  # noqa: F401,F403
+from .planar import *  # noqa: F401,F403

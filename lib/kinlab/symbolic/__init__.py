@@ -7,6 +7,8 @@ Submodules, re-exported here:
 * :mod:`.euler` Euler matrices of the 24 conventions, gimbal lock (``gimbal_lock``), the
   entry Jacobian and the angular-velocity Jacobian with its determinant (notebook 05)
 * :mod:`.axis_angle` Rodrigues' formula derived step by step, unit-axis identities (notebook 06)
+* :mod:`.arm` the 2-D arm of the lecture: composite matrices of the forearm and the
+  upper arm, the seven construction steps, the elbow-attachment difference
 
 The functions build exactly the matrices of :mod:`kinlab.transforms` (same conventions:
 column vectors, right-handed, angles in radians), so a symbolic result can be checked
@@ -16,3 +18,4 @@ against the numeric one with :func:`numeric`.
 from .matrices import *  # noqa: F401,F403
 from .euler import *  # noqa: F401,F403
 from .axis_angle import *  # noqa: F401,F403
+from .arm import *  # noqa: F401,F403

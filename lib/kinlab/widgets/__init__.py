@@ -6,11 +6,13 @@ control calls the explorer's ``update(**values)``, which moves the existing arti
 (``set_data``, ``set_verts``) and redraws; nothing is re-plotted. Displaying an explorer
 in a notebook shows the widget; ``explorer.figure`` is the figure itself for static use.
 
-Explorers: :class:`~kinlab.widgets.gimbal.GimbalExplorer` (notebook 05).
+Explorers: :class:`ArmExplorer` and :class:`ArmStepsExplorer` (notebook 01, module
+:mod:`.arm`), :class:`~kinlab.widgets.gimbal.GimbalExplorer` (notebook 05).
 """
 
 from .base import Explorer, angle_slider, float_slider
+from .arm import ArmExplorer, ArmStepsExplorer
 from .gimbal import *  # noqa: F401,F403
 from .gimbal import __all__ as _gimbal_all
 
-__all__ = ["Explorer", "angle_slider", "float_slider"] + list(_gimbal_all)
+__all__ = ["Explorer", "angle_slider", "float_slider", "ArmExplorer", "ArmStepsExplorer"] + list(_gimbal_all)
