@@ -4,6 +4,9 @@ Submodules, re-exported here:
 
 * :mod:`.matrices` translation, scaling and rotation matrices (2-D and 3-D, homogeneous),
   and small helpers (``simplify_matrix``, ``is_zero_matrix``, ``numeric``)
+* :mod:`.quaternion` quaternion algebra derived from Hamilton's rules (:class:`Quat`), the
+  expansion of :math:`q v q^{-1}` into a rotation matrix, the handout's printed matrix
+* :mod:`.costs` operation counts of rotation operations from their formulas (notebook 09)
 
 The functions build exactly the matrices of :mod:`kinlab.transforms` (same conventions:
 column vectors, right-handed, angles in radians), so a symbolic result can be checked
@@ -11,3 +14,5 @@ against the numeric one with :func:`numeric`.
 """
 
 from .matrices import *  # noqa: F401,F403
+from .quaternion import *  # noqa: F401,F403
+from .costs import *  # noqa: F401,F403
