@@ -213,7 +213,7 @@ def test_handout_matrix_is_transpose_with_typo():
     assert (S.matrix_from_quaternion(QS.conjugate()) - Rq.T).expand() == sp.zeros(3, 3)
     th = sp.Symbol("theta", real=True)
     Gx = G.subs({s: sp.cos(th / 2), a: sp.sin(th / 2), b: 0, c: 0})
-    assert sp.trigsimp(Gx.det() - sp.cos(th) ** 2) == 0
+    assert sp.simplify(Gx.applyfunc(sp.trigsimp).det() - sp.cos(th) ** 2) == 0
 
 
 def test_sandwich_composition_and_double_cover():

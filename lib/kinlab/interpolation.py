@@ -22,6 +22,7 @@ function                    what it is
 :func:`piecewise_slerp`     slerp key to key: continuous, angular velocity jumps at keys
 :func:`squad`               Shoemake's spherical cubic: angular velocity continuous
 :func:`angular_velocity`    angular velocity of any sampled path of rotations
+:func:`angular_velocity_jumps`  jump of the angular velocity of a path at given times
 =========================  ==============================================================
 """
 
@@ -48,6 +49,7 @@ __all__ = [
     "squad",
     "angular_velocity",
     "angular_speed",
+    "angular_velocity_jumps",
 ]
 
 
@@ -427,3 +429,53 @@ def angular_speed(path, t):
     """Magnitude of :func:`angular_velocity` (rad per unit ``t``), shape ``(..., T)``."""
     w = angular_velocity(path, t)
     return np.sqrt(np.einsum("...i,...i->...", w, w))
+
+
+def angular_velocity_jumps(path, t, h=1e-5, frame="world"):
+    r"""Jump of the angular velocity of a path at the times ``t`` (e.g. at the keys).
+
+    With one-sided differences on either side of each time,
+
+    .. math:: \omega^- = \frac{2}{h}\log\big(q(t)\,q(t-h)^{-1}\big),\qquad
+              \omega^+ = \frac{2}{h}\log\big(q(t+h)\,q(t)^{-1}\big)
+
+    (world frame; ``frame="body"`` puts the inverse on the left), the result is
+    :math:`\omega^+ - \omega^-`. A path whose angular velocity is continuous at ``t``
+    gives a jump of order ``h`` times its angular acceleration; piecewise slerp gives the
+    full change of velocity from one segment to the next.
+
+    Parameters
+    ----------
+    path : callable
+        ``path(t) -> (..., 4)`` unit quaternions for times of shape ``(...)`` (for
+        example ``lambda t: squad(keys, t)``).
+    t : array_like, shape (K,)
+        Times at which to measure the jump.
+    h : float
+        Step of the one-sided differences.
+    frame : {"world", "body"}
+
+    Returns
+    -------
+    ndarray, shape (K, 3)
+        Radians per unit of ``t``.
+    """
+    t = np.atleast_1d(as_float(t))
+    if t.ndim != 1:
+        raise ValueError(f"t must be a 1-D array of times, got shape {t.shape}")
+    if not h > 0:
+        raise ValueError(f"h must be positive, got {h}")
+    if frame not in ("world", "body"):
+        raise ValueError(f"frame must be 'world' or 'body', got {frame!r}")
+    q = _Q.check_unit(check_last(as_float(path(np.stack([t - h, t, t + h], axis=-1))), (4,), "path(t)"),
+                      "path(t)")
+    a, b, c = q[:, 0], q[:, 1], q[:, 2]
+    if frame == "world":
+        before = _Q.multiply(b, _Q.conjugate(a))
+        after = _Q.multiply(c, _Q.conjugate(b))
+    else:
+        before = _Q.multiply(_Q.conjugate(a), b)
+        after = _Q.multiply(_Q.conjugate(b), c)
+    w_before = 2.0 * _Q.log(_Q.canonical(before), normalize=True) / h
+    w_after = 2.0 * _Q.log(_Q.canonical(after), normalize=True) / h
+    return w_after - w_before

@@ -6,6 +6,9 @@ Submodules, all re-exported here:
 * :mod:`.spatial` 3-D: axes set-up, coordinate frames, meshes (airplane, F), spheres
   and marker paths on them
 * :mod:`.trees`   drawing a hierarchy (transform tree, skeleton) as a tree
+* :mod:`.keyframes` interpolation pictures: the handout's circle and sphere, lerp / nlerp /
+  slerp marker paths, key sequences, poses along a path (small multiples, animations),
+  angular-speed profiles, keyframed planar chains with floor and wall
 
 Functions return the artists they create so that widgets can move them in place
 (``set_data``, ``set_verts``) instead of re-plotting.
@@ -14,3 +17,4 @@ Functions return the artists they create so that widgets can move them in place
 from .style import *  # noqa: F401,F403
 from .spatial import *  # noqa: F401,F403
 from .trees import *  # noqa: F401,F403
+from .keyframes import *  # noqa: F401,F403

@@ -5,8 +5,11 @@ with Agg into an ``ipywidgets.Image``, a row of controls, and a read-out. Moving
 control calls the explorer's ``update(**values)``, which moves the existing artists
 (``set_data``, ``set_verts``) and redraws; nothing is re-plotted. Displaying an explorer
 in a notebook shows the widget; ``explorer.figure`` is the figure itself for static use.
+
+Explorers: :class:`~kinlab.widgets.slerp.SlerpExplorer` (notebook 08).
 """
 
 from .base import Explorer, angle_slider, float_slider
+from .slerp import SlerpExplorer, key_quaternion
 
-__all__ = ["Explorer", "angle_slider", "float_slider"]
+__all__ = ["Explorer", "angle_slider", "float_slider", "SlerpExplorer", "key_quaternion"]
