@@ -1,0 +1,197 @@
+r"""Keyframing planar chains, and the constraints that break between keys (notebook 09).
+
+A keyframed character stores joint angles at a few key times; the in-betweens come from
+interpolating those angles. Constraints that hold at every key, such as a planted foot on
+the floor or a hand against a wall, are not constraints of the interpolation, so they
+break between keys. This module has what the notebook needs to show it and to fix it:
+
+* :func:`planar_chain_points` forward kinematics of a planar serial chain;
+* :func:`interpolate_keys` piecewise-linear or Catmull-Rom interpolation of key values;
+* :func:`two_link_ik` the closed-form two-link solution, used here as a *constraint*
+  (put the end point back on the allowed side); the full IK story is notebook 03;
+* :func:`enforce_halfplane` the constraint fix: frames whose end point is on the wrong
+  side of a line (below a floor, behind a wall) are re-solved with :func:`two_link_ik`.
+
+Conventions: points are ``(x, y)`` with y up; angles are radians, counter-clockwise
+positive. Joint angles are relative: the first link's direction is
+``base_angle + angles[0]``, each later link turns by its own angle from the previous
+link's direction. Everything broadcasts over leading (frame) dimensions.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ._array import as_float, check_last
+
+__all__ = [
+    "planar_chain_points",
+    "interpolate_keys",
+    "two_link_ik",
+    "enforce_halfplane",
+    "signed_distance",
+]
+
+
+def planar_chain_points(angles, lengths, base=(0.0, 0.0), base_angle=0.0):
+    """Joint positions of a planar serial chain.
+
+    Parameters
+    ----------
+    angles : array_like, shape (..., n)
+        Relative joint angles (radians, counter-clockwise).
+    lengths : array_like, shape (n,)
+        Link lengths.
+    base : array_like, shape (..., 2)
+        Position of the first joint (a hip, a shoulder); broadcasts against ``angles``.
+    base_angle : float or array_like, shape (...)
+        Direction that ``angles[..., 0] = 0`` points to (``-pi/2`` for a leg hanging down).
+
+    Returns
+    -------
+    ndarray, shape (..., n + 1, 2)
+        The base, every joint, and the end point (a foot, a hand) last.
+
+    Examples
+    --------
+    >>> planar_chain_points([0.0, np.pi / 2], [1.0, 1.0]).round(12)
+    array([[0., 0.],
+           [1., 0.],
+           [1., 1.]])
+    """
+    angles = as_float(angles)
+    lengths = as_float(lengths)
+    if angles.ndim == 0 or lengths.ndim != 1 or angles.shape[-1] != lengths.shape[0]:
+        raise ValueError(f"need angles (..., n) and lengths (n,), got {angles.shape} and {lengths.shape}")
+    base = check_last(as_float(base), (2,), "base")
+    direction = as_float(base_angle)[..., None] + np.cumsum(angles, axis=-1)
+    steps = lengths[:, None] * np.stack([np.cos(direction), np.sin(direction)], axis=-1)  # (..., n, 2)
+    cum = np.cumsum(steps, axis=-2)
+    lead = np.broadcast_shapes(cum.shape[:-2], base.shape[:-1])
+    cum = np.broadcast_to(cum, lead + cum.shape[-2:])
+    b = np.broadcast_to(base, lead + (2,))
+    return np.concatenate([b[..., None, :], b[..., None, :] + cum], axis=-2)
+
+
+def interpolate_keys(key_times, key_values, t, method="linear"):
+    """Interpolate key values (joint angles, positions) at times ``t``.
+
+    Parameters
+    ----------
+    key_times : array_like, shape (K,)
+        Strictly increasing, ``K >= 2``.
+    key_values : array_like, shape (K, n)
+        One row per key.
+    t : array_like, shape (...)
+        Times; outside the key range the first or last key is held.
+    method : {"linear", "catmull-rom"}
+        Piecewise linear (what "linear tangents" in an animation package does), or the
+        Catmull-Rom cubic (tangents from the neighbouring keys, one-sided at the ends),
+        which passes through every key with a continuous first derivative.
+
+    Returns
+    -------
+    ndarray, shape ``t.shape + (n,)``
+    """
+    T = as_float(key_times)
+    V = as_float(key_values)
+    if T.ndim != 1 or len(T) < 2 or V.ndim != 2 or V.shape[0] != len(T):
+        raise ValueError(f"need key_times (K,) with K >= 2 and key_values (K, n); got {T.shape}, {V.shape}")
+    if np.any(np.diff(T) <= 0):
+        raise ValueError("key_times must be strictly increasing")
+    t = np.clip(as_float(t), T[0], T[-1])
+    i = np.clip(np.searchsorted(T, t, side="right") - 1, 0, len(T) - 2)
+    h = (T[i + 1] - T[i])
+    u = ((t - T[i]) / h)[..., None]
+    if method == "linear":
+        return (1.0 - u) * V[i] + u * V[i + 1]
+    if method != "catmull-rom":
+        raise ValueError(f"method must be 'linear' or 'catmull-rom', got {method!r}")
+    # tangents (per unit time): central differences, one-sided at the ends
+    m = np.empty_like(V)
+    m[1:-1] = (V[2:] - V[:-2]) / (T[2:] - T[:-2])[:, None]
+    m[0] = (V[1] - V[0]) / (T[1] - T[0])
+    m[-1] = (V[-1] - V[-2]) / (T[-1] - T[-2])
+    u2, u3 = u * u, u * u * u
+    h00 = 2 * u3 - 3 * u2 + 1
+    h10 = u3 - 2 * u2 + u
+    h01 = -2 * u3 + 3 * u2
+    h11 = u3 - u2
+    hh = h[..., None]
+    return h00 * V[i] + h10 * hh * m[i] + h01 * V[i + 1] + h11 * hh * m[i + 1]
+
+
+def two_link_ik(target, lengths, base=(0.0, 0.0), base_angle=0.0, bend=1.0):
+    """Joint angles that put the end of a planar two-link chain at ``target`` (closed form).
+
+    Parameters
+    ----------
+    target : array_like, shape (..., 2)
+    lengths : array_like, shape (2,)
+    base : array_like, shape (..., 2)
+    base_angle : float
+        As in :func:`planar_chain_points`.
+    bend : {1, -1}
+        Sign of the second (knee or elbow) angle: the two mirror-image solutions.
+
+    Returns
+    -------
+    ndarray, shape (..., 2)
+        Relative angles for :func:`planar_chain_points`. A target out of reach gives the
+        chain stretched straight towards it (closest reachable point); one inside the
+        inner radius ``|l1 - l2|`` gives the chain folded towards it.
+    """
+    l1, l2 = as_float(lengths)
+    d = check_last(as_float(target), (2,), "target") - check_last(as_float(base), (2,), "base")
+    r2 = np.einsum("...i,...i->...", d, d)
+    c2 = np.clip((r2 - l1 * l1 - l2 * l2) / (2 * l1 * l2), -1.0, 1.0)
+    a2 = np.sign(bend) * np.arccos(c2)
+    a1 = np.arctan2(d[..., 1], d[..., 0]) - np.arctan2(l2 * np.sin(a2), l1 + l2 * np.cos(a2))
+    return np.stack([a1 - base_angle, a2], axis=-1)
+
+
+def signed_distance(points, normal, offset):
+    """``points . n - offset`` with ``n = normal / |normal|``: the signed distance from the line
+    ``x . n = offset``, positive on the allowed side.
+
+    A floor at ``y = 0`` is ``normal = (0, 1)``,
+    ``offset = 0``; a wall at ``x = w`` with the character at ``x < w`` is ``normal = (-1, 0)``,
+    ``offset = -w``.
+    """
+    n = as_float(normal)
+    n = n / np.linalg.norm(n)
+    return np.einsum("...i,i->...", as_float(points), n) - as_float(offset)
+
+
+def enforce_halfplane(angles, lengths, base, normal, offset, base_angle=0.0, bend=1.0):
+    """Fix a keyframed two-link chain so that its end point stays on the allowed side of a line.
+
+    Frames whose end point is on the wrong side (``signed_distance < 0``) are moved onto
+    the line by re-solving the two joint angles with :func:`two_link_ik` for the end point
+    projected onto the line; other frames are untouched. This is the "constraint" fix of
+    the lecture's *Problems with interpolation* slide (a planted foot, a hand on a wall).
+
+    Parameters
+    ----------
+    angles : array_like, shape (..., 2)
+    lengths : array_like, shape (2,)
+    base : array_like, shape (..., 2)
+    normal, offset : the allowed half-plane ``x . n >= offset`` (see :func:`signed_distance`)
+    base_angle, bend : as in :func:`two_link_ik`
+
+    Returns
+    -------
+    angles : ndarray, shape (..., 2)
+    moved : ndarray of bool, shape (...)
+        Which frames were changed.
+    """
+    angles = check_last(as_float(angles), (2,), "angles")
+    pts = planar_chain_points(angles, lengths, base, base_angle)
+    end = pts[..., -1, :]
+    n = as_float(normal) / np.linalg.norm(as_float(normal))
+    dist = signed_distance(end, n, offset)
+    moved = dist < 0
+    target = end - np.minimum(dist, 0.0)[..., None] * n
+    fixed = two_link_ik(target, lengths, np.broadcast_to(as_float(base), target.shape), base_angle,
+                        bend=bend)
+    return np.where(moved[..., None], fixed, angles), moved
