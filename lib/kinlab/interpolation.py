@@ -193,8 +193,8 @@ def slerp_naive(q1, q2, t):
     q1 = _Q._q(q1, "q1")
     q2 = _Q._q(q2, "q2")
     t = as_float(t)[..., None]
-    th = np.arccos(np.einsum("...i,...i->...", q1, q2))[..., None]
-    with np.errstate(invalid="ignore", divide="ignore"):
+    with np.errstate(invalid="ignore", divide="ignore"):  # NaN quietly (q1 . q2 may round above 1)
+        th = np.arccos(np.einsum("...i,...i->...", q1, q2))[..., None]
         return np.sin((1 - t) * th) / np.sin(th) * q1 + np.sin(t * th) / np.sin(th) * q2
 
 
