@@ -149,3 +149,18 @@ def test_angular_velocity_jumps_errors(kwargs, match):
     args.update(kwargs)
     with pytest.raises(ValueError, match=match):
         I.angular_velocity_jumps(**args)
+
+
+def test_piecewise_lerp_euler_hits_keys_and_lerps_between():
+    E = np.deg2rad([[0, 0, 0], [10, 20, 30], [40, -20, 100]])
+    M = I.piecewise_lerp_euler(E, np.array([0.0, 1.0, 2.0]), "xyz")
+    np.testing.assert_allclose(M, R.matrix_from_euler(E, "xyz"), atol=1e-15)
+    np.testing.assert_allclose(I.piecewise_lerp_euler(E, 1.5, "xyz"), R.matrix_from_euler((E[1] + E[2]) / 2, "xyz"),
+                               atol=1e-15)
+    np.testing.assert_allclose(I.piecewise_lerp_euler(np.rad2deg(E), 0.25, "XYZ", degrees=True),
+                               I.lerp_euler(E[0], E[1], 0.25, "XYZ"), atol=1e-15)
+    # its angular velocity jumps at the keys (matrices accepted by angular_velocity_jumps)
+    jump = I.angular_velocity_jumps(lambda t: I.piecewise_lerp_euler(E, t, "xyz"), [1.0])
+    assert np.linalg.norm(jump) > 0.1
+    with pytest.raises(ValueError, match="K >= 2"):
+        I.piecewise_lerp_euler(E[:1], 0.0, "xyz")

@@ -15,6 +15,7 @@ function                    what it is
 :func:`polar_lerp`          that lerp pulled back to the nearest rotation: right path,
                             wrong (non-constant) speed
 :func:`lerp_euler`          lerp of Euler angles: a rotation, usually the wrong path
+:func:`piecewise_lerp_euler`  the same through a sequence of keys (what naive keyframing does)
 :func:`axis_angle_interpolate`  the lecture's axis-angle scheme (unit-axis fix): not slerp
 :func:`lerp`, :func:`nlerp`  lerp of quaternions, and lerp then normalise
 :func:`slerp`               spherical linear interpolation: the geodesic at constant speed
@@ -42,6 +43,7 @@ __all__ = [
     "lerp_matrices",
     "polar_lerp",
     "lerp_euler",
+    "piecewise_lerp_euler",
     "interpolate_axis_angle",
     "axis_angle_interpolate",
     "piecewise_slerp",
@@ -241,6 +243,33 @@ def lerp_euler(e1, e2, t, seq, degrees=False):
     e2 = check_last(as_float(e2), (3,), "e2")
     t = as_float(t)
     return _R.matrix_from_euler((1.0 - t)[..., None] * e1 + t[..., None] * e2, seq, degrees=degrees)
+
+
+def piecewise_lerp_euler(key_angles, t, seq, degrees=False):
+    """Lerp Euler angles from key to key: keys ``(K, 3)`` reached at ``t = 0, 1, ..., K-1``.
+
+    What a keyframe system that stores Euler angles does with linear tangents. The
+    angles are used as given (no wrapping), so a key sequence that crosses +-180 deg
+    between keys turns the long way.
+
+    Parameters
+    ----------
+    key_angles : array_like, shape (K, 3)
+    t : array_like, shape (...)
+        In ``[0, K-1]`` (clipped).
+    seq : str
+        Convention (see :mod:`kinlab.rotations`).
+    degrees : bool
+
+    Returns
+    -------
+    ndarray, shape ``t.shape + (3, 3)``
+    """
+    E = check_last(as_float(key_angles), (3,), "key_angles")
+    if E.ndim != 2 or len(E) < 2:
+        raise ValueError(f"key_angles must have shape (K, 3) with K >= 2, got {E.shape}")
+    i, h = _segments(len(E), np.clip(as_float(t), 0, len(E) - 1))
+    return lerp_euler(E[i], E[i + 1], h, seq, degrees=degrees)
 
 
 def interpolate_axis_angle(axis1, angle1, axis2, angle2, t):
@@ -447,8 +476,8 @@ def angular_velocity_jumps(path, t, h=1e-5, frame="world"):
     Parameters
     ----------
     path : callable
-        ``path(t) -> (..., 4)`` unit quaternions for times of shape ``(...)`` (for
-        example ``lambda t: squad(keys, t)``).
+        ``path(t) -> (..., 4)`` unit quaternions (or ``(..., 3, 3)`` rotation matrices)
+        for times of shape ``(...)``, for example ``lambda t: squad(keys, t)``.
     t : array_like, shape (K,)
         Times at which to measure the jump.
     h : float
@@ -467,8 +496,10 @@ def angular_velocity_jumps(path, t, h=1e-5, frame="world"):
         raise ValueError(f"h must be positive, got {h}")
     if frame not in ("world", "body"):
         raise ValueError(f"frame must be 'world' or 'body', got {frame!r}")
-    q = _Q.check_unit(check_last(as_float(path(np.stack([t - h, t, t + h], axis=-1))), (4,), "path(t)"),
-                      "path(t)")
+    q = as_float(path(np.stack([t - h, t, t + h], axis=-1)))
+    if q.ndim >= 2 and q.shape[-2:] == (3, 3):
+        q = _R.quaternion_from_matrix(q)
+    q = _Q.check_unit(check_last(q, (4,), "path(t)"), "path(t)")
     a, b, c = q[:, 0], q[:, 1], q[:, 2]
     if frame == "world":
         before = _Q.multiply(b, _Q.conjugate(a))

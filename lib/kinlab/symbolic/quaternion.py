@@ -370,9 +370,9 @@ def quaternion_symbols(suffix="", names=("s", "x", "y", "z"), real=True):
     return Quat(*syms)
 
 
-def vector_symbols(suffix="", names=("x", "y", "z"), real=True):
-    """A 3x1 sympy matrix of real symbols."""
-    return sp.Matrix(sp.symbols(" ".join(f"{n}{suffix}" for n in names), real=real))
+def vector_symbols(name="v", components=("x", "y", "z"), real=True):
+    """A 3x1 sympy matrix of real symbols ``name_x, name_y, name_z``."""
+    return sp.Matrix(sp.symbols(" ".join(f"{name}_{c}" for c in components), real=real))
 
 
 def pure(v):
