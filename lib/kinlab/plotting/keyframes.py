@@ -1,0 +1,670 @@
+r"""Drawing interpolation: the handout's circle and sphere pictures, marker paths of
+lerp / nlerp / slerp on the sphere, key sequences, an object posed along a path (small
+multiples and animations), angular-speed profiles, and keyframed planar chains with the
+floor and wall they should not pass through (notebooks 08 and 09).
+
+Conventions as in :mod:`kinlab.plotting.spatial`: rotation matrices act on column
+vectors, a "marker" is a point fixed on the object whose image ``R @ marker`` traces the
+orientation on the sphere. Every ``draw_*`` returns an artist with ``update(...)`` that
+moves the existing matplotlib artists.
+"""
+
+from __future__ import annotations
+
+from typing import Dict, Mapping, Optional, Sequence
+
+import numpy as np
+
+from .. import interpolation as _I
+from .. import quaternions as _Q
+from .. import rotations as _R
+from .spatial import draw_mesh, draw_sphere, setup_3d
+from .style import COLORS, METHOD_COLORS
+
+__all__ = [
+    "CirclePictureArtist",
+    "draw_circle_interpolation",
+    "SpherePictureArtist",
+    "draw_sphere_interpolation",
+    "view_facing",
+    "lerp_marker_points",
+    "InterpolationPathsArtist",
+    "draw_interpolation_paths",
+    "KeySequenceArtist",
+    "draw_key_sequence",
+    "pose_grid",
+    "PoseAnimation",
+    "pose_animation",
+    "ProfileArtist",
+    "plot_profiles",
+    "plot_angular_speed",
+    "ChainArtist",
+    "draw_planar_chain",
+    "draw_chain_strobe",
+    "draw_floor",
+    "draw_wall",
+]
+
+_LABELS = {"lerp": "lerp", "nlerp": "nlerp", "slerp": "slerp"}
+
+
+def _unit(v):
+    v = np.asarray(v, float)
+    return v / np.linalg.norm(v, axis=-1, keepdims=True)
+
+
+# --------------------------------------------------------------------------------------
+# The handout's circle and sphere pictures
+# --------------------------------------------------------------------------------------
+
+class CirclePictureArtist:
+    """The handout's unit-circle picture; ``update(angle1, angle2)`` moves the keys."""
+
+    def __init__(self, ax, angle1, angle2, n=6, annotate=True):
+        self.ax = ax
+        self.n = n
+        u = np.linspace(0, 2 * np.pi, 241)
+        ax.plot(np.cos(u), np.sin(u), color=COLORS["grey"], lw=1.2, zorder=1)
+        (self.arc,) = ax.plot([], [], color=METHOD_COLORS["slerp"], lw=3, alpha=0.35, zorder=2)
+        (self.chord,) = ax.plot([], [], color=METHOD_COLORS["lerp"], lw=1.5, zorder=2)
+        self.rays = [ax.plot([], [], color=COLORS["grey"], lw=0.8, ls=":", zorder=1)[0] for _ in range(n + 1)]
+        (self.lerp_pts,) = ax.plot([], [], "s", color=METHOD_COLORS["lerp"], ms=7, zorder=4,
+                                   label="lerp: even steps on the chord")
+        (self.nlerp_pts,) = ax.plot([], [], "o", color=METHOD_COLORS["nlerp"], ms=8, zorder=5,
+                                    label="nlerp: lerp pushed out to the circle")
+        (self.slerp_pts,) = ax.plot([], [], "o", mfc="none", mec=METHOD_COLORS["slerp"], mew=2.2, ms=13,
+                                    zorder=3, label="slerp: even steps on the arc")
+        (self.keys,) = ax.plot([], [], "k*", ms=15, zorder=6, label="keys $q_1$, $q_2$")
+        self.texts = [ax.text(0, 0, s, fontsize=14, ha="center", va="center") for s in ("$q_1$", "$q_2$")] \
+            if annotate else []
+        ax.set_aspect("equal")
+        ax.set_xlim(-1.25, 1.25)
+        ax.set_ylim(-1.25, 1.25)
+        self.update(angle1, angle2)
+
+    def update(self, angle1, angle2):
+        q1 = np.array([np.cos(angle1), np.sin(angle1)])
+        q2 = np.array([np.cos(angle2), np.sin(angle2)])
+        t = np.linspace(0, 1, self.n + 1)
+        chord = (1 - t)[:, None] * q1 + t[:, None] * q2
+        proj = _unit(chord)
+        a = angle1 + t * (angle2 - angle1)
+        arc_u = np.linspace(angle1, angle2, 100)
+        self.arc.set_data(np.cos(arc_u), np.sin(arc_u))
+        self.chord.set_data([q1[0], q2[0]], [q1[1], q2[1]])
+        for r, p in zip(self.rays, proj):
+            r.set_data([0, p[0]], [0, p[1]])
+        self.lerp_pts.set_data(chord[:, 0], chord[:, 1])
+        self.nlerp_pts.set_data(proj[:, 0], proj[:, 1])
+        self.slerp_pts.set_data(np.cos(a), np.sin(a))
+        self.keys.set_data([q1[0], q2[0]], [q1[1], q2[1]])
+        for txt, p in zip(self.texts, (q1, q2)):
+            txt.set_position(1.14 * p)
+        self.nlerp_angles = np.arctan2(proj[:, 1], proj[:, 0])
+        self.slerp_angles = a
+        return self
+
+
+def draw_circle_interpolation(ax, angle1, angle2, n=6, annotate=True, title=None):
+    """The handout's "interpolating on the unit circle" picture, drawn exactly.
+
+    Keys at ``angle1`` and ``angle2`` on the unit circle; ``n + 1`` evenly spaced lerp
+    points on the chord, their projections onto the circle (nlerp), and ``n + 1`` evenly
+    spaced slerp points on the arc. The artist keeps ``nlerp_angles`` and
+    ``slerp_angles`` (radians) so the spacing can be printed.
+    """
+    art = CirclePictureArtist(ax, angle1, angle2, n, annotate)
+    ax.set_xlabel("component 1 (e.g. $s$)")
+    ax.set_ylabel("component 2 (e.g. $x$)")
+    if title:
+        ax.set_title(title)
+    return art
+
+
+class SpherePictureArtist:
+    """The handout's unit-sphere picture; ``update(p1, p2)`` moves the keys."""
+
+    def __init__(self, ax, p1, p2, n=6, wire=11):
+        self.ax = ax
+        self.n = n
+        draw_sphere(ax, n=wire, alpha=0.18)
+        (self.arc,) = ax.plot([], [], [], color=METHOD_COLORS["slerp"], lw=3, alpha=0.45)
+        (self.chord,) = ax.plot([], [], [], color=METHOD_COLORS["lerp"], lw=1.5)
+        (self.lerp_pts,) = ax.plot([], [], [], "s", color=METHOD_COLORS["lerp"], ms=6, label="lerp (chord)")
+        (self.nlerp_pts,) = ax.plot([], [], [], "o", color=METHOD_COLORS["nlerp"], ms=7, label="nlerp")
+        (self.slerp_pts,) = ax.plot([], [], [], "o", mfc="none", mec=METHOD_COLORS["slerp"], mew=2, ms=11,
+                                    label="slerp")
+        (self.keys,) = ax.plot([], [], [], "k*", ms=14, label="keys")
+        self.update(p1, p2)
+
+    def update(self, p1, p2):
+        p1, p2 = _unit(p1), _unit(p2)
+        t = np.linspace(0, 1, self.n + 1)
+        chord = (1 - t)[:, None] * p1 + t[:, None] * p2
+        proj = _unit(chord)
+        om = np.arccos(np.clip(p1 @ p2, -1, 1))
+        tt = np.linspace(0, 1, 100)
+        w = lambda u: (np.sin((1 - u) * om)[:, None] * p1 + np.sin(u * om)[:, None] * p2) / np.sin(om)
+        arc, sl = w(tt), w(t)
+        self.arc.set_data_3d(*arc.T)
+        self.chord.set_data_3d(*np.stack([p1, p2]).T)
+        self.lerp_pts.set_data_3d(*chord.T)
+        self.nlerp_pts.set_data_3d(*proj.T)
+        self.slerp_pts.set_data_3d(*sl.T)
+        self.keys.set_data_3d(*np.stack([p1, p2]).T)
+        return self
+
+
+def view_facing(p1, p2, tilt=0.0):
+    """``(elev, azim)`` in degrees of a camera looking at the arc from ``p1`` to ``p2`` from the
+    front: along the arc's normal, tilted by ``tilt`` towards its midpoint, so the arc shows
+    open (not edge-on)."""
+    p1, p2 = _unit(p1), _unit(p2)
+    n = np.cross(p1, p2)
+    n = n / np.linalg.norm(n) if np.linalg.norm(n) > 1e-12 else np.array([0.0, 0.0, 1.0])
+    d = _unit(n + tilt * _unit(p1 + p2))
+    return float(np.degrees(np.arcsin(d[2]))), float(np.degrees(np.arctan2(d[1], d[0])))
+
+
+def draw_sphere_interpolation(ax, p1, p2, n=6, title=None, labels=("$s$", "$x$", "$y$"), view=None):
+    """The handout's "2-angle rotation (unit sphere)" picture: great arc, chord, projections.
+
+    ``p1, p2`` are points of the unit sphere (three quaternion components, the fourth
+    zero). ``view=None`` looks at the arc from the front (:func:`view_facing`). Returns a
+    :class:`SpherePictureArtist`.
+    """
+    setup_3d(ax, lim=1.1, labels=labels, title=title, view=view or view_facing(p1, p2))
+    return SpherePictureArtist(ax, p1, p2, n)
+
+
+# --------------------------------------------------------------------------------------
+# Marker paths of lerp / nlerp / slerp between two keys (the slerp explorer's picture)
+# --------------------------------------------------------------------------------------
+
+def lerp_marker_points(q1, q2, t, marker, shortest=True):
+    r"""Where the marker goes under *un-normalised* lerp, used as a rotation ``v -> q v q*``.
+
+    The chord point :math:`c = (1-t) q_1 + t q_2` is not a unit quaternion; the map
+    :math:`v \mapsto c\,[0, v]\,\bar c` (what unit-quaternion formulas do with it) rotates
+    *and* scales by :math:`\|c\|^2`, so the marker dips inside the sphere.
+
+    Returns ``(points (..., 3), |c| (...))``.
+    """
+    q1 = np.asarray(q1, float)
+    q2 = np.asarray(q2, float)
+    if shortest and float(np.dot(q1, q2)) < 0:
+        q2 = -q2
+    c = _I.lerp(q1, q2, np.asarray(t, float))
+    n = _Q.norm(c)
+    ok = (n > 1e-12)[..., None]
+    # where the chord passes through 0 (opposite keys, no flip) the map is zero: any rotation times 0
+    unit = np.where(ok, c / np.where(ok, n[..., None], 1.0), _Q.identity())
+    R = _R.matrix_from_quaternion(unit)
+    pts = np.einsum("...ij,j->...i", R, np.asarray(marker, float)) * (n**2)[..., None]
+    return pts, n
+
+
+class InterpolationPathsArtist:
+    """Marker paths of lerp, nlerp and slerp between two keys, with evenly spaced ticks in t.
+
+    ``update(q1, q2, t, shortest)`` recomputes the paths; after it the attributes
+    ``points`` (method -> marker position at ``t``), ``dot`` (``q1 . q2`` as given),
+    ``flipped`` (whether ``q2`` was negated) and ``travel`` (rotation angle travelled by
+    slerp from ``t = 0`` to 1, radians) describe the state.
+    """
+
+    def __init__(self, ax, q1, q2, t=0.5, shortest=True, marker=(1.0, 0.0, 0.0),
+                 methods=("lerp", "nlerp", "slerp"), samples=61, ticks=9, wire=9, legend=True):
+        self.ax = ax
+        self.marker = np.asarray(marker, float)
+        self.methods = tuple(methods)
+        self.samples = np.linspace(0.0, 1.0, samples)
+        self.ticks = np.linspace(0.0, 1.0, ticks)
+        draw_sphere(ax, radius=float(np.linalg.norm(self.marker)), n=wire, alpha=0.15)
+        self.lines, self.tick_pts, self.heads = {}, {}, {}
+        line_style = {"lerp": dict(ls="--", lw=2.4), "nlerp": dict(ls="-", lw=5.0, alpha=0.45),
+                      "slerp": dict(ls="-", lw=2.0)}
+        tick_style = {"lerp": dict(marker="s", ms=5), "nlerp": dict(marker="o", ms=7),
+                      "slerp": dict(marker="o", ms=11, mfc="none", mew=2.0)}
+        for m in self.methods:
+            c = METHOD_COLORS[m]
+            (self.lines[m],) = ax.plot([], [], [], color=c, label=_LABELS[m], **line_style[m])
+            (self.tick_pts[m],) = ax.plot([], [], [], ls="none", color=c, **tick_style[m])
+            (self.heads[m],) = ax.plot([], [], [], "o", color=c, ms=12, mec="k", mew=1.0)
+        (self.key_pts,) = ax.plot([], [], [], "k*", ms=15, label="keys")
+        self.key_text = [ax.text(0, 0, 0, s, fontsize=14, ha="left", va="bottom") for s in ("$q_1$", "$q_2$")]
+        if legend:
+            ax.legend(loc="upper left", fontsize=11)
+        self.update(q1, q2, t, shortest)
+
+    def _paths(self, q1, q2, t, shortest):
+        out = {}
+        for m in self.methods:
+            if m == "lerp":
+                out[m] = lerp_marker_points(q1, q2, t, self.marker, shortest)[0]
+                continue
+            f = _I.slerp if m == "slerp" else _I.nlerp
+            try:
+                q = f(q1, q2, t, shortest=shortest)
+            except ValueError:  # nlerp through the origin (opposite keys, no flip)
+                out[m] = np.full(np.shape(t) + (3,), np.nan)
+                continue
+            out[m] = _Q.rotate(q, self.marker, normalize=True)
+        return out
+
+    def update(self, q1, q2, t=0.5, shortest=True):
+        q1 = np.asarray(q1, float)
+        q2 = np.asarray(q2, float)
+        self.dot = float(np.dot(q1, q2))
+        self.flipped = bool(shortest and self.dot < 0)
+        allt = np.concatenate([self.samples, self.ticks, [float(t)]])
+        paths = self._paths(q1, q2, allt, shortest)
+        ns, nt = len(self.samples), len(self.ticks)
+        self.points = {}
+        for m in self.methods:
+            P = paths[m]
+            self.lines[m].set_data_3d(*P[:ns].T)
+            self.tick_pts[m].set_data_3d(*P[ns:ns + nt].T)
+            self.heads[m].set_data_3d(*P[-1:].T)
+            self.points[m] = P[-1]
+        ends = _Q.rotate(np.stack([q1, q2]), self.marker, normalize=True)
+        self.key_pts.set_data_3d(*ends.T)
+        for txt, p in zip(self.key_text, ends):
+            txt.set_position((1.2 * p[0], 1.2 * p[1]))
+            txt.set_3d_properties(1.2 * p[2] + 0.05, None)
+        qq2 = -q2 if self.flipped else q2
+        # slerp travels 2 * Omega of rotation, Omega the S^3 angle between q1 and the q2 used
+        self.travel = float(4.0 * np.arctan2(np.linalg.norm(q1 - qq2), np.linalg.norm(q1 + qq2)))
+        return self
+
+
+def draw_interpolation_paths(ax, q1, q2, t=0.5, shortest=True, marker=(1.0, 0.0, 0.0), title=None,
+                             view=(22, 35), **kwargs):
+    """Set up a 3-D axes and draw the marker paths of lerp, nlerp and slerp from ``q1`` to ``q2``.
+
+    ``shortest=False`` skips the shortest-path flip, so keys with ``q1 . q2 < 0`` are
+    joined the long way round. The lerp path uses :func:`lerp_marker_points` (it leaves the
+    sphere). Small dots mark evenly spaced values of ``t``; big dots the current ``t``.
+    Returns an :class:`InterpolationPathsArtist`.
+    """
+    r = float(np.linalg.norm(marker))
+    setup_3d(ax, lim=1.1 * r, title=title, view=view)
+    return InterpolationPathsArtist(ax, q1, q2, t, shortest, marker, **kwargs)
+
+
+# --------------------------------------------------------------------------------------
+# Key sequences and poses along a path
+# --------------------------------------------------------------------------------------
+
+class KeySequenceArtist:
+    """Numbered key markers ``R_k @ marker`` on the sphere; ``update(R_keys)`` moves them."""
+
+    def __init__(self, ax, R_keys, marker=(1.0, 0.0, 0.0), color="k", size=13, labels=None):
+        self.ax = ax
+        self.marker = np.asarray(marker, float)
+        R_keys = np.asarray(R_keys, float)
+        n = len(R_keys)
+        (self.points,) = ax.plot([], [], [], "o", color=color, ms=size * 0.75, mec="white", mew=1.2,
+                                 label="keys", zorder=10)
+        labels = [str(k) for k in range(n)] if labels is None else list(labels)
+        self.texts = [ax.text(0, 0, 0, s, fontsize=size, fontweight="bold", color=color) for s in labels]
+        self.update(R_keys)
+
+    def update(self, R_keys):
+        P = np.einsum("kij,j->ki", np.asarray(R_keys, float), self.marker)
+        self.points.set_data_3d(*P.T)
+        for txt, p in zip(self.texts, P):
+            q = 1.13 * p
+            txt.set_position((q[0], q[1]))
+            txt.set_3d_properties(q[2], None)
+        self.positions = P
+        return self
+
+
+def draw_key_sequence(ax, R_keys, marker=(1.0, 0.0, 0.0), **kwargs):
+    """Draw a sequence of key orientations ``(K, 3, 3)`` as numbered points on the sphere."""
+    return KeySequenceArtist(ax, R_keys, marker, **kwargs)
+
+
+def pose_grid(paths: Mapping[str, np.ndarray], mesh, column_titles: Optional[Sequence[str]] = None,
+              size=None, lim=1.05, view=(22, 35), frame_marker=None, row_colors=None, world_axes=True):
+    """Small multiples: one row per method, one column per sample of the path.
+
+    Parameters
+    ----------
+    paths : mapping name -> ndarray (C, 3, 3)
+        Rotation matrices at the same C sample times for every row.
+    mesh : (faces, colors)
+        E.g. :func:`kinlab.plotting.airplane_mesh`.
+    column_titles : sequence of C str, optional
+        Titles of the top row (e.g. ``"t = 0.25"``).
+    frame_marker : array_like (3,), optional
+        Also draw the marker point ``R @ marker``.
+    row_colors : mapping name -> colour, optional
+        Colour of each row's label and marker.
+    world_axes : bool
+        Draw the world x, y, z axes faintly in every panel (they label the panels).
+
+    Returns
+    -------
+    fig, axes (rows x C array), artists (same shape, :class:`~kinlab.plotting.spatial.MeshArtist`)
+    """
+    from .style import subplots
+
+    names = list(paths)
+    C = len(next(iter(paths.values())))
+    size = size or (2.2 * C, 2.3 * len(names) + 0.3)
+    fig, axes = subplots(len(names), C, size=size, subplot_kw={"projection": "3d"}, squeeze=False)
+    arts = np.empty(axes.shape, dtype=object)
+    for r, name in enumerate(names):
+        Rs = np.asarray(paths[name], float)
+        for c in range(C):
+            ax = axes[r, c]
+            setup_3d(ax, lim=lim, view=view, labels=("", "", ""))
+            ax.grid(False)
+            if world_axes:
+                from .spatial import draw_frame
+
+                fr = draw_frame(ax, np.eye(3), length=0.95 * lim, lw=1.0, alpha=0.45)
+                for txt in fr.texts:
+                    txt.set_fontsize(10)
+            arts[r, c] = draw_mesh(ax, mesh, Rs[c])
+            if frame_marker is not None:
+                p = Rs[c] @ np.asarray(frame_marker, float)
+                ax.plot([p[0]], [p[1]], [p[2]], "o", color=(row_colors or {}).get(name, "k"), ms=6)
+            if r == 0 and column_titles is not None:
+                ax.set_title(column_titles[c], fontsize=12)
+        axes[r, 0].text2D(-0.08, 0.5, name, transform=axes[r, 0].transAxes, rotation=90,
+                          ha="center", va="center", fontsize=13,
+                          color=(row_colors or {}).get(name, "k"))
+    return fig, axes, arts
+
+
+class PoseAnimation:
+    """An animation of an object posed along one or more paths, rendered as an animated PNG.
+
+    One 3-D panel per path, side by side; each shows the marker's sphere, the keys
+    (optional), the object and the marker's trail so far. The static parts are drawn
+    once and every frame only redraws what moves, so even a few dozen frames render in
+    well under a second. Displaying the object in a notebook shows the animation (an
+    APNG: it plays in JupyterLab, in exported HTML and on GitHub, with no JavaScript);
+    :meth:`png` returns its bytes and :meth:`frame` one frame as a PIL image.
+
+    Parameters
+    ----------
+    paths : mapping name -> ndarray (F, 3, 3)
+        The same number of frames F for every path.
+    mesh : (faces, colors)
+        E.g. :func:`kinlab.plotting.airplane_mesh`.
+    marker : array_like (3,)
+        The point on the object whose trail is drawn.
+    t : array_like (F,), optional
+        Parameter values, shown under the panels.
+    key_R : ndarray (K, 3, 3), optional
+        Keys, drawn as numbered points in every panel.
+    titles, colors : mapping name -> str, optional
+        Panel titles (default the names) and trail colours (default ``METHOD_COLORS``).
+    interval : float
+        Milliseconds per frame.
+    """
+
+    def __init__(self, paths: Mapping[str, np.ndarray], mesh, marker=(1.0, 0.0, 0.0), t=None, size=None,
+                 dpi=60, interval=100, lim=1.05, view=(22, 35), key_R=None, titles=None, colors=None,
+                 zoom=1.0):
+        from matplotlib.backends.backend_agg import FigureCanvasAgg
+        from matplotlib.figure import Figure
+
+        from .style import use_style
+
+        use_style()
+        self.names = list(paths)
+        self.paths = {k: np.asarray(v, float) for k, v in paths.items()}
+        self.n_frames = len(next(iter(self.paths.values())))
+        if any(len(v) != self.n_frames for v in self.paths.values()):
+            raise ValueError("every path needs the same number of frames")
+        self.t = None if t is None else np.asarray(t, float)
+        self.interval = float(interval)
+        self.marker = np.asarray(marker, float)
+        size = size or (3.6 * len(self.names), 4.0)
+        fig = Figure(figsize=size, dpi=dpi, layout="none")
+        FigureCanvasAgg(fig)
+        top = 0.84 if self.t is not None else 0.9
+        fig.subplots_adjust(left=0.04, right=0.97, bottom=0.03, top=top, wspace=0.1)
+        self.figure = fig
+        self._panels = []
+        for n, name in enumerate(self.names):
+            ax = fig.add_subplot(1, len(self.names), n + 1, projection="3d")
+            setup_3d(ax, lim=lim, view=view, title=(titles or {}).get(name, name))
+            ax.set_box_aspect((1, 1, 1), zoom=zoom)
+            color = (colors or {}).get(name, METHOD_COLORS.get(name, COLORS["blue"]))
+            draw_sphere(ax, radius=float(np.linalg.norm(self.marker)), n=8, alpha=0.12)
+            if key_R is not None:
+                draw_key_sequence(ax, key_R, self.marker, size=11)
+            trail = np.einsum("fij,j->fi", self.paths[name], self.marker)
+            (line,) = ax.plot([], [], [], color=color, lw=2.4)
+            (head,) = ax.plot([], [], [], "o", color=color, ms=7, mec="k")
+            mesh_art = draw_mesh(ax, mesh, self.paths[name][0])
+            self._panels.append((ax, name, trail, line, head, mesh_art))
+        self._label = (fig.text(0.5, 0.985, "", ha="center", va="top", fontsize=14, fontweight="bold")
+                       if self.t is not None else None)
+        self._background = None
+
+    def _dynamic(self):
+        out = []
+        for ax, _, _, line, head, mesh_art in self._panels:
+            out += [mesh_art.coll, line, head]
+        if self._label is not None:
+            out.append(self._label)
+        return out
+
+    def _set_frame(self, f):
+        for ax, name, trail, line, head, mesh_art in self._panels:
+            line.set_data_3d(*trail[: f + 1].T)
+            head.set_data_3d(*trail[f: f + 1].T)
+            mesh_art.update(self.paths[name][f])
+        if self._label is not None:
+            self._label.set_text(f"t = {self.t[f]:.2f}")
+
+    def frame(self, f):
+        """Frame ``f`` as a PIL RGB image."""
+        from PIL import Image
+
+        canvas = self.figure.canvas
+        if self._background is None:
+            dyn = self._dynamic()
+            for a in dyn:
+                a.set_visible(False)
+            canvas.draw()
+            self._background = canvas.copy_from_bbox(self.figure.bbox)
+            for a in dyn:
+                a.set_visible(True)
+        self._set_frame(f)
+        canvas.restore_region(self._background)
+        for a in self._dynamic():
+            if hasattr(a, "do_3d_projection"):
+                a.do_3d_projection()  # Axes3D.draw would do this before drawing a 3-D collection
+            if a is self._label:
+                self.figure.draw_artist(a)
+            else:
+                a.axes.draw_artist(a)
+        w, h = canvas.get_width_height(physical=True)
+        return Image.frombuffer("RGBA", (w, h), bytes(canvas.buffer_rgba()), "raw", "RGBA", 0, 1).convert("RGB")
+
+    def png(self, colors=128) -> bytes:
+        """The whole animation as an animated PNG (loops forever).
+
+        Frames share one palette of ``colors`` colours (taken from the first, middle and
+        last frames), which keeps the file about three times smaller than full colour.
+        """
+        import io
+
+        from PIL import Image
+
+        frames = [self.frame(f) for f in range(self.n_frames)]
+        picks = [frames[0], frames[len(frames) // 2], frames[-1]]
+        w, h = picks[0].size
+        mosaic = Image.new("RGB", (w * len(picks), h))
+        for n, im in enumerate(picks):
+            mosaic.paste(im, (n * w, 0))
+        palette = mosaic.quantize(colors=colors, method=Image.Quantize.MEDIANCUT)
+        frames = [f.quantize(palette=palette, dither=Image.Dither.NONE) for f in frames]
+        buf = io.BytesIO()
+        frames[0].save(buf, format="PNG", save_all=True, append_images=frames[1:], duration=int(self.interval),
+                       loop=0)
+        return buf.getvalue()
+
+    def _repr_png_(self):
+        return self.png()
+
+    def __repr__(self):
+        return f"PoseAnimation({len(self.names)} panels: {', '.join(self.names)}; {self.n_frames} frames)"
+
+
+def pose_animation(paths: Mapping[str, np.ndarray], mesh, marker=(1.0, 0.0, 0.0), t=None, **kwargs):
+    """An object posed along paths, side by side, as a :class:`PoseAnimation` (animated PNG).
+
+    Show it by leaving it at the end of a cell (or ``IPython.display.Image(anim.png())``).
+    """
+    return PoseAnimation(paths, mesh, marker, t, **kwargs)
+
+
+# --------------------------------------------------------------------------------------
+# Profiles along t (angular speed, heights)
+# --------------------------------------------------------------------------------------
+
+class ProfileArtist:
+    """Lines of several quantities along t; ``update(t, curves)`` moves them."""
+
+    def __init__(self, ax, t, curves: Mapping[str, np.ndarray], colors=None, styles=None, keys=None):
+        self.ax = ax
+        self.lines = {}
+        colors = colors or {}
+        styles = styles or {}
+        for n, (name, y) in enumerate(curves.items()):
+            c = colors.get(name, METHOD_COLORS.get(name, None))
+            (self.lines[name],) = ax.plot(t, y, color=c, ls=styles.get(name, "-"), label=name)
+        self.key_lines = []
+        if keys is not None:
+            for k in np.atleast_1d(keys):
+                self.key_lines.append(ax.axvline(k, color=COLORS["grey"], lw=1, ls=":", zorder=0))
+
+    def update(self, t, curves: Mapping[str, np.ndarray]):
+        for name, y in curves.items():
+            self.lines[name].set_data(t, y)
+        return self
+
+
+def plot_profiles(ax, t, curves: Mapping[str, np.ndarray], xlabel="t", ylabel="", title=None, keys=None,
+                  colors=None, styles=None, legend=True, ylim=None):
+    """Plot several curves against ``t`` (one per method), with dotted lines at the key times."""
+    art = ProfileArtist(ax, t, curves, colors, styles, keys)
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    if title:
+        ax.set_title(title)
+    if ylim is not None:
+        ax.set_ylim(*ylim)
+    if legend:
+        ax.legend()
+    return art
+
+
+def plot_angular_speed(ax, t, speeds: Mapping[str, np.ndarray], keys=None, degrees=True, title=None,
+                       per="unit t", **kwargs):
+    """Angular speed (rad per unit t, shown in degrees by default) against ``t`` for each method."""
+    curves = {k: (np.rad2deg(v) if degrees else np.asarray(v)) for k, v in speeds.items()}
+    unit = "°" if degrees else "rad"
+    return plot_profiles(ax, t, curves, ylabel=f"angular speed ({unit} per {per})",
+                         title=title or "angular speed along the path", keys=keys, **kwargs)
+
+
+# --------------------------------------------------------------------------------------
+# Keyframed planar chains, floor and wall
+# --------------------------------------------------------------------------------------
+
+class ChainArtist:
+    """A planar chain drawn as links and joints; ``update(points)`` moves it."""
+
+    def __init__(self, ax, points, color=COLORS["blue"], lw=4.0, alpha=1.0, joints=True, label=None,
+                 end_color=None, zorder=3):
+        P = np.asarray(points, float)
+        (self.line,) = ax.plot(P[:, 0], P[:, 1], "-", color=color, lw=lw, alpha=alpha, label=label,
+                               solid_capstyle="round", zorder=zorder)
+        self.joints = None
+        self.end = None
+        if joints:
+            (self.joints,) = ax.plot(P[:-1, 0], P[:-1, 1], "o", color=color, ms=lw + 3, alpha=alpha,
+                                     mec="white", zorder=zorder + 1)
+            (self.end,) = ax.plot(P[-1:, 0], P[-1:, 1], "o", color=end_color or color, ms=lw + 4,
+                                  alpha=alpha, mec="k", zorder=zorder + 1)
+
+    def update(self, points):
+        P = np.asarray(points, float)
+        self.line.set_data(P[:, 0], P[:, 1])
+        if self.joints is not None:
+            self.joints.set_data(P[:-1, 0], P[:-1, 1])
+            self.end.set_data(P[-1:, 0], P[-1:, 1])
+        return self
+
+
+def draw_planar_chain(ax, points, **kwargs):
+    """Draw one pose of a planar chain, ``points (n + 1, 2)`` from base to end point."""
+    return ChainArtist(ax, points, **kwargs)
+
+
+def draw_chain_strobe(ax, frames, every=10, color=COLORS["blue"], keys: Optional[Dict[int, str]] = None,
+                      trail=True, label=None, trail_label=None, alpha_range=(0.18, 0.6), label_point=-1):
+    """A stroboscopic picture of a moving chain: ghost poses, the end point's trail, keys bold.
+
+    Parameters
+    ----------
+    frames : ndarray (F, n + 1, 2)
+        The chain's points at every frame.
+    every : int
+        Draw one ghost pose every ``every`` frames.
+    keys : mapping frame index -> label, optional
+        Frames drawn bold (the key poses).
+    trail : bool
+        Draw the end point's path over all frames.
+    label_point : int
+        Which point of a key pose its label is written next to (default the end point).
+    """
+    frames = np.asarray(frames, float)
+    F = len(frames)
+    arts = []
+    idx = list(range(0, F, every))
+    a0, a1 = alpha_range
+    for n, f in enumerate(idx):
+        if keys and f in keys:
+            continue
+        arts.append(ChainArtist(ax, frames[f], color=color, lw=2.0,
+                                alpha=a0 + (a1 - a0) * n / max(len(idx) - 1, 1), joints=True, zorder=2))
+    if trail:
+        ax.plot(frames[:, -1, 0], frames[:, -1, 1], color=color, lw=2.2, ls="--", label=trail_label, zorder=4)
+    for n, (f, lab) in enumerate((keys or {}).items()):
+        arts.append(ChainArtist(ax, frames[f], color="k", lw=3.5, joints=True, zorder=5,
+                                label=label if (label and n == 0) else None))
+        ax.annotate(lab, frames[f, label_point], xytext=(6, 6), textcoords="offset points", fontsize=12)
+    return arts
+
+
+def draw_floor(ax, y=0.0, xlim=(-1.0, 1.0), depth=0.15, label="floor"):
+    """A hatched floor below ``y`` (everything under it is inside the floor)."""
+    from matplotlib.patches import Rectangle
+
+    r = Rectangle((xlim[0], y - depth), xlim[1] - xlim[0], depth, facecolor="#e8e0d0", edgecolor="#8a7a5a",
+                  hatch="//", lw=1.2, zorder=0, label=label)
+    ax.add_patch(r)
+    ax.axhline(y, color="#8a7a5a", lw=1.5, zorder=1)
+    return r
+
+
+def draw_wall(ax, x=1.0, ylim=(-1.0, 1.0), depth=0.15, label="wall"):
+    """A hatched wall beyond ``x`` (everything at larger x is inside the wall)."""
+    from matplotlib.patches import Rectangle
+
+    r = Rectangle((x, ylim[0]), depth, ylim[1] - ylim[0], facecolor="#e4e4ec", edgecolor="#6a6a8a",
+                  hatch="\\\\", lw=1.2, zorder=0, label=label)
+    ax.add_patch(r)
+    ax.axvline(x, color="#6a6a8a", lw=1.5, zorder=1)
+    return r
