@@ -1,0 +1,110 @@
+"""Checkers for notebook 07 (quaternions): the product, and rotating a vector.
+
+>>> from kinlab.exercises.quaternions import check_quaternion_product
+>>> from kinlab.quaternions import multiply
+>>> bool(check_quaternion_product(multiply))
+True
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .. import quaternions as _Q
+from .. import rotations as _R
+from ._core import Case, compare_allclose, make_checker
+
+__all__ = ["check_quaternion_product", "check_rotate_vector"]
+
+_I, _J, _K = np.eye(4)[1], np.eye(4)[2], np.eye(4)[3]
+
+
+def _close(a, b, atol=1e-9):
+    try:
+        a = np.asarray(a, float)
+        b = np.asarray(b, float)
+    except (TypeError, ValueError):
+        return False
+    return a.shape == b.shape and bool(np.all(np.isfinite(a))) and bool(np.allclose(a, b, atol=atol, rtol=0))
+
+
+def _product_hints(case, expected, got):
+    p, q = (np.asarray(a, float) for a in case.args)
+    if _close(got, _Q.multiply(q, p)):
+        return ("you computed q p instead of p q: the product is not commutative. The cross-product"
+                " term is v1 x v2 (first factor's vector first); yours has v2 x v1.")
+    s1, v1, s2, v2 = p[0], p[1:], q[0], q[1:]
+    if _close(got, np.concatenate([[s1 * s2 + v1 @ v2], s1 * v2 + s2 * v1 + np.cross(v1, v2)])):
+        return "the scalar part is s1 s2 - v1 . v2 (minus: i i = -1), not plus."
+    if _close(got, np.concatenate([[s1 * s2 - v1 @ v2], s1 * v2 + s2 * v1])):
+        return "the cross-product term v1 x v2 is missing from the vector part."
+    if _close(got, p * q):
+        return "that is the component-wise product; use [s1 s2 - v1.v2, s1 v2 + s2 v1 + v1 x v2]."
+    return None
+
+
+def _product_cases(rng):
+    cases = [Case(*rng.normal(size=(2, 4)), label="random, not unit") for _ in range(4)]
+    cases += [Case(*_Q.random_unit(2, rng), label="random unit") for _ in range(4)]
+    return cases
+
+
+check_quaternion_product = make_checker(
+    _Q.multiply,
+    cases=[
+        Case(_I, _J, label="i j = k"),
+        Case(_J, _I, label="j i = -k"),
+        Case(_K, _K, label="k k = -1"),
+        Case(np.array([1.0, 0, 0, 0]), np.array([0.5, -1.0, 2.0, 0.25]), label="identity on the left"),
+        Case(np.array([0.0, 1.0, 2.0, 3.0]), np.array([0.0, -2.0, 0.5, 1.0]), label="two pure quaternions"),
+    ],
+    random_cases=_product_cases,
+    name="quaternion_product",
+    arg_names=("p", "q"),
+    hint="use [s1, v1][s2, v2] = [s1 s2 - v1 . v2, s1 v2 + s2 v1 + v1 x v2] with p = [s1, v1], q = [s2, v2].",
+    hints=_product_hints,
+    doc="Check quaternion_product(p, q) -> the Hamilton product p q, shape (4,), for any quaternions.",
+)
+
+
+def _rotate_hints(case, expected, got):
+    q, v = (np.asarray(a, float) for a in case.args)
+    g = np.asarray(got, float) if not isinstance(got, (tuple, list)) or len(got) else np.array([])
+    if g.shape == (4,):
+        return ("return the vector part only: q [0, v] q^-1 has scalar part 0, and the rotated vector is"
+                " its last three components.")
+    if _close(got, _Q.rotate(_Q.conjugate(q), v)):
+        return ("you computed q^-1 [0, v] q, the rotation by -theta (the transposed matrix). The rotation"
+                " q applies as q [0, v] q^-1: q on the left.")
+    if _close(got, v):
+        return "the vector did not move: multiply q [0, v] and then by q^-1 (both products)."
+    return None
+
+
+def _rotate_cases(rng):
+    qs = _Q.random_unit(6, rng)
+    vs = rng.normal(size=(6, 3))
+    return [Case(q, v, label="random") for q, v in zip(qs, vs)]
+
+
+_qx90 = _R.quaternion_from_axis_angle([1.0, 0, 0], np.pi / 2)
+_qz90 = _R.quaternion_from_axis_angle([0, 0, 1.0], np.pi / 2)
+_qy = _R.quaternion_from_axis_angle([0, 1.0, 0], 2.5)
+
+check_rotate_vector = make_checker(
+    lambda q, v: _Q.rotate(q, v),
+    cases=[
+        Case(_qx90, np.array([0.0, 1.0, 0.0]), label="90 deg about x takes y to z"),
+        Case(_qz90, np.array([1.0, 0.0, 0.0]), label="90 deg about z takes x to y"),
+        Case(np.array([1.0, 0, 0, 0]), np.array([0.3, -2.0, 1.0]), label="identity"),
+        Case(np.array([0.0, 0, 0, 1.0]), np.array([1.0, 2.0, 3.0]), label="half turn about z"),
+        Case(-_qy, np.array([1.0, 0.0, 1.0]), label="s < 0: -q is the same rotation as q"),
+    ],
+    random_cases=_rotate_cases,
+    name="rotate_vector",
+    arg_names=("q", "v"),
+    compare=compare_allclose,
+    hint="write v as the pure quaternion [0, v], compute q [0, v] q^-1 with your product, return its vector part.",
+    hints=_rotate_hints,
+    doc="Check rotate_vector(q, v) -> q [0, v] q^-1 (vector part, shape (3,)) for a unit quaternion q.",
+)

@@ -1,0 +1,147 @@
+"""Checkers for notebook 09: a conversion with its edge cases, and interpolating an angle.
+
+* :func:`check_axis_angle_from_quaternion`: ``f(q) -> (axis, angle)`` with a unit axis
+  and the angle in ``[0, pi]``; at angle 0 any unit axis is right. Checked by rebuilding
+  the rotation from the answer.
+* :func:`check_lerp_angle`: ``f(a, b, t)`` interpolates one angle (a heading) the short
+  way round; answers equal modulo 2 pi are right.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .. import quaternions as _Q
+from .. import rotations as _R
+from ._core import Case, compare_angles, make_checker
+
+__all__ = ["check_axis_angle_from_quaternion", "check_lerp_angle"]
+
+_ATOL = 1e-12
+
+
+def _parse(got):
+    """(axis, angle) as floats, or a reason why not."""
+    if not isinstance(got, (tuple, list)) or len(got) != 2:
+        return None, f"return a pair (axis, angle), got {type(got).__name__}"
+    try:
+        axis = np.asarray(got[0], float)
+        angle = float(got[1])
+    except (TypeError, ValueError):
+        return None, "axis must be 3 numbers and angle one number"
+    if axis.shape != (3,):
+        return None, f"axis must have shape (3,), got {axis.shape}"
+    return (axis, angle), None
+
+
+def _compare_axis_angle(expected_q, got):
+    parsed, why = _parse(got)
+    if why:
+        return why
+    axis, angle = parsed
+    if not (np.all(np.isfinite(axis)) and np.isfinite(angle)):
+        return "the result contains NaN or infinity"
+    if abs(np.linalg.norm(axis) - 1.0) > 1e-9:
+        return f"the axis must be a unit vector; |axis| = {np.linalg.norm(axis):.6g}"
+    if not (-1e-12 <= angle <= np.pi + 1e-12):
+        return f"the angle must be in [0, pi]; got {angle:.6g} rad"
+    q = _R.quaternion_from_axis_angle(axis, angle)
+    e = np.asarray(expected_q, float)
+    err = min(np.abs(q - e).max(), np.abs(q + e).max())
+    if err <= _ATOL:
+        return None
+    ax_e, an_e = _R.axis_angle_from_quaternion(e)
+    return (f"expected a rotation of {an_e:.12g} rad about {np.round(ax_e, 6).tolist()},\n"
+            f"     got {angle:.12g} rad about {np.round(axis, 6).tolist()}"
+            f" (rebuilt quaternion off by {err:.3g})")
+
+
+def _axis_angle_hints(case, expected, got):
+    q = np.asarray(case.args[0], float)
+    parsed, why = _parse(got)
+    if why:
+        return None
+    axis, angle = parsed
+    if not (np.all(np.isfinite(axis)) and np.isfinite(angle)):
+        if np.allclose(q[1:], 0):
+            return "at angle 0 the axis is undefined (0/0): return any unit axis, e.g. (1, 0, 0)."
+        return None
+    if angle > np.pi + 1e-12:
+        return ("angle > pi: the quaternion has s < 0. q and -q are the same rotation; flip to s >= 0"
+                " first, then the angle 2 atan2(|v|, s) lies in [0, pi].")
+    if abs(np.linalg.norm(axis) - 1.0) > 1e-9:
+        return "normalise the axis: divide the vector part by its length |v| = sin(angle / 2)."
+    ang_true = 2 * np.arctan2(np.linalg.norm(q[1:]), abs(q[0]))
+    if ang_true < 1e-6 and abs(angle - ang_true) > 1e-3 * ang_true:
+        return ("for tiny angles 2 acos(s) loses all accuracy (s rounds to 1); use"
+                " 2 atan2(|v|, s), which is accurate at every angle.")
+    return None
+
+
+def _random_axis_angle(rng):
+    return [Case(q, label="random") for q in _Q.random_unit(6, rng) * rng.choice([-1.0, 1.0], (6, 1))]
+
+
+check_axis_angle_from_quaternion = make_checker(
+    lambda q: np.asarray(q, float),
+    cases=[
+        Case(_R.quaternion_from_axis_angle([0, 0, 1.0], np.pi / 3), label="60 deg about z"),
+        Case(np.array([1.0, 0, 0, 0]), label="identity: angle 0, any unit axis"),
+        Case(_R.quaternion_from_axis_angle([0, 0, 1.0], np.radians(300)), label="s < 0 (300 deg about z)"),
+        Case(np.array([0.0, 0.0, 0.6, 0.8]), label="half turn: s = 0"),
+        Case(_R.quaternion_from_axis_angle([1.0, -2.0, 2.0], 1e-8), label="tiny angle, 1e-8 rad"),
+    ],
+    random_cases=_random_axis_angle,
+    name="axis_angle_from_quaternion",
+    arg_names=("q",),
+    compare=_compare_axis_angle,
+    hint="angle = 2 atan2(|v|, s) after making s >= 0; axis = v / |v| (any unit axis when v = 0).",
+    hints=_axis_angle_hints,
+    doc="Check axis_angle_from_quaternion(q) -> (unit axis (3,), angle in [0, pi]) for a unit quaternion q.",
+)
+
+
+def _lerp_angle_ref(a, b, t):
+    return a + t * _R.wrap_angle(b - a)
+
+
+def _lerp_angle_hints(case, expected, got):
+    a, b, t = case.args
+    try:
+        g = float(got)
+    except (TypeError, ValueError):
+        return None
+    if compare_angles((1 - t) * a + t * b, g) is None:
+        return ("you lerped the raw numbers. Angles wrap: from 170 deg to -170 deg is 20 deg through"
+                " 180, not 340 deg through 0. Wrap the difference b - a to [-pi, pi) first.")
+    return None
+
+
+def _random_lerp_angle(rng):
+    out = []
+    for _ in range(6):
+        a, b = rng.uniform(-3 * np.pi, 3 * np.pi, 2)
+        out.append(Case(float(a), float(b), float(rng.random()), label="random"))
+    return out
+
+
+_d = np.radians
+check_lerp_angle = make_checker(
+    _lerp_angle_ref,
+    cases=[
+        Case(_d(10.0), _d(50.0), 0.5, label="10 deg to 50 deg"),
+        Case(_d(170.0), _d(-170.0), 0.5, label="170 deg to -170 deg, across 180"),
+        Case(_d(-170.0), _d(170.0), 0.25, label="-170 deg to 170 deg"),
+        Case(_d(350.0), _d(10.0), 0.5, label="350 deg to 10 deg"),
+        Case(_d(30.0), _d(30.0), 0.8, label="equal angles"),
+        Case(_d(100.0), _d(-120.0), 0.0, label="t = 0"),
+        Case(_d(100.0), _d(-120.0), 1.0, label="t = 1"),
+    ],
+    random_cases=_random_lerp_angle,
+    name="lerp_angle",
+    arg_names=("a", "b", "t"),
+    compare=compare_angles,
+    hint="a + t * wrap(b - a), with wrap taking the difference to [-pi, pi).",
+    hints=_lerp_angle_hints,
+    doc="Check lerp_angle(a, b, t) -> the angle t of the way from a to b the short way round (radians).",
+)

@@ -1,0 +1,170 @@
+"""Checkers of notebooks 07-09: the reference passes, typical mistakes fail with their hint,
+a stub gets "not implemented yet", and errors are reported in one line."""
+
+import numpy as np
+import pytest
+
+from kinlab import interpolation as I
+from kinlab import quaternions as Q
+from kinlab import rotations as R
+from kinlab.exercises import quaternions as EQ
+from kinlab.exercises import representations as ER
+from kinlab.exercises import slerp as ES
+
+
+def stub(*args):
+    raise NotImplementedError
+
+
+def _fails_with(result, *words):
+    assert not result and result.status == "failed", result.message
+    for w in words:
+        assert w in result.message, result.message
+
+
+# -- 07: product -------------------------------------------------------------------------
+
+def _product_formula(p, q):
+    s1, v1, s2, v2 = p[0], p[1:], q[0], q[1:]
+    return np.concatenate([[s1 * s2 - v1 @ v2], s1 * v2 + s2 * v1 + np.cross(v1, v2)])
+
+
+def test_product_reference_and_formula_pass():
+    assert EQ.check_quaternion_product(Q.multiply)
+    r = EQ.check_quaternion_product(_product_formula)
+    assert r and r.status == "passed" and "13 cases" in r.message
+
+
+@pytest.mark.parametrize("wrong, hint", [
+    (lambda p, q: Q.multiply(q, p), "q p instead of p q"),
+    (lambda p, q: np.concatenate([[p[0] * q[0] + p[1:] @ q[1:]], p[0] * q[1:] + q[0] * p[1:] + np.cross(p[1:], q[1:])]),
+     "minus"),
+    (lambda p, q: np.concatenate([[p[0] * q[0] - p[1:] @ q[1:]], p[0] * q[1:] + q[0] * p[1:]]), "cross-product term"),
+    (lambda p, q: np.asarray(p) * np.asarray(q), "cross-product term"),  # for i j that is what is missing
+])
+def test_product_typical_mistakes(wrong, hint):
+    _fails_with(EQ.check_quaternion_product(wrong), "hint:", hint)
+
+
+def test_product_stub_and_error():
+    r = EQ.check_quaternion_product(stub)
+    assert not r and r.status == "not implemented" and "not implemented yet" in r.message
+    r = EQ.check_quaternion_product(lambda p, q: p[7])
+    assert r.status == "error" and "IndexError" in r.message and "case 1" in r.message
+
+
+# -- 07: rotate -------------------------------------------------------------------------
+
+def _rotate_by_products(q, v):
+    return _product_formula(_product_formula(q, np.concatenate([[0.0], v])), Q.conjugate(q))[1:]
+
+
+def test_rotate_reference_passes():
+    assert EQ.check_rotate_vector(_rotate_by_products)
+    assert EQ.check_rotate_vector(lambda q, v: R.matrix_from_quaternion(q) @ v)
+
+
+@pytest.mark.parametrize("wrong, hint", [
+    (lambda q, v: _product_formula(_product_formula(Q.conjugate(q), np.concatenate([[0.0], v])), q)[1:], "-theta"),
+    (lambda q, v: _product_formula(_product_formula(q, np.concatenate([[0.0], v])), Q.conjugate(q)),
+     "vector part only"),
+    (lambda q, v: np.asarray(v, float), "did not move"),
+])
+def test_rotate_typical_mistakes(wrong, hint):
+    _fails_with(EQ.check_rotate_vector(wrong), "hint:", hint)
+
+
+def test_rotate_stub():
+    assert EQ.check_rotate_vector(stub).status == "not implemented"
+
+
+# -- 08: slerp --------------------------------------------------------------------------
+
+def _slerp_textbook_guarded(q1, q2, t):
+    if q1 @ q2 < 0:
+        q2 = -q2
+    om = 2 * np.arctan2(np.linalg.norm(q1 - q2), np.linalg.norm(q1 + q2))
+    if om < 1e-7:
+        q = (1 - t) * q1 + t * q2
+        return q / np.linalg.norm(q)
+    return (np.sin((1 - t) * om) * q1 + np.sin(t * om) * q2) / np.sin(om)
+
+
+def test_slerp_reference_passes():
+    assert ES.check_slerp(lambda a, b, t: I.slerp(a, b, t))
+    assert ES.check_slerp(_slerp_textbook_guarded)
+    # returning -q instead of q is accepted (the same rotation)
+    assert ES.check_slerp(lambda a, b, t: -I.slerp(a, b, t))
+
+
+def _slerp_flip_only(q1, q2, t):
+    if q1 @ q2 < 0:
+        q2 = -q2
+    return I.slerp_naive(q1, q2, t)
+
+
+@pytest.mark.parametrize("wrong, label, hint", [
+    (_slerp_flip_only, "keys 1e-9 rad apart", "NaN"),
+    (lambda a, b, t: I.slerp(a, b, t, shortest=False), "q1 . q2 < 0", "long way round"),
+    (lambda a, b, t: I.slerp(a, b, 1 - t), "t = 0 gives q1", "wrong way"),
+    (lambda a, b, t: I.nlerp(a, b, t), "random", "that is nlerp"),  # right at t = 1/2 (same midpoint)
+    (lambda a, b, t: (1 - t) * a + t * b, "halfway", "not a unit quaternion"),
+])
+def test_slerp_typical_mistakes(wrong, label, hint):
+    r = ES.check_slerp(wrong)
+    _fails_with(r, "hint:", hint)
+    assert label in r.message
+
+
+def test_slerp_stub():
+    assert ES.check_slerp(stub).status == "not implemented"
+
+
+# -- 09: axis-angle and lerp_angle -------------------------------------------------------
+
+def _aa_acos(q):
+    q = np.asarray(q, float)
+    if q[0] < 0:
+        q = -q
+    v = q[1:]
+    r = np.linalg.norm(v)
+    return (v / r if r else np.array([1.0, 0, 0])), 2 * np.arccos(min(q[0], 1.0))
+
+
+def test_axis_angle_reference_passes():
+    assert ER.check_axis_angle_from_quaternion(lambda q: R.axis_angle_from_quaternion(q))
+    # at the identity any unit axis is right
+    def any_axis(q):
+        axis, angle = R.axis_angle_from_quaternion(q)
+        return (np.array([0.0, 0.0, 1.0]) if angle == 0 else axis), angle
+    assert ER.check_axis_angle_from_quaternion(any_axis)
+
+
+@pytest.mark.parametrize("wrong, label, hint", [
+    (lambda q: (q[1:] / np.linalg.norm(q[1:]), 2 * np.arctan2(np.linalg.norm(q[1:]), q[0])), "identity", "undefined"),
+    (lambda q: ((q[1:] / np.linalg.norm(q[1:])) if np.linalg.norm(q[1:]) else np.array([1.0, 0, 0]),
+                2 * np.arctan2(np.linalg.norm(q[1:]), q[0])), "s < 0", "angle > pi"),
+    (lambda q: (q[1:] if np.linalg.norm(q[1:]) else np.array([1.0, 0, 0]),
+                2 * np.arctan2(np.linalg.norm(q[1:]), abs(q[0]))), "60 deg", "normalise the axis"),
+    (_aa_acos, "tiny angle", "atan2"),
+])
+@pytest.mark.filterwarnings("ignore:invalid value encountered in divide:RuntimeWarning")
+def test_axis_angle_typical_mistakes(wrong, label, hint):
+    r = ER.check_axis_angle_from_quaternion(wrong)
+    _fails_with(r, "hint:", hint)
+    assert label in r.message
+
+
+def test_axis_angle_bad_return_and_stub():
+    r = ER.check_axis_angle_from_quaternion(lambda q: q)
+    assert not r and "pair (axis, angle)" in r.message
+    assert ER.check_axis_angle_from_quaternion(stub).status == "not implemented"
+
+
+def test_lerp_angle():
+    assert ER.check_lerp_angle(lambda a, b, t: a + t * R.wrap_angle(b - a))
+    # an answer 2 pi off is the same angle
+    assert ER.check_lerp_angle(lambda a, b, t: a + t * R.wrap_angle(b - a) + 2 * np.pi)
+    r = ER.check_lerp_angle(lambda a, b, t: (1 - t) * a + t * b)
+    _fails_with(r, "across 180", "hint:", "Wrap the difference")
+    assert ER.check_lerp_angle(stub).status == "not implemented"
