@@ -17,6 +17,7 @@ function                    what it is
 :func:`polar_lerp`          that lerp pulled back to the nearest rotation: right path,
                             wrong (non-constant) speed
 :func:`lerp_euler`          lerp of Euler angles: a rotation, usually the wrong path
+:func:`piecewise_lerp_euler`  the same through a sequence of keys (what naive keyframing does)
 :func:`axis_angle_interpolate`  the lecture's axis-angle scheme (unit-axis fix): not slerp
 :func:`lerp`, :func:`nlerp`  lerp of quaternions, and lerp then normalise
 :func:`slerp`               spherical linear interpolation: the geodesic at constant speed
@@ -24,6 +25,7 @@ function                    what it is
 :func:`piecewise_slerp`     slerp key to key: continuous, angular velocity jumps at keys
 :func:`squad`               Shoemake's spherical cubic: angular velocity continuous
 :func:`angular_velocity`    angular velocity of any sampled path of rotations
+:func:`angular_velocity_jumps`  jump of the angular velocity of a path at given times
 =========================  ==============================================================
 """
 
@@ -43,6 +45,7 @@ __all__ = [
     "lerp_matrices",
     "polar_lerp",
     "lerp_euler",
+    "piecewise_lerp_euler",
     "interpolate_axis_angle",
     "axis_angle_interpolate",
     "piecewise_slerp",
@@ -50,6 +53,7 @@ __all__ = [
     "squad",
     "angular_velocity",
     "angular_speed",
+    "angular_velocity_jumps",
 ]
 
 
@@ -193,7 +197,7 @@ def slerp_naive(q1, q2, t):
     q1 = _Q._q(q1, "q1")
     q2 = _Q._q(q2, "q2")
     t = as_float(t)[..., None]
-    with np.errstate(invalid="ignore", divide="ignore"):
+    with np.errstate(invalid="ignore", divide="ignore"):  # NaN quietly (q1 . q2 may round above 1)
         th = np.arccos(np.einsum("...i,...i->...", q1, q2))[..., None]
         return np.sin((1 - t) * th) / np.sin(th) * q1 + np.sin(t * th) / np.sin(th) * q2
 
@@ -241,6 +245,33 @@ def lerp_euler(e1, e2, t, seq, degrees=False):
     e2 = check_last(as_float(e2), (3,), "e2")
     t = as_float(t)
     return _R.matrix_from_euler((1.0 - t)[..., None] * e1 + t[..., None] * e2, seq, degrees=degrees)
+
+
+def piecewise_lerp_euler(key_angles, t, seq, degrees=False):
+    """Lerp Euler angles from key to key: keys ``(K, 3)`` reached at ``t = 0, 1, ..., K-1``.
+
+    What a keyframe system that stores Euler angles does with linear tangents. The
+    angles are used as given (no wrapping), so a key sequence that crosses +-180 deg
+    between keys turns the long way.
+
+    Parameters
+    ----------
+    key_angles : array_like, shape (K, 3)
+    t : array_like, shape (...)
+        In ``[0, K-1]`` (clipped).
+    seq : str
+        Convention (see :mod:`kinlab.rotations`).
+    degrees : bool
+
+    Returns
+    -------
+    ndarray, shape ``t.shape + (3, 3)``
+    """
+    E = check_last(as_float(key_angles), (3,), "key_angles")
+    if E.ndim != 2 or len(E) < 2:
+        raise ValueError(f"key_angles must have shape (K, 3) with K >= 2, got {E.shape}")
+    i, h = _segments(len(E), np.clip(as_float(t), 0, len(E) - 1))
+    return lerp_euler(E[i], E[i + 1], h, seq, degrees=degrees)
 
 
 def interpolate_axis_angle(axis1, angle1, axis2, angle2, t):
@@ -429,3 +460,55 @@ def angular_speed(path, t):
     """Magnitude of :func:`angular_velocity` (rad per unit ``t``), shape ``(..., T)``."""
     w = angular_velocity(path, t)
     return np.sqrt(np.einsum("...i,...i->...", w, w))
+
+
+def angular_velocity_jumps(path, t, h=1e-5, frame="world"):
+    r"""Jump of the angular velocity of a path at the times ``t`` (e.g. at the keys).
+
+    With one-sided differences on either side of each time,
+
+    .. math:: \omega^- = \frac{2}{h}\log\big(q(t)\,q(t-h)^{-1}\big),\qquad
+              \omega^+ = \frac{2}{h}\log\big(q(t+h)\,q(t)^{-1}\big)
+
+    (world frame; ``frame="body"`` puts the inverse on the left), the result is
+    :math:`\omega^+ - \omega^-`. A path whose angular velocity is continuous at ``t``
+    gives a jump of order ``h`` times its angular acceleration; piecewise slerp gives the
+    full change of velocity from one segment to the next.
+
+    Parameters
+    ----------
+    path : callable
+        ``path(t) -> (..., 4)`` unit quaternions (or ``(..., 3, 3)`` rotation matrices)
+        for times of shape ``(...)``, for example ``lambda t: squad(keys, t)``.
+    t : array_like, shape (K,)
+        Times at which to measure the jump.
+    h : float
+        Step of the one-sided differences.
+    frame : {"world", "body"}
+
+    Returns
+    -------
+    ndarray, shape (K, 3)
+        Radians per unit of ``t``.
+    """
+    t = np.atleast_1d(as_float(t))
+    if t.ndim != 1:
+        raise ValueError(f"t must be a 1-D array of times, got shape {t.shape}")
+    if not h > 0:
+        raise ValueError(f"h must be positive, got {h}")
+    if frame not in ("world", "body"):
+        raise ValueError(f"frame must be 'world' or 'body', got {frame!r}")
+    q = as_float(path(np.stack([t - h, t, t + h], axis=-1)))
+    if q.ndim >= 2 and q.shape[-2:] == (3, 3):
+        q = _R.quaternion_from_matrix(q)
+    q = _Q.check_unit(check_last(q, (4,), "path(t)"), "path(t)")
+    a, b, c = q[:, 0], q[:, 1], q[:, 2]
+    if frame == "world":
+        before = _Q.multiply(b, _Q.conjugate(a))
+        after = _Q.multiply(c, _Q.conjugate(b))
+    else:
+        before = _Q.multiply(_Q.conjugate(a), b)
+        after = _Q.multiply(_Q.conjugate(b), c)
+    w_before = 2.0 * _Q.log(_Q.canonical(before), normalize=True) / h
+    w_after = 2.0 * _Q.log(_Q.canonical(after), normalize=True) / h
+    return w_after - w_before

@@ -10,6 +10,9 @@ Submodules, all re-exported here:
 * :mod:`.cube`    a cube mapped by any 3x3 matrix: matrix lerp shrinking and shearing (notebook 04)
 * :mod:`.planar`  2-D: polygons, points, frames, arrows, the lecture's arm and its
   construction steps, shapes under composed transforms
+* :mod:`.keyframes` interpolation pictures: the handout's circle and sphere, lerp / nlerp /
+  slerp marker paths, key sequences, poses along a path (small multiples, animations),
+  angular-speed profiles, keyframed planar chains with floor and wall
 
 Functions return the artists they create so that widgets can move them in place
 (``set_data``, ``set_verts``) instead of re-plotting.
@@ -21,3 +24,4 @@ from .trees import *  # noqa: F401,F403
 from .gimbal import *  # noqa: F401,F403
 from .cube import *  # noqa: F401,F403
 from .planar import *  # noqa: F401,F403
+from .keyframes import *  # noqa: F401,F403

@@ -7,12 +7,15 @@ control calls the explorer's ``update(**values)``, which moves the existing arti
 in a notebook shows the widget; ``explorer.figure`` is the figure itself for static use.
 
 Explorers: :class:`ArmExplorer` and :class:`ArmStepsExplorer` (notebook 01, module
-:mod:`.arm`), :class:`~kinlab.widgets.gimbal.GimbalExplorer` (notebook 05).
+:mod:`.arm`), :class:`~kinlab.widgets.gimbal.GimbalExplorer` (notebook 05),
+:class:`~kinlab.widgets.slerp.SlerpExplorer` (notebook 08).
 """
 
 from .base import Explorer, angle_slider, float_slider
 from .arm import ArmExplorer, ArmStepsExplorer
 from .gimbal import *  # noqa: F401,F403
 from .gimbal import __all__ as _gimbal_all
+from .slerp import SlerpExplorer, key_quaternion
 
-__all__ = ["Explorer", "angle_slider", "float_slider", "ArmExplorer", "ArmStepsExplorer"] + list(_gimbal_all)
+__all__ = (["Explorer", "angle_slider", "float_slider", "ArmExplorer", "ArmStepsExplorer",
+            "SlerpExplorer", "key_quaternion"] + list(_gimbal_all))
