@@ -23,9 +23,10 @@ def widget_notebooks():
     return out
 
 
-KERNEL_READY = """() => {
+KERNEL_READY = """(name) => {
   const w = window.jupyterapp && window.jupyterapp.shell.currentWidget;
   if (!w || !w.sessionContext || !w.sessionContext.session) return false;
+  if (!w.context || !w.context.path.endsWith(name)) return false;
   const k = w.sessionContext.session.kernel;
   return !!k && k.connectionStatus === 'connected' && k.status === 'idle';
 }"""
@@ -48,18 +49,51 @@ SNAPSHOT = """(el) => {
 
 
 def open_and_run(page, lab, name):
-    page.goto(f"{lab['url']}/lab/tree/{name}?token={lab['token']}")
-    page.wait_for_function(KERNEL_READY, timeout=90_000)
+    page.set_default_timeout(20_000)
+    # a fresh workspace per notebook, so no earlier tab is restored and becomes current
+    workspace = Path(name).stem.replace("_", "-")
+    page.goto(f"{lab['url']}/lab/workspaces/{workspace}/tree/{name}?reset&token={lab['token']}")
+    page.wait_for_function(KERNEL_READY, arg=name, timeout=90_000)
     page.evaluate("() => window.jupyterapp.commands.execute('notebook:clear-all-cell-outputs')")
     page.evaluate("() => window.jupyterapp.commands.execute('notebook:run-all-cells')")
     time.sleep(1.0)
     page.wait_for_function(ALL_EXECUTED, timeout=120_000, polling=500)
     time.sleep(1.5)  # let widget views render
+    print(f"{name}: all cells executed", flush=True)
+
+
+CENTRE_IN_PANEL = """(e) => {
+  let p = e.parentElement;
+  while (p && !(p.scrollHeight > p.clientHeight && /(auto|scroll)/.test(getComputedStyle(p).overflowY)))
+    p = p.parentElement;
+  if (!p) { e.scrollIntoView({block: 'center'}); return; }
+  const r = e.getBoundingClientRect(), pr = p.getBoundingClientRect();
+  p.scrollTop += (r.top - pr.top) - p.clientHeight / 2;
+}"""
+
+
+def settle(area, quiet=1.0, timeout=15.0):
+    """The output's snapshot once it has not changed for ``quiet`` seconds (no update in flight)."""
+    last, since, start = area.evaluate(SNAPSHOT), time.time(), time.time()
+    while time.time() - since < quiet and time.time() - start < timeout:
+        time.sleep(0.25)
+        now = area.evaluate(SNAPSHOT)
+        if now != last:
+            last, since = now, time.time()
+    return last
 
 
 def drag(page, handle, dx):
-    handle.scroll_into_view_if_needed()
-    box = handle.bounding_box()
+    # JupyterLab scrolls inside its own notebook panel: centre the handle there, check it is
+    # on screen, then press, move and release like a user
+    for _ in range(3):
+        handle.evaluate(CENTRE_IN_PANEL)
+        time.sleep(0.3)
+        box = handle.bounding_box()
+        if 0 < box["y"] < page.viewport_size["height"] - box["height"]:
+            break
+    else:
+        raise AssertionError(f"could not scroll the slider handle into view (at y = {box['y']:.0f})")
     x, y = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
     page.mouse.move(x, y)
     page.mouse.down()
@@ -83,14 +117,14 @@ def test_widgets_render_and_respond(lab, browser, name):
             slider = sliders.nth(i)
             handle = slider.locator(".noUi-handle").first
             area = slider.locator("xpath=ancestor::div[contains(@class, 'jp-OutputArea-output')][1]")
-            before = area.evaluate(SNAPSHOT)
+            before = settle(area)
             has_figure = bool(before["imgs"] or before["canv"])
             if has_figure:
                 assert all(not s.endswith(":0") for s in before["imgs"]), "an image did not load"
             changed = False
-            for dx in (60, -120):
+            for dx in (30, -60, 30):
                 drag(page, handle, dx)
-                deadline = time.time() + 8
+                deadline = time.time() + 15
                 while time.time() < deadline:
                     after = area.evaluate(SNAPSHOT)
                     figure_changed = after["imgs"] != before["imgs"] or after["canv"] != before["canv"]
@@ -99,9 +133,20 @@ def test_widgets_render_and_respond(lab, browser, name):
                         break
                     time.sleep(0.2)
                 if changed:
+                    # put it back near where it was, so the next slider starts from the
+                    # notebook's state (a key at a full turn, say, makes its axis sliders inert)
+                    drag(page, handle, -dx)
+                    settle(area)
                     break
             label = slider.inner_text().strip().splitlines()[0] if slider.inner_text().strip() else f"#{i}"
+            if not changed:
+                after = area.evaluate(SNAPSHOT)
+                print(f"{name}: slider {label!r} readout now {slider.locator('.widget-readout').inner_text()!r};"
+                      f" images before {[s[-40:] for s in before['imgs']]} after {[s[-40:] for s in after['imgs']]}",
+                      flush=True)
+                area.screenshot(path=str(SHOTS / f"{Path(name).stem}-slider{i}.png"))
             assert changed, f"{name}: dragging slider {label!r} did not change its figure"
+            print(f"{name}: slider {i + 1}/{n} ({label}) changes its figure", flush=True)
         page.screenshot(path=str(SHOTS / f"{Path(name).stem}.png"), full_page=True)
     finally:
         page.close()

@@ -48,7 +48,7 @@ class SlerpExplorer(Explorer):
     current ``t`` the angle turned from key 1 by nlerp and slerp and ``|lerp(t)|``.
     """
 
-    def __init__(self, angle1=0.0, azimuth1=0.0, elevation1=90.0, angle2=150.0, azimuth2=30.0,
+    def __init__(self, angle1=30.0, azimuth1=0.0, elevation1=60.0, angle2=150.0, azimuth2=30.0,
                  elevation2=40.0, t=0.5, no_flip=False, samples=61, size=(10.5, 5.2), dpi=90):
         import ipywidgets as w
 
