@@ -48,7 +48,7 @@ def test_every_notebook_with_exercises_has_a_solution_and_a_checker():
         nb = nbformat.read(path, as_version=4)
         sources = [c.source for c in nb.cells if c.cell_type == "code"]
         n = sum(s.count(student.BEGIN) for s in sources)
-        checks = sum(len(re.findall(r"^\s*(?:_ = )?check_\w+\(", s, re.M)) for s in sources)
+        checks = sum(len(re.findall(r"^\s*(?:_ = )?(?:\w+\.)?check_\w+\(", s, re.M)) for s in sources)
         if n:
             assert checks >= n, f"{path.name}: {n} solutions but {checks} checker calls"
 

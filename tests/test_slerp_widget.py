@@ -37,7 +37,7 @@ def test_explorer_is_an_explorer_with_the_controls():
 
 
 def test_flip_and_long_way_60_vs_300():
-    e = SlerpExplorer(angle2=300.0, azimuth2=0.0, elevation2=90.0, t=0.5)
+    e = SlerpExplorer(angle1=0.0, elevation1=90.0, angle2=300.0, azimuth2=0.0, elevation2=90.0, t=0.5)
     st = e.state
     assert st["dot"] < 0 and st["flipped"]
     assert np.degrees(st["travel"]) == pytest.approx(60.0)
@@ -51,7 +51,7 @@ def test_flip_and_long_way_60_vs_300():
 
 
 def test_t_moves_along_and_lerp_leaves_the_sphere():
-    e = SlerpExplorer(angle2=120.0, t=0.0)
+    e = SlerpExplorer(angle1=0.0, elevation1=90.0, angle2=120.0, t=0.0)
     assert e.state["slerp_angle"] == pytest.approx(0.0, abs=1e-12)
     assert e.state["lerp_norm"] == pytest.approx(1.0)
     e.set(t=0.5)
@@ -65,7 +65,7 @@ def test_t_moves_along_and_lerp_leaves_the_sphere():
 
 
 def test_speed_panel_is_relative_to_slerp():
-    e = SlerpExplorer(angle2=170.0, azimuth2=0.0, elevation2=90.0)
+    e = SlerpExplorer(angle1=0.0, elevation1=90.0, angle2=170.0, azimuth2=0.0, elevation2=90.0)
     sl = e.speed_lines["slerp"].get_ydata()
     nl = e.speed_lines["nlerp"].get_ydata()
     np.testing.assert_allclose(sl, 1.0, rtol=1e-6)
@@ -89,7 +89,7 @@ def test_edge_cases_do_not_raise():
 
 
 def test_redraw_moves_pixels_and_is_reproducible():
-    e = SlerpExplorer(angle2=150.0, t=0.2)
+    e = SlerpExplorer(angle1=0.0, elevation1=90.0, angle2=150.0, t=0.2)
     a = _pixels(e)
     e.set(t=0.8)
     b = _pixels(e)
@@ -100,7 +100,7 @@ def test_redraw_moves_pixels_and_is_reproducible():
 
 
 def test_blit_matches_a_full_draw_closely():
-    e = SlerpExplorer(angle2=150.0, t=0.6)
+    e = SlerpExplorer(angle1=0.0, elevation1=90.0, angle2=150.0, t=0.6)
     blit = _pixels(e)
     buf = io.BytesIO()
     e.figure.savefig(buf, format="png", dpi=e.figure.dpi)  # a full draw of the same figure
