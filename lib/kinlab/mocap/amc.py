@@ -1,0 +1,269 @@
+"""Reading and writing Acclaim motion files (AMC).
+
+An AMC file is a header (comment lines starting with ``#`` and keywords such as
+``:FULLY-SPECIFIED`` and ``:DEGREES``) followed by frames: a line holding only the frame
+number, then one line per bone with dofs, ``bone v1 v2 ...``, the values in the
+ASF's dof order (the root's in its ``order``). There is no frame count, no frame rate and
+no end marker; frame numbers may start anywhere; bones without dofs are absent.
+
+Reading is done in two passes. The fast pass takes the whole file at once: it learns the
+bone order from the first frame, checks every line against that layout with list
+operations, and converts every number in one go. Whenever anything does not fit (a
+malformed line, but also a legal file whose bones change order between frames) the
+careful pass reads the file line by line: it accepts exactly the same files and, for a
+malformed one, raises :class:`~kinlab.mocap.ParseError` at the first bad line.
+
+Values are never clipped to the ASF limits and never wrapped.
+"""
+
+from __future__ import annotations
+
+import math
+import operator
+import re
+from itertools import chain
+from pathlib import Path
+from typing import Dict, List, Optional
+
+import numpy as np
+
+from .errors import ParseError
+from .skeleton import Motion, Skeleton
+
+__all__ = ["read_amc", "parse_amc", "write_amc", "format_amc"]
+
+_NUMBER = re.compile(rb"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?\Z")
+_INT = re.compile(rb"[+-]?\d+\Z")
+_NONFINITE = {b"nan", b"inf", b"infinity"}
+
+
+def _text(tok: bytes) -> str:
+    return tok.decode("utf-8", "surrogateescape")
+
+
+def _header_end(rows) -> int:
+    """Index of the first row that is neither blank, a comment nor a keyword."""
+    for k, toks in enumerate(rows):
+        if toks and not toks[0].startswith(b"#") and not toks[0].startswith(b":"):
+            return k
+    return len(rows)
+
+
+def _header_lines(lines, h) -> List[str]:
+    return [_text(lines[k]).strip() for k in range(h) if lines[k].strip()]
+
+
+def parse_amc(data, skeleton: Skeleton, fps: float = 120.0, path="<string>") -> Motion:
+    """Parse AMC text or bytes (see :func:`read_amc`); ``path`` is used in messages."""
+    if isinstance(data, str):
+        data = data.encode("utf-8", "surrogateescape")
+    if not isinstance(skeleton, Skeleton):
+        raise TypeError(f"skeleton must be a Skeleton (from read_asf), got {type(skeleton).__name__}")
+    fps = float(fps)
+    if not math.isfinite(fps) or fps <= 0:
+        raise ValueError(f"fps must be a positive number, got {fps!r}")
+    lines = data.splitlines()
+    rows = list(map(bytes.split, lines))
+    h = _header_end(rows)
+    header = _header_lines(lines, h)
+    # float() and int() read "1_0" as 10; the careful pass rejects it, so keep such files there
+    fast = None if data.count(b"_") > sum(lines[k].count(b"_") for k in range(h)) else _parse_fast(rows, h, skeleton)
+    if fast is not None:
+        frames, channels = fast
+    else:
+        frames, channels = _parse_careful(rows, h, skeleton, path)
+    return Motion(skeleton, channels, frames, fps, header)
+
+
+def _parse_fast(rows, h, skeleton):
+    """The whole-file pass: ``None`` when anything does not fit the first frame's layout."""
+    body = rows[h:]
+    while body and not body[-1]:
+        body.pop()
+    if not body or len(body[0]) != 1:
+        return None
+    # the first frame's layout: bone rows until the next single-token row
+    layout = []
+    for toks in body[1:]:
+        if len(toks) <= 1:
+            break
+        layout.append(toks[0])
+    B = len(layout)
+    names = [_text(t) for t in layout]
+    want = skeleton.dof_bones
+    if B != len(want) or set(names) != set(want):
+        return None
+    period = B + 1
+    if len(body) % period:
+        return None
+    F = len(body) // period
+    dofs = [len(skeleton.bones[n].dof) for n in names]
+    if list(map(len, body)) != ([1] + [n + 1 for n in dofs]) * F:
+        return None
+    firsts = list(map(operator.itemgetter(0), body))
+    for j, name in enumerate(layout):
+        if firsts[j + 1::period].count(name) != F:
+            return None
+    frame_toks = firsts[0::period]
+    if not all(map(_INT.match, frame_toks)):
+        return None
+    frames = np.array(list(map(int, frame_toks)), dtype=np.int64)
+    flat = list(chain.from_iterable(body))
+    V = sum(dofs)
+    # positions of the values inside one frame's tokens: skip the frame number and names
+    offs = []
+    k = 1
+    for n in dofs:
+        offs.extend(range(k + 1, k + 1 + n))
+        k += n + 1
+    K = k
+    idx = (np.arange(F)[:, None] * K + np.asarray(offs)[None, :]).ravel().tolist()
+    vals = operator.itemgetter(*idx)(flat) if len(idx) > 1 else tuple(flat[i] for i in idx)
+    try:
+        values = np.array(list(map(float, vals)), dtype=np.float64).reshape(F, V)
+    except ValueError:
+        return None
+    if not np.all(np.isfinite(values)):  # float() also reads nan, inf and infinity
+        return None
+    channels = {}
+    c = 0
+    for name, n in zip(names, dofs):
+        channels[name] = values[:, c:c + n]
+        c += n
+    return frames, channels
+
+
+def _parse_careful(rows, h, skeleton: Skeleton, path):
+    """The line-by-line pass: the same result as the fast pass, or a ParseError."""
+    want = skeleton.dof_bones
+    bones = skeleton.bones
+    store: Dict[str, List[float]] = {n: [] for n in want}
+    frames: List[int] = []
+    current: Optional[Dict[str, int]] = None
+    frame_line = 0
+
+    def fail(reason, line):
+        raise ParseError(reason, path, line)
+
+    def close(line_of_frame):
+        missing = [n for n in want if n not in current]
+        if missing:
+            more = f" (and {len(missing) - 1} more)" if len(missing) > 1 else ""
+            fail(f"frame {frames[-1]} has no line for bone {missing[0]!r}{more}: expected one line for each "
+                 f"bone with dofs in every frame", line_of_frame)
+
+    for k in range(h, len(rows)):
+        toks = rows[k]
+        ln = k + 1
+        if not toks:
+            continue
+        first = toks[0]
+        if first.startswith(b"#"):
+            continue
+        if first.startswith(b":"):
+            fail(f"keyword {_text(first)!r} after the first frame: keywords belong in the header", ln)
+        if len(toks) == 1 and _INT.match(first):
+            if current is not None:
+                close(frame_line)
+            frames.append(int(first))
+            current = {}
+            frame_line = ln
+            continue
+        name = _text(first)
+        if current is None:
+            if len(toks) == 1:
+                fail(f"expected a frame number (an integer), got {name!r}", ln)
+            fail(f"expected a frame number (an integer) before the first bone line, got {name!r}", ln)
+        if name not in bones:
+            if len(toks) == 1 and _NUMBER.match(first):
+                fail(f"expected a frame number (an integer) or a bone line, got {name!r}", ln)
+            fail(f"unknown bone {name!r}: the skeleton has no bone of that name", ln)
+        dof = bones[name].dof
+        if not dof:
+            fail(f"bone {name!r} has no dof in the skeleton, so it takes no values", ln)
+        if name in current:
+            fail(f"bone {name!r} appears twice in frame {frames[-1]} (first on line {current[name]})", ln)
+        got = len(toks) - 1
+        if got != len(dof):
+            fail(f"bone {name!r} needs {len(dof)} value{'s' if len(dof) != 1 else ''} ({' '.join(dof)}), "
+                 f"got {got}", ln)
+        vals = []
+        for d, t in zip(dof, toks[1:]):
+            if _NUMBER.match(t):
+                v = float(t)
+                if not math.isfinite(v):
+                    fail(f"bone {name!r} {d}: {_text(t)!r} is not a finite number", ln)
+            elif t.lower().lstrip(b"+-") in _NONFINITE:
+                fail(f"bone {name!r} {d}: {_text(t)!r} is not a finite number", ln)
+            else:
+                fail(f"bone {name!r} {d}: expected a number, got {_text(t)!r}", ln)
+            vals.append(v)
+        store[name].extend(vals)
+        current[name] = ln
+    if current is None:
+        last = max(1, len(rows))
+        if not any(rows):
+            fail("the file is empty: expected an AMC header and frames (a frame number line, then one "
+                 "line per bone)", last)
+        fail("no frames: expected a frame number line followed by one line per bone", last)
+    close(frame_line)
+    F = len(frames)
+    channels = {n: np.array(store[n], dtype=np.float64).reshape(F, len(bones[n].dof)) for n in want}
+    return np.array(frames, dtype=np.int64), channels
+
+
+def read_amc(path, skeleton: Skeleton, fps: float = 120.0) -> Motion:
+    """Read an Acclaim AMC motion file.
+
+    Parameters
+    ----------
+    path : str or path-like
+    skeleton : Skeleton
+        The clip's skeleton (from :func:`read_asf`): it gives each bone's dofs.
+    fps : float
+        Frames per second (AMC files do not record it; CMU captured at 120 Hz).
+
+    Returns
+    -------
+    Motion
+        ``channels[name]`` is an ``(F, n)`` array of the file's values in dof order;
+        ``frame_numbers`` as written in the file.
+
+    Raises
+    ------
+    ParseError
+        For every malformed file, naming the file, the line and what was expected: a
+        bone line with too few or too many values, a value that is not a finite number,
+        an unknown bone, a bone twice in one frame, a frame without a bone, no frames.
+    OSError
+        When the file cannot be read.
+    """
+    return parse_amc(Path(path).read_bytes(), skeleton, fps, path)
+
+
+def format_amc(motion: Motion) -> str:
+    """The AMC text of ``motion`` (LF line ends); :func:`parse_amc` gives it back exactly.
+
+    Values are written with ``repr`` (the shortest text that reads back as the same
+    float), in the skeleton's bone order, after the motion's header lines.
+    """
+    skel = motion.skeleton
+    names = skel.dof_bones
+    F = motion.num_frames
+    values = np.concatenate([motion.channels[n] for n in names], axis=1) if F else np.zeros((0, 0))
+    if not np.all(np.isfinite(values)):
+        bad = next(n for n in names if not np.all(np.isfinite(motion.channels[n])))
+        raise ValueError(f"channels[{bad!r}] holds NaN or infinity, which an AMC file cannot store")
+    head = "".join(h + "\n" for h in motion.header)
+    if F == 0:
+        return head
+    frame = "{}\n" + "".join(n + " {!r}" * len(skel.bones[n].dof) + "\n" for n in names)
+    cells = np.empty((F, 1 + values.shape[1]), dtype=object)
+    cells[:, 0] = motion.frame_numbers.tolist()
+    cells[:, 1:] = values.tolist()
+    return head + (frame * F).format(*cells.ravel().tolist())
+
+
+def write_amc(motion: Motion, path) -> None:
+    """Write ``motion`` as an AMC file (LF line ends); reading it gives it back exactly."""
+    Path(path).write_bytes(format_amc(motion).encode("utf-8", "surrogateescape"))

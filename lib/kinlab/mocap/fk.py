@@ -1,0 +1,364 @@
+r"""Forward kinematics of whole clips, vectorised over frames, and re-rooting.
+
+The formulas (``shared/mocap/CONVENTIONS.md`` section 6; column vectors, y up):
+
+* the bone's local frame ``C_b`` from ``axis ax ay az XYZ``: ``C = R_z(az) R_y(ay) R_x(ax)``;
+* the AMC rotation ``M_b`` with the first dof token applied first
+  (``dof rx ry rz``: ``M = R_z(rz) R_y(ry) R_x(rx)``; missing rotations are 0);
+* the root: ``G_root = O M_root`` (``O`` from ``orientation``, the identity in CMU files;
+  ``order TX TY TZ RX RY RZ`` gives ``M_root = R_z R_y R_x``) at ``position + (TX, TY, TZ)``;
+* every other bone: :math:`G_b = G_{parent}\, C_b M_b C_b^{-1}` and
+  :math:`e_b = e_{parent} + G_b\,(L_b\, d_b)`, with ``e_root`` the root position.
+
+``G_b`` is the bone's global rotation: it takes the rest-pose (world) direction of
+anything fixed to the bone to its direction in the frame. ``e_b`` is the bone's END point.
+
+The loop runs over bones only; every step is one NumPy operation on all frames.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Dict, Optional, Tuple
+
+import numpy as np
+
+from ..rotations import matrix_from_euler
+from .skeleton import ROTATION_DOFS, TRANSLATION_DOFS, Motion, Skeleton, euler_seq
+
+__all__ = [
+    "FKResult",
+    "forward_kinematics",
+    "forward_kinematics_rerooted",
+    "rerooted_hierarchy",
+    "rest_pose",
+    "axis_matrix",
+    "local_rotations",
+]
+
+_AX = "xyz"
+
+
+def axis_matrix(angles, order="XYZ", degrees=True) -> np.ndarray:
+    """``C`` of an ASF ``axis`` line: the rotations in ``order``, the first applied first.
+
+    ``axis_matrix((ax, ay, az), "XYZ") == R_z(az) @ R_y(ay) @ R_x(ax)``.
+    """
+    a = np.asarray(angles, dtype=np.float64)
+    perm = [_AX.index(c) for c in order.lower()]
+    return matrix_from_euler(a[..., perm], euler_seq(order), degrees=degrees)
+
+
+def _axis_matrices(skeleton: Skeleton, names) -> Dict[str, np.ndarray]:
+    """``C_b`` of the given bones, one matrix_from_euler call per axis order."""
+    groups: Dict[str, list] = {}
+    for n in names:
+        groups.setdefault(skeleton.bones[n].axis_order, []).append(n)
+    out = {}
+    for order, members in groups.items():
+        C = axis_matrix(np.array([skeleton.bones[n].axis for n in members]), order, skeleton.degrees)
+        out.update(zip(members, C))
+    return out
+
+
+def _rotation_layout(tokens) -> Tuple[str, list]:
+    """An Euler sequence and the source column (or None for 0) of each of its 3 angles.
+
+    Rotation tokens in x < y < z order (``rx rz``, ``ry``, ...) pad to ``"xyz"``; other
+    orders keep their order (``rz rx`` -> ``"zyx"`` with the missing y in the middle).
+    """
+    axes = [t[-1] for t in tokens]
+    if axes == sorted(axes):
+        return "xyz", [axes.index(c) if c in axes else None for c in _AX]
+    if len(axes) == 3:
+        return "".join(axes), [0, 1, 2]
+    if len(axes) == 2:
+        missing = next(c for c in _AX if c not in axes)
+        return axes[0] + missing + axes[1], [0, None, 1]
+    raise AssertionError(tokens)  # pragma: no cover - one token is always sorted
+
+
+def _check_motion(skeleton: Skeleton, motion: Motion):
+    if not isinstance(motion, Motion):
+        raise TypeError(f"motion must be a Motion (from read_amc), got {type(motion).__name__}")
+    for n in skeleton.dof_bones:
+        a = motion.channels.get(n)
+        if a is None or a.shape[1:] != (len(skeleton.bones[n].dof),):
+            raise ValueError(f"the motion does not fit the skeleton: bone {n!r} needs {len(skeleton.bones[n].dof)} "
+                             f"channels ({' '.join(skeleton.bones[n].dof)})")
+        bad = [d for d in skeleton.bones[n].dof if d in TRANSLATION_DOFS] if n != "root" else []
+        if bad:
+            raise ValueError(f"bone {n!r} has the translation dof {bad[0]!r}; forward_kinematics supports "
+                             "rotation dofs (rx ry rz) only, as used by every CMU file")
+
+
+def _bone_rotations(skeleton: Skeleton, motion: Motion, names) -> Dict[str, np.ndarray]:
+    """``M_b (F, 3, 3)`` for the given bones, one matrix_from_euler call per Euler sequence."""
+    F = motion.num_frames
+    groups: Dict[str, list] = {}
+    for n in names:
+        dof = skeleton.bones[n].dof
+        rot = [(i, d) for i, d in enumerate(dof) if d in ROTATION_DOFS]
+        if not rot:
+            continue
+        seq, src = _rotation_layout([d for _, d in rot])
+        groups.setdefault(seq, []).append((n, [None if s is None else rot[s][0] for s in src]))
+    out = {}
+    for seq, members in groups.items():
+        ang = np.zeros((len(members), F, 3))
+        for k, (n, cols) in enumerate(members):
+            ch = motion.channels[n]
+            for j, c in enumerate(cols):
+                if c is not None:
+                    ang[k, :, j] = ch[:, c]
+        M = matrix_from_euler(ang, seq, degrees=motion.degrees)
+        for k, (n, _) in enumerate(members):
+            out[n] = M[k]
+    return out
+
+
+def _root_transform(skeleton: Skeleton, motion: Motion):
+    """Root position ``(F, 3)`` and rotation ``G_root (F, 3, 3)``."""
+    F = motion.num_frames
+    rt = skeleton.root
+    ch = motion.channels["root"]
+    pos = np.broadcast_to(rt.position, (F, 3)).copy()
+    rot = []
+    for i, t in enumerate(rt.order):
+        if t[0] == "T":
+            pos[:, _AX.index(t[1].lower())] += ch[:, i]
+        else:
+            rot.append((i, t.lower()))
+    if rot:
+        seq, src = _rotation_layout([d for _, d in rot])
+        ang = np.zeros((F, 3))
+        for j, s in enumerate(src):
+            if s is not None:
+                ang[:, j] = ch[:, rot[s][0]]
+        G = matrix_from_euler(ang, seq, degrees=motion.degrees)
+    else:
+        G = np.broadcast_to(np.eye(3), (F, 3, 3)).copy()
+    if np.any(rt.orientation != 0):
+        O = axis_matrix(rt.orientation, rt.axis, skeleton.degrees)
+        G = np.matmul(O, G)
+    return pos, G
+
+
+class FKResult(Mapping):
+    """Joint positions and global rotations of a clip (what :func:`forward_kinematics` returns).
+
+    A mapping from ``"root"`` and each bone name to an ``(F, 3)`` array: the root's
+    position and each bone's END point.
+
+    Attributes
+    ----------
+    names : tuple of str
+        ``skeleton.bone_names`` (root first, parents before children).
+    positions : ndarray (F, J, 3)
+        All joints, in ``names`` order (``positions[k]`` is one frame's stick figure).
+    rotations : dict name -> ndarray (F, 3, 3)
+        Global rotation ``G`` of each bone (``"root"`` included).
+    parents : tuple of int
+        Index of each joint's parent in ``names`` (-1 for the root): the stick figure's
+        segments are ``positions[:, parents[j]] -> positions[:, j]``.
+    skeleton, frame_numbers, fps
+        From the skeleton and motion.
+    """
+
+    def __init__(self, skeleton: Skeleton, joint_positions: np.ndarray, joint_rotations: np.ndarray,
+                 frame_numbers=None, fps: float = 120.0):
+        self.skeleton = skeleton
+        self.names = skeleton.bone_names
+        self._index = {n: j for j, n in enumerate(self.names)}
+        self._P = joint_positions   # (J, F, 3), each joint contiguous
+        self._G = joint_rotations   # (J, F, 3, 3)
+        self.positions = np.swapaxes(self._P, 0, 1)
+        self.rotations = {n: self._G[j] for j, n in enumerate(self.names)}
+        self.parents = tuple(-1 if n == "root" else self._index[skeleton.parent(n)] for n in self.names)
+        F = joint_positions.shape[1]
+        self.frame_numbers = np.arange(1, F + 1) if frame_numbers is None else np.asarray(frame_numbers)
+        self.fps = float(fps)
+
+    def __getitem__(self, name):
+        try:
+            return self._P[self._index[name]]
+        except KeyError:
+            raise KeyError(f"no joint {name!r}; joints are 'root' and the bone names") from None
+
+    def __iter__(self):
+        return iter(self.names)
+
+    def __len__(self):
+        return len(self.names)
+
+    @property
+    def num_frames(self) -> int:
+        return self._P.shape[1]
+
+    def index(self, name: str) -> int:
+        """Position of ``name`` in ``names`` (the J axis of ``positions``)."""
+        return self._index[name]
+
+    def frame(self, k: int) -> np.ndarray:
+        """The ``(J, 3)`` joint positions of frame ordinal ``k`` (0-based)."""
+        return self._P[:, k]
+
+    def __repr__(self):
+        return f"FKResult({len(self.names)} joints x {self.num_frames} frames)"
+
+
+def forward_kinematics(skeleton: Skeleton, motion: Motion) -> FKResult:
+    """Joint positions and global rotations of every frame of a clip.
+
+    Parameters
+    ----------
+    skeleton : Skeleton
+    motion : Motion
+        Its channels must fit ``skeleton`` (usually ``motion.skeleton is skeleton``).
+
+    Returns
+    -------
+    FKResult
+        ``fk["root"]`` the root position ``(F, 3)``; ``fk[name]`` the END point of each
+        bone ``(F, 3)``; ``fk.rotations[name]`` its global rotation ``(F, 3, 3)``. Raw
+        ASF length units (multiply by :data:`~kinlab.mocap.CMU_METRES_PER_UNIT` for metres).
+
+    Notes
+    -----
+    One NumPy operation per bone covers all frames: ``G_parent @ C`` and ``@ C^T`` are
+    plain matrix products on the stacked rows, ``@ M`` a stacked 3x3 product.
+    """
+    _check_motion(skeleton, motion)
+    names = skeleton.bone_names
+    F = motion.num_frames
+    J = len(names)
+    P = np.empty((J, F, 3))
+    G = np.empty((J, F, 3, 3))
+    P[0], G[0] = _root_transform(skeleton, motion)
+    Ms = _bone_rotations(skeleton, motion, names[1:])
+    Cs = _axis_matrices(skeleton, list(Ms))
+    index = {n: j for j, n in enumerate(names)}
+    for j in range(1, J):
+        n = names[j]
+        b = skeleton.bones[n]
+        p = index[skeleton.parent(n)]
+        Gp = G[p]
+        M = Ms.get(n)
+        if M is None:             # no rotation dof: C I C^-1 = I
+            G[j] = Gp
+        else:
+            C = Cs[n]
+            GpC = (Gp.reshape(F * 3, 3) @ C).reshape(F, 3, 3)
+            np.matmul(GpC, M, out=G[j])
+            G[j] = (G[j].reshape(F * 3, 3) @ C.T).reshape(F, 3, 3)
+        np.add(P[p], (G[j].reshape(F * 3, 3) @ b.offset).reshape(F, 3), out=P[j])
+    return FKResult(skeleton, P, G, motion.frame_numbers, motion.fps)
+
+
+def rest_pose(skeleton: Skeleton) -> FKResult:
+    """FK of one frame with every channel 0: the ASF's rest pose, root at the origin."""
+    return forward_kinematics(skeleton, Motion.zeros(skeleton, 1))
+
+
+def local_rotations(skeleton: Skeleton, motion: Motion) -> Dict[str, Optional[np.ndarray]]:
+    """Each bone's rotation relative to its parent, ``L_b = C_b M_b C_b^-1`` ``(F, 3, 3)``.
+
+    ``None`` for bones without rotation dofs (``L = I``); the root is not included.
+    ``G_b = G_parent @ L_b``.
+    """
+    _check_motion(skeleton, motion)
+    Ms = _bone_rotations(skeleton, motion, skeleton.bone_names[1:])
+    Cs = _axis_matrices(skeleton, list(Ms))
+    out = {}
+    for n in skeleton.bone_names[1:]:
+        M = Ms.get(n)
+        if M is None:
+            out[n] = None
+        else:
+            C = Cs[n]
+            out[n] = np.matmul(np.matmul(C, M), C.T)
+    return out
+
+
+def rerooted_hierarchy(skeleton: Skeleton, new_root: str) -> Dict[str, Tuple[str, ...]]:
+    """The skeleton's tree seen from ``new_root``: ``{node: children}``.
+
+    The same bones and joints, the edges traversed from ``new_root`` outward (towards the
+    old root the parent-child relation flips). Useful with
+    :func:`kinlab.plotting.draw_tree`.
+    """
+    if new_root not in skeleton.bones:
+        raise KeyError(f"no bone {new_root!r} in the skeleton")
+    nbrs = {n: [] for n in skeleton.bone_names}
+    for n in skeleton.bone_names[1:]:
+        p = skeleton.parent(n)
+        nbrs[p].append(n)
+        nbrs[n].insert(0, p)
+    out: Dict[str, Tuple[str, ...]] = {}
+    seen = {new_root}
+    stack = [new_root]
+    while stack:
+        u = stack.pop()
+        kids = tuple(v for v in nbrs[u] if v not in seen)
+        seen.update(kids)
+        if kids:
+            out[u] = kids
+        stack.extend(reversed(kids))
+    return out
+
+
+def forward_kinematics_rerooted(skeleton: Skeleton, motion: Motion, new_root: str, position,
+                                rotation) -> FKResult:
+    r"""Forward kinematics traversed from another bone (e.g. a foot) as the root.
+
+    The same joint angles, walked through the tree from ``new_root`` outward. Away from
+    the old root the usual step is used (:math:`G_c = G_b L_c`,
+    :math:`e_c = e_b + G_c L_c d_c`); towards it each step is inverted:
+    :math:`G_p = G_b L_b^{-1}` and :math:`e_p = e_b - G_b\,(L_b\, d_b)` for the parent
+    ``p`` of ``b``. The old root's position and rotation come out of the traversal
+    instead of the AMC root channels, which are not used.
+
+    Parameters
+    ----------
+    skeleton, motion
+        As for :func:`forward_kinematics`.
+    new_root : str
+        The bone to start from.
+    position : array_like (3,) or (F, 3)
+        World position of the END point of ``new_root`` (for example a planted foot).
+    rotation : array_like (3, 3) or (F, 3, 3)
+        Global rotation ``G`` of ``new_root``.
+
+    Returns
+    -------
+    FKResult
+        With ``position`` and ``rotation`` taken from :func:`forward_kinematics` of the
+        same motion, every joint agrees with it to round-off.
+    """
+    if new_root not in skeleton.bones:
+        raise KeyError(f"no bone {new_root!r} in the skeleton")
+    L = local_rotations(skeleton, motion)
+    names = skeleton.bone_names
+    F = motion.num_frames
+    index = {n: j for j, n in enumerate(names)}
+    P = np.empty((len(names), F, 3))
+    G = np.empty((len(names), F, 3, 3))
+    P[index[new_root]] = np.broadcast_to(np.asarray(position, dtype=np.float64), (F, 3))
+    G[index[new_root]] = np.broadcast_to(np.asarray(rotation, dtype=np.float64), (F, 3, 3))
+    tree = rerooted_hierarchy(skeleton, new_root)
+    stack = [new_root]
+    while stack:
+        u = stack.pop()
+        iu = index[u]
+        for v in tree.get(u, ()):
+            iv = index[v]
+            if v != "root" and skeleton.parent(v) == u:      # down the original tree
+                Lv = L[v]
+                G[iv] = G[iu] if Lv is None else np.matmul(G[iu], Lv)
+                P[iv] = P[iu] + np.einsum("fij,j->fi", G[iv], skeleton.bones[v].offset)
+            else:                                           # up: v is u's parent
+                Lu = L[u]
+                G[iv] = G[iu] if Lu is None else np.matmul(G[iu], np.swapaxes(Lu, -1, -2))
+                P[iv] = P[iu] - np.einsum("fij,j->fi", G[iu], skeleton.bones[u].offset)
+            stack.append(v)
+    return FKResult(skeleton, P, G, motion.frame_numbers, motion.fps)

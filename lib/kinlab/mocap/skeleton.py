@@ -1,0 +1,520 @@
+"""The data model: :class:`Bone`, :class:`Root`, :class:`Skeleton` (an ASF file) and
+:class:`Motion` (an AMC file), with the values exactly as the files hold them.
+
+Nothing here converts units or clips angles: directions, lengths and axes are the ASF
+numbers, AMC channels are the raw numbers in the file's dof order (degrees unless the
+file says radians, lengths in raw ASF units; see :data:`CMU_METRES_PER_UNIT`).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Dict, Iterable, Mapping, Optional, Sequence, Tuple
+
+import numpy as np
+
+__all__ = [
+    "CMU_METRES_PER_UNIT",
+    "ROTATION_DOFS",
+    "TRANSLATION_DOFS",
+    "ALL_DOFS",
+    "Bone",
+    "Root",
+    "Skeleton",
+    "Motion",
+]
+
+#: Metres per raw CMU ASF/AMC length unit: the CMU FAQ's ``(1.0 / 0.45) * 2.54 / 100``
+#: (= 0.0564444...; the data are inches divided by the ASF's ``length 0.45``). Never
+#: applied implicitly: multiply positions by it yourself when you want metres.
+CMU_METRES_PER_UNIT = (1.0 / 0.45) * 2.54 / 100
+
+#: Dof tokens that rotate a bone about its local x, y, z axis.
+ROTATION_DOFS = ("rx", "ry", "rz")
+#: Dof tokens that translate a bone (allowed by the ASF spec, never used by CMU).
+TRANSLATION_DOFS = ("tx", "ty", "tz", "l")
+ALL_DOFS = ROTATION_DOFS + TRANSLATION_DOFS
+
+
+def _vec3(v, name):
+    a = np.array(v, dtype=np.float64).reshape(-1)
+    if a.shape != (3,):
+        raise ValueError(f"{name} must have 3 components, got {a.shape[0]}")
+    if not np.all(np.isfinite(a)):
+        raise ValueError(f"{name} must be finite, got {a.tolist()}")
+    a.flags.writeable = False
+    return a
+
+
+def _check_order(order, what):
+    o = str(order).upper()
+    if sorted(o) != ["X", "Y", "Z"]:
+        raise ValueError(f"{what} must be a permutation of XYZ, got {order!r}")
+    return o
+
+
+def euler_seq(axes: str) -> str:
+    """The :func:`kinlab.rotations.matrix_from_euler` sequence (fixed axes, first applied first).
+
+    ``"XYZ"`` (the ASF's axis order, X applied first) is ``"xyz"``:
+    ``R = R_z R_y R_x``.
+    """
+    return axes.lower()
+
+
+@dataclass(eq=False, frozen=True)
+class Bone:
+    """One ``begin ... end`` block of an ASF ``:bonedata`` section.
+
+    Parameters
+    ----------
+    name : str
+    direction : (3,) array_like
+        Rest-pose direction of the bone in the *world* frame (used as is, never
+        re-normalised).
+    length : float
+        Bone length in raw ASF units.
+    axis : (3,) array_like
+        The ``axis ax ay az`` angles of the bone's local frame relative to the world
+        (degrees unless the ASF says ``angle rad``).
+    axis_order : str
+        The order token of the ``axis`` line (``"XYZ"``: the local frame is
+        ``C = R_z(az) R_y(ay) R_x(ax)``).
+    dof : tuple of str
+        The dof tokens in file order (``"rx"``, ``"ry"``, ``"rz"``; the spec also allows
+        ``"tx"``, ``"ty"``, ``"tz"``, ``"l"``). They fix the number and order of the AMC
+        values of this bone.
+    limits : tuple of (lo, hi)
+        One pair per dof as in the file (may be ``inf``), or empty when the file has no
+        ``limits``. Never used to clip.
+    id : int or None
+        The optional ``id`` field.
+    extra : tuple of (str, tuple of str)
+        Other fields of the block (``bodymass``, ``cofmass``, ...) with their raw tokens,
+        kept so that writing the skeleton keeps them.
+    """
+
+    name: str
+    direction: np.ndarray
+    length: float
+    axis: np.ndarray = (0.0, 0.0, 0.0)
+    axis_order: str = "XYZ"
+    dof: Tuple[str, ...] = ()
+    limits: Tuple[Tuple[float, float], ...] = ()
+    id: Optional[int] = None
+    extra: Tuple[Tuple[str, Tuple[str, ...]], ...] = ()
+
+    def __post_init__(self):
+        set_ = object.__setattr__
+        if not isinstance(self.name, str) or not self.name or any(c.isspace() for c in self.name):
+            raise ValueError(f"bone name must be a non-empty string without spaces, got {self.name!r}")
+        set_(self, "direction", _vec3(self.direction, f"direction of bone {self.name!r}"))
+        length = float(self.length)
+        if not np.isfinite(length) or length < 0:
+            raise ValueError(f"length of bone {self.name!r} must be a finite number >= 0, got {self.length!r}")
+        set_(self, "length", length)
+        set_(self, "axis", _vec3(self.axis, f"axis of bone {self.name!r}"))
+        set_(self, "axis_order", _check_order(self.axis_order, f"axis order of bone {self.name!r}"))
+        dof = tuple(str(d).lower() for d in self.dof)
+        bad = [d for d in dof if d not in ALL_DOFS]
+        if bad:
+            raise ValueError(f"bone {self.name!r}: unknown dof {bad[0]!r}; expected some of {' '.join(ALL_DOFS)}")
+        if len(set(dof)) != len(dof):
+            raise ValueError(f"bone {self.name!r}: a dof is repeated in {' '.join(dof)}")
+        set_(self, "dof", dof)
+        limits = tuple((float(lo), float(hi)) for lo, hi in self.limits)
+        if limits and len(limits) != len(dof):
+            raise ValueError(f"bone {self.name!r} has {len(dof)} dof but {len(limits)} limit pairs")
+        if any(np.isnan(v) for pair in limits for v in pair):
+            raise ValueError(f"bone {self.name!r}: a limit is NaN")
+        set_(self, "limits", limits)
+        set_(self, "id", None if self.id is None else int(self.id))
+        set_(self, "extra", tuple((str(k), tuple(str(t) for t in v)) for k, v in self.extra))
+
+    @property
+    def rotation_dof(self) -> Tuple[str, ...]:
+        """The rotation dof tokens, in file order."""
+        return tuple(d for d in self.dof if d in ROTATION_DOFS)
+
+    @property
+    def offset(self) -> np.ndarray:
+        """``length * direction``: the bone as a vector in the rest pose."""
+        return self.length * self.direction
+
+    def __eq__(self, other):
+        if not isinstance(other, Bone):
+            return NotImplemented
+        return (self.name == other.name and np.array_equal(self.direction, other.direction)
+                and self.length == other.length and np.array_equal(self.axis, other.axis)
+                and self.axis_order == other.axis_order and self.dof == other.dof
+                and self.limits == other.limits and self.id == other.id and self.extra == other.extra)
+
+    __hash__ = None
+
+    def __repr__(self):
+        d = ", ".join(f"{v:g}" for v in self.direction)
+        a = ", ".join(f"{v:g}" for v in self.axis)
+        return (f"Bone({self.name!r}, direction=({d}), length={self.length:g}, axis=({a}) {self.axis_order},"
+                f" dof={' '.join(self.dof) or '-'})")
+
+
+@dataclass(eq=False, frozen=True)
+class Root:
+    """The ASF ``:root`` section.
+
+    Parameters
+    ----------
+    order : tuple of str
+        The root channels in AMC order, e.g. ``("TX", "TY", "TZ", "RX", "RY", "RZ")``.
+        The rotation tokens also give the order of evaluation: the first is applied
+        first, so ``RX RY RZ`` means ``R = R_z R_y R_x``.
+    axis : str
+        Rotation order of ``orientation`` (``"XYZ"``).
+    position, orientation : (3,) array_like
+        Offsets of the root: the root is at ``position + (TX, TY, TZ)`` and its rest
+        orientation is ``O`` built from ``orientation`` in the ``axis`` order, so that
+        ``G_root = O @ M_root``. CMU files have both zero (the spec is ambiguous about
+        ``orientation``; other readers ignore it or add it to the angles).
+    """
+
+    order: Tuple[str, ...] = ("TX", "TY", "TZ", "RX", "RY", "RZ")
+    axis: str = "XYZ"
+    position: np.ndarray = (0.0, 0.0, 0.0)
+    orientation: np.ndarray = (0.0, 0.0, 0.0)
+
+    def __post_init__(self):
+        set_ = object.__setattr__
+        order = tuple(str(t).upper() for t in self.order)
+        allowed = ("TX", "TY", "TZ", "RX", "RY", "RZ")
+        bad = [t for t in order if t not in allowed]
+        if bad:
+            raise ValueError(f"root order: unknown channel {bad[0]!r}; expected some of {' '.join(allowed)}")
+        if len(set(order)) != len(order):
+            raise ValueError(f"root order repeats a channel: {' '.join(order)}")
+        set_(self, "order", order)
+        set_(self, "axis", _check_order(self.axis, "root axis"))
+        set_(self, "position", _vec3(self.position, "root position"))
+        set_(self, "orientation", _vec3(self.orientation, "root orientation"))
+
+    def __eq__(self, other):
+        if not isinstance(other, Root):
+            return NotImplemented
+        return (self.order == other.order and self.axis == other.axis
+                and np.array_equal(self.position, other.position)
+                and np.array_equal(self.orientation, other.orientation))
+
+    __hash__ = None
+
+
+class Skeleton:
+    """An ASF skeleton: bones, the tree, the root and the header sections.
+
+    Parameters
+    ----------
+    bones : iterable of Bone
+        The ``:bonedata`` blocks (their order is kept for writing).
+    hierarchy : mapping parent -> sequence of children
+        The ``:hierarchy`` lines; ``"root"`` is the root. Every bone must appear exactly
+        once as a child, and every bone must be reachable from the root.
+    root : Root
+    name, version : str
+        The ``:name`` and ``:version`` lines.
+    units : mapping
+        The ``:units`` section as in the file (``{"mass": 1.0, "length": 0.45,
+        "angle": "deg"}`` in CMU files). Kept, never applied (see
+        :data:`CMU_METRES_PER_UNIT`), except that ``angle rad`` makes the angles radians.
+    documentation : sequence of str
+        The ``:documentation`` lines.
+    skin : sequence of str
+        The ``:skin`` lines, kept as text.
+
+    Attributes
+    ----------
+    bone_names : tuple of str
+        ``"root"`` first, then every bone with parents before children (depth first, in
+        the hierarchy's order of children).
+    bones : dict
+        Name -> :class:`Bone`, ``"root"`` included: the root appears as a bone of zero
+        length whose ``dof`` are the root channels (``tx ty tz rx ry rz``) and whose
+        ``axis`` is the root ``orientation``. So ``sum(len(b.dof) for b in
+        skeleton.bones.values())`` counts every knob of the skeleton.
+    """
+
+    def __init__(self, bones: Iterable[Bone], hierarchy: Mapping[str, Sequence[str]], root: Root = None,
+                 name: str = "VICON", version: str = "1.10", units: Optional[Mapping[str, object]] = None,
+                 documentation: Sequence[str] = (), skin: Sequence[str] = ()):
+        root = Root() if root is None else root
+        if not isinstance(root, Root):
+            raise TypeError(f"root must be a Root, got {type(root).__name__}")
+        self.root = root
+        self.name = str(name)
+        self.version = str(version)
+        self.units = dict(units) if units is not None else {"mass": 1.0, "length": 1.0, "angle": "deg"}
+        self.documentation = tuple(str(s) for s in documentation)
+        self.skin = tuple(str(s) for s in skin)
+        file_bones = list(bones)
+        table: Dict[str, Bone] = {}
+        for b in file_bones:
+            if not isinstance(b, Bone):
+                raise TypeError(f"bones must be Bone objects, got {type(b).__name__}")
+            if b.name == "root":
+                raise ValueError("a bone may not be called 'root' (the root is the :root section)")
+            if b.name in table:
+                raise ValueError(f"bone {b.name!r} is defined twice")
+            table[b.name] = b
+        self._file_order = tuple(b.name for b in file_bones)
+        kids = {str(p): tuple(str(c) for c in cs) for p, cs in hierarchy.items()}
+        parent: Dict[str, str] = {}
+        for p, cs in kids.items():
+            if p != "root" and p not in table:
+                raise ValueError(f"hierarchy names an undefined bone {p!r}")
+            for c in cs:
+                if c == "root":
+                    raise ValueError("'root' cannot be a child in the hierarchy")
+                if c not in table:
+                    raise ValueError(f"hierarchy names an undefined bone {c!r}")
+                if c in parent:
+                    raise ValueError(f"bone {c!r} has two parents in the hierarchy ({parent[c]!r} and {p!r})")
+                parent[c] = p
+        order = []
+        stack = ["root"]
+        while stack:  # depth first, children in hierarchy order
+            n = stack.pop()
+            order.append(n)
+            stack.extend(reversed(kids.get(n, ())))
+        missing = [b for b in self._file_order if b not in set(order)]
+        if missing:
+            raise ValueError(f"bone {missing[0]!r} is not connected to the root in the hierarchy")
+        self.hierarchy = {p: cs for p, cs in kids.items() if cs}
+        self._parent = parent
+        self.bone_names = tuple(order)
+        angle = str(self.units.get("angle", "deg")).lower()
+        if angle not in ("deg", "rad"):
+            raise ValueError(f"units angle must be 'deg' or 'rad', got {angle!r}")
+        root_bone = Bone("root", (0.0, 0.0, 0.0), 0.0, root.orientation, root.axis,
+                         dof=tuple(t.lower() for t in root.order))
+        self.bones = {"root": root_bone}
+        for n in order[1:]:
+            self.bones[n] = table[n]
+
+    # -- tree ---------------------------------------------------------------------
+    def parent(self, name: str) -> Optional[str]:
+        """The parent bone's name (``None`` for ``"root"``)."""
+        if name == "root":
+            return None
+        try:
+            return self._parent[name]
+        except KeyError:
+            raise KeyError(f"no bone {name!r} in the skeleton") from None
+
+    def children(self, name: str) -> Tuple[str, ...]:
+        """The child bones, in hierarchy order."""
+        if name not in self.bones:
+            raise KeyError(f"no bone {name!r} in the skeleton")
+        return self.hierarchy.get(name, ())
+
+    def chain(self, name: str) -> Tuple[str, ...]:
+        """The bones from the root down to ``name`` (both included)."""
+        out = [name]
+        while out[-1] != "root":
+            out.append(self.parent(out[-1]))
+        return tuple(reversed(out))
+
+    @property
+    def file_order(self) -> Tuple[str, ...]:
+        """The bones in ``:bonedata`` order (root excluded)."""
+        return self._file_order
+
+    # -- dofs ---------------------------------------------------------------------
+    @property
+    def dof_bones(self) -> Tuple[str, ...]:
+        """``"root"`` and every bone with at least one dof: the keys of ``Motion.channels``."""
+        return tuple(n for n in self.bone_names if self.bones[n].dof)
+
+    @property
+    def num_dofs(self) -> int:
+        """Sum of the bones' dofs, root channels excluded."""
+        return sum(len(self.bones[n].dof) for n in self.bone_names[1:])
+
+    @property
+    def num_knobs(self) -> int:
+        """Every control knob: each bone dof plus the root's channels (6 for CMU)."""
+        return self.num_dofs + len(self.root.order)
+
+    @property
+    def degrees(self) -> bool:
+        """True unless the ``:units`` section says ``angle rad``."""
+        return str(self.units.get("angle", "deg")).lower() != "rad"
+
+    def side(self, name: str) -> str:
+        """``"left"``, ``"right"`` or ``"centre"``: CMU names pair ``l*``/``r*`` bones."""
+        if len(name) > 1 and name[0] in "lr":
+            other = ("r" if name[0] == "l" else "l") + name[1:]
+            if other in self.bones:
+                return "left" if name[0] == "l" else "right"
+        return "centre"
+
+    def __eq__(self, other):
+        if not isinstance(other, Skeleton):
+            return NotImplemented
+        return (self.name == other.name and self.version == other.version and self.units == other.units
+                and self.documentation == other.documentation and self.skin == other.skin
+                and self.root == other.root and self._file_order == other._file_order
+                and self.hierarchy == other.hierarchy
+                and all(self.bones[n] == other.bones[n] for n in self.bone_names))
+
+    __hash__ = None
+
+    def __repr__(self):
+        return (f"Skeleton({self.name!r}, {len(self.bone_names) - 1} bones + root, "
+                f"{self.num_knobs} knobs)")
+
+
+class Motion:
+    """An AMC clip: per-bone channels over frames, exactly as in the file.
+
+    Parameters
+    ----------
+    skeleton : Skeleton
+    channels : mapping name -> array_like (F, n)
+        ``"root"`` and each bone with dofs (``skeleton.dof_bones``), each an ``(F, n)``
+        array of that bone's AMC values in its dof order (root: the ``order`` of the
+        ASF). Copied to float64. A 1-D array is taken as ``F`` frames of a 1-dof bone.
+    frame_numbers : array_like of int (F,), optional
+        The frame numbers written in the file (default ``1 .. F``).
+    fps : float
+        Frames per second (AMC files do not store it; CMU captured at 120).
+    header : sequence of str, optional
+        The header lines written before the first frame (comments and keywords such as
+        ``:FULLY-SPECIFIED``, ``:DEGREES``). Default: ``:FULLY-SPECIFIED``, ``:DEGREES``
+        (``:RADIANS`` when the skeleton's angles are radians).
+
+    Examples
+    --------
+    >>> from kinlab.mocap import sample_skeleton
+    >>> skel = sample_skeleton()
+    >>> m = Motion.zeros(skel, 3)
+    >>> m.num_frames, m.channels["lfemur"].shape
+    (3, (3, 3))
+    """
+
+    def __init__(self, skeleton: Skeleton, channels: Mapping[str, object], frame_numbers=None,
+                 fps: float = 120.0, header: Optional[Sequence[str]] = None):
+        if not isinstance(skeleton, Skeleton):
+            raise TypeError(f"skeleton must be a Skeleton, got {type(skeleton).__name__}")
+        self.skeleton = skeleton
+        fps = float(fps)
+        if not np.isfinite(fps) or fps <= 0:
+            raise ValueError(f"fps must be a positive number, got {fps!r}")
+        self.fps = fps
+        expected = skeleton.dof_bones
+        extra = [k for k in channels if k not in expected]
+        if extra:
+            k = extra[0]
+            why = "has no dof" if k in skeleton.bones else "is not in the skeleton"
+            raise ValueError(f"channels has a key {k!r} that {why}; expected {', '.join(expected)}")
+        missing = [k for k in expected if k not in channels]
+        if missing:
+            raise ValueError(f"channels lacks {missing[0]!r}; expected one (F, n) array for each of "
+                             f"{', '.join(expected)}")
+        chans = {}
+        F = None
+        for k in expected:
+            a = np.array(channels[k], dtype=np.float64)
+            n = len(skeleton.bones[k].dof)
+            if a.ndim == 1 and n == 1:
+                a = a[:, None]
+            if a.ndim != 2 or a.shape[1] != n:
+                raise ValueError(f"channels[{k!r}] must have shape (F, {n}) for dof "
+                                 f"{' '.join(skeleton.bones[k].dof)}, got {a.shape}")
+            if F is None:
+                F = a.shape[0]
+            elif a.shape[0] != F:
+                raise ValueError(f"channels[{k!r}] has {a.shape[0]} frames, channels[{expected[0]!r}] has {F}")
+            chans[k] = a
+        self.channels: Dict[str, np.ndarray] = chans
+        if frame_numbers is None:
+            fn = np.arange(1, F + 1, dtype=np.int64)
+        else:
+            fn = np.asarray(frame_numbers)
+            if fn.shape != (F,):
+                raise ValueError(f"frame_numbers must have shape ({F},), got {fn.shape}")
+            if fn.size and not np.issubdtype(fn.dtype, np.integer):
+                if not np.all(np.isfinite(fn)) or not np.all(fn == np.round(fn)):
+                    raise ValueError("frame_numbers must be integers")
+            fn = fn.astype(np.int64)
+        self.frame_numbers = fn
+        if header is None:
+            header = (":FULLY-SPECIFIED", ":DEGREES" if skeleton.degrees else ":RADIANS")
+        self.header = tuple(str(h) for h in header)
+
+    @classmethod
+    def from_arrays(cls, skeleton: Skeleton, channels: Mapping[str, object], frame_numbers=None,
+                    fps: float = 120.0, header=None) -> "Motion":
+        """Build a motion from arrays (the same as the constructor; reads well in code)."""
+        return cls(skeleton, channels, frame_numbers, fps, header)
+
+    @classmethod
+    def zeros(cls, skeleton: Skeleton, num_frames: int = 1, fps: float = 120.0) -> "Motion":
+        """``num_frames`` frames of the rest pose (every channel 0)."""
+        ch = {k: np.zeros((int(num_frames), len(skeleton.bones[k].dof))) for k in skeleton.dof_bones}
+        return cls(skeleton, ch, fps=fps)
+
+    @property
+    def num_frames(self) -> int:
+        return int(self.frame_numbers.shape[0])
+
+    @property
+    def times(self) -> np.ndarray:
+        """Time of each frame in seconds, 0 at the first frame: ``arange(F) / fps``."""
+        return np.arange(self.num_frames) / self.fps
+
+    @property
+    def duration(self) -> float:
+        """Seconds from the first to the last frame."""
+        return (self.num_frames - 1) / self.fps if self.num_frames else 0.0
+
+    @property
+    def degrees(self) -> bool:
+        """Whether the angle channels are degrees (``:RADIANS`` in the header says not)."""
+        flags = {h.strip().upper() for h in self.header}
+        if ":RADIANS" in flags:
+            return False
+        if ":DEGREES" in flags:
+            return True
+        return self.skeleton.degrees
+
+    def channel(self, bone: str, dof: str) -> np.ndarray:
+        """One channel ``(F,)``, e.g. ``motion.channel("lfemur", "rx")`` or ``("root", "ty")``."""
+        dofs = self.skeleton.bones[bone].dof
+        d = dof.lower()
+        if d not in dofs:
+            raise KeyError(f"bone {bone!r} has no dof {dof!r} (its dof: {' '.join(dofs) or 'none'})")
+        return self.channels[bone][:, dofs.index(d)]
+
+    def select(self, frames) -> "Motion":
+        """A new motion with the frames ``frames`` (a slice, indices or a boolean mask)."""
+        idx = np.arange(self.num_frames)[frames]
+        idx = np.atleast_1d(idx)
+        return Motion(self.skeleton, {k: v[idx] for k, v in self.channels.items()},
+                      self.frame_numbers[idx], self.fps, self.header)
+
+    def copy(self) -> "Motion":
+        return Motion(self.skeleton, self.channels, self.frame_numbers.copy(), self.fps, self.header)
+
+    def __eq__(self, other):
+        if not isinstance(other, Motion):
+            return NotImplemented
+        return (self.skeleton == other.skeleton and self.fps == other.fps and self.header == other.header
+                and np.array_equal(self.frame_numbers, other.frame_numbers)
+                and all(np.array_equal(self.channels[k], other.channels[k]) for k in self.channels))
+
+    __hash__ = None
+
+    def __repr__(self):
+        if self.num_frames:
+            span = f"frames {self.frame_numbers[0]}-{self.frame_numbers[-1]}"
+        else:
+            span = "no frames"
+        return (f"Motion({self.num_frames} frames ({span}), {len(self.channels)} channel groups, "
+                f"{self.fps:g} fps)")
