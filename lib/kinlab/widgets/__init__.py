@@ -8,5 +8,6 @@ in a notebook shows the widget; ``explorer.figure`` is the figure itself for sta
 """
 
 from .base import Explorer, angle_slider, float_slider
+from .player import MocapPlayer, TwoLinkIKExplorer
 
-__all__ = ["Explorer", "angle_slider", "float_slider"]
+__all__ = ["Explorer", "angle_slider", "float_slider", "MocapPlayer", "TwoLinkIKExplorer"]
