@@ -395,3 +395,13 @@ def test_asf_read_names_the_file(tmp_path):
         read_asf(p)
     assert info.value.line == 4 and info.value.path == str(p)
     assert str(info.value) == "bad.asf, line 4: root position needs 3 numbers, got 2"
+
+
+def test_amc_frame_number_too_large(files):
+    """Found by the fuzzer: a frame number beyond int64 used to raise OverflowError."""
+    def edit(lines):
+        f = _find(lines, r"\d+$")
+        f = _find(lines, r"\d+$", f + 1)
+        lines[f] = "99999999999999999999999"
+        return f + 1
+    _run_amc(files, edit, "frame number 99999999999999999999999 is too large")

@@ -216,7 +216,8 @@ class IKResult:
     error : ndarray (...)
         Distance from the end effector to the target.
     iterations : ndarray of int (...)
-        Iterations used (each batch element stops when it converges).
+        Iterations used (each batch element stops when it converges, or when DLS can make
+        no more progress).
     converged : ndarray of bool (...)
         ``error <= tol``.
     history : ndarray (iterations + 1, ...)
@@ -242,8 +243,11 @@ def solve_planar_ik(lengths, target, initial=None, method="dls", damping=0.2, to
     .. math:: \Delta\theta = J^\mathsf{T} (J J^\mathsf{T} + \lambda^2 I)^{-1} e
 
     which behaves near singular configurations (a stretched arm), where the plain
-    pseudo-inverse step blows up. Cyclic coordinate descent (CCD) instead turns one joint
-    at a time, last to first, so that the end effector points at the target.
+    pseudo-inverse step blows up. As in Levenberg-Marquardt, a step that does not get
+    closer is rejected and the damping increased (and decreased again after a good step),
+    so the error never grows; a target out of reach ends with the chain stretched towards
+    it. Cyclic coordinate descent (CCD) instead turns one joint at a time, last to first,
+    so that the end effector points at the target.
 
     For a chain with more than two links the answer is not unique (redundancy): the
     solver returns the solution nearest to where it started, so different starts give
@@ -257,7 +261,7 @@ def solve_planar_ik(lengths, target, initial=None, method="dls", damping=0.2, to
         Starting angles (default all 0). Batch dimensions broadcast with ``target``.
     method : {"dls", "ccd"}
     damping : float
-        ``lambda`` of DLS, in length units.
+        ``lambda`` of DLS, in length units (the smallest damping used).
     tol : float
         Stop when the end effector is this close to the target.
     max_iter : int
@@ -283,7 +287,6 @@ def solve_planar_ik(lengths, target, initial=None, method="dls", damping=0.2, to
     if method not in ("dls", "ccd"):
         raise ValueError(f"method must be 'dls' or 'ccd', got {method!r}")
     step_cap = 0.1 * L.sum() if max_step is None else float(max_step)
-    lam2 = float(damping) ** 2
 
     def end_error(theta):
         e = tgt - planar_chain_points(L, theta, b)[..., -1, :]
@@ -293,6 +296,8 @@ def solve_planar_ik(lengths, target, initial=None, method="dls", damping=0.2, to
     history = [err.copy()]
     iters = np.zeros(lead, dtype=int)
     active = err > tol
+    lam2 = np.full(lead, float(damping) ** 2)
+    lam2_min, lam2_max = lam2.copy(), np.maximum(lam2, 1e-12) * 1e8
     for _ in range(int(max_iter)):
         if not np.any(active):
             break
@@ -300,10 +305,17 @@ def solve_planar_ik(lengths, target, initial=None, method="dls", damping=0.2, to
             norm = np.maximum(err, 1e-300)[..., None]
             e_step = np.where(norm > step_cap, e * (step_cap / norm), e)
             J = planar_chain_jacobian(L, th)                       # (..., 2, n)
-            A = J @ np.swapaxes(J, -1, -2) + lam2 * np.eye(2)      # (..., 2, 2)
+            A = J @ np.swapaxes(J, -1, -2) + lam2[..., None, None] * np.eye(2)
             y = np.linalg.solve(A, e_step[..., None])[..., 0]
-            dth = np.einsum("...in,...i->...n", J, y)
-            th = np.where(active[..., None], th + dth, th)
+            trial = th + np.einsum("...in,...i->...n", J, y)
+            e_t, err_t = end_error(trial)
+            # Levenberg-Marquardt: keep a step only if it gets closer, else damp more
+            better = active & (err_t < err)
+            th = np.where(better[..., None], trial, th)
+            e = np.where(better[..., None], e_t, e)
+            err = np.where(better, err_t, err)
+            lam2 = np.where(better, np.maximum(lam2 * 0.5, lam2_min), np.minimum(lam2 * 4.0, lam2_max))
+            stalled = ~better & (lam2 >= lam2_max)
         else:
             for k in range(n - 1, -1, -1):  # one sweep, last joint first
                 P = planar_chain_points(L, th, b)
@@ -313,9 +325,10 @@ def solve_planar_ik(lengths, target, initial=None, method="dls", damping=0.2, to
                         - np.arctan2(to_end[..., 1], to_end[..., 0]))
                 turn = (turn + np.pi) % (2 * np.pi) - np.pi
                 th[..., k] = np.where(active, th[..., k] + turn, th[..., k])
-        e, err = end_error(th)
+            e, err = end_error(th)
+            stalled = np.zeros(lead, dtype=bool)
         iters = iters + active
-        active = active & (err > tol)
+        active = active & (err > tol) & ~stalled
         history.append(err.copy())
     pos = planar_chain_points(L, th, b)[..., -1, :]
     return IKResult(th, pos, err, iters, err <= tol, np.stack(history))

@@ -35,6 +35,7 @@ __all__ = ["read_amc", "parse_amc", "write_amc", "format_amc"]
 _NUMBER = re.compile(rb"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?\Z")
 _INT = re.compile(rb"[+-]?\d+\Z")
 _NONFINITE = {b"nan", b"inf", b"infinity"}
+_INT_MAX = 2 ** 63 - 1
 
 
 def _text(tok: bytes) -> str:
@@ -107,7 +108,10 @@ def _parse_fast(rows, h, skeleton):
     frame_toks = firsts[0::period]
     if not all(map(_INT.match, frame_toks)):
         return None
-    frames = np.array(list(map(int, frame_toks)), dtype=np.int64)
+    ints = list(map(int, frame_toks))
+    if max(map(abs, ints)) > _INT_MAX:
+        return None
+    frames = np.array(ints, dtype=np.int64)
     flat = list(chain.from_iterable(body))
     V = sum(dofs)
     # positions of the values inside one frame's tokens: skip the frame number and names
@@ -165,6 +169,8 @@ def _parse_careful(rows, h, skeleton: Skeleton, path):
         if len(toks) == 1 and _INT.match(first):
             if current is not None:
                 close(frame_line)
+            if abs(int(first)) > _INT_MAX:
+                fail(f"frame number {_text(first)} is too large (at most {_INT_MAX})", ln)
             frames.append(int(first))
             current = {}
             frame_line = ln

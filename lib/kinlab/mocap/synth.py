@@ -97,7 +97,7 @@ PROPORTIONS = {
     "spine": (0.074, 0.074, 0.074),         # lowerback, upperback, thorax
     "neck": (0.032, 0.032),                 # lowerneck, upperneck
     "head": 0.095,
-    "clavicle": (0.120, 0.010, -0.004),     # neck base -> shoulder joint (left)
+    "clavicle": (0.100, 0.010, -0.004),     # neck base -> shoulder joint (left)
     "upper_arm": 0.186,
     "forearm": 0.146,                       # split 2:1 into CMU's radius and wrist bones
     "hand": 0.058,

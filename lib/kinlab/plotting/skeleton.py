@@ -70,7 +70,8 @@ class SkeletonArtist:
     """A stick figure: one segment from each joint's parent to the joint.
 
     ``update(positions)`` moves it (``positions (J, 3)`` world, y up); left limbs blue,
-    right limbs vermillion, the spine black.
+    right limbs vermillion, the spine black. ``segments (J - 1, 2, 3)`` holds the current
+    segments in matplotlib's axes order (see :func:`to_plot`).
     """
 
     def __init__(self, ax, names, parents, sides, positions, lw=3.0, joints=True, alpha=1.0,
@@ -84,7 +85,8 @@ class SkeletonArtist:
         self._parent = self.parents[self._child]
         cols = colors or SIDE_COLORS
         seg_colors = [cols[sides[j]] for j in self._child]
-        self.bones = Line3DCollection(self._segments(positions), colors=seg_colors, linewidths=lw,
+        self.segments = self._segments(positions)
+        self.bones = Line3DCollection(self.segments, colors=seg_colors, linewidths=lw,
                                       alpha=alpha, capstyle="round", axlim_clip=axlim_clip)
         ax.add_collection3d(self.bones)
         self.joints = None
@@ -104,7 +106,8 @@ class SkeletonArtist:
 
     def update(self, positions):
         P = np.asarray(positions, dtype=float)
-        self.bones.set_segments(self._segments(P))
+        self.segments = self._segments(P)
+        self.bones.set_segments(self.segments)
         Q = to_plot(P)
         if self.joints is not None:
             self.joints.set_data_3d(Q[:, 0], Q[:, 1], Q[:, 2])
@@ -136,7 +139,8 @@ class FloorArtist:
     """Grid lines on the floor ``y = 0`` over a square; ``update(centre)`` moves the square.
 
     The lines stay at multiples of ``spacing`` in the world, so a window that follows a
-    walking character shows the floor passing under it.
+    walking character shows the floor passing under it. ``segments`` holds the current
+    lines in matplotlib's axes order.
     """
 
     def __init__(self, ax, centre=(0.0, 0.0), half=1.0, spacing=0.25, color=COLORS["grey"], lw=0.8, alpha=0.5):
@@ -144,7 +148,8 @@ class FloorArtist:
 
         self.half = float(half)
         self.spacing = float(spacing)
-        self.lines = Line3DCollection(self._segments(centre), colors=color, linewidths=lw, alpha=alpha)
+        self.segments = self._segments(centre)
+        self.lines = Line3DCollection(self.segments, colors=color, linewidths=lw, alpha=alpha)
         ax.add_collection3d(self.lines)
 
     def _segments(self, centre):
@@ -157,7 +162,8 @@ class FloorArtist:
         return to_plot(np.array(segs)) if segs else np.zeros((0, 2, 3))
 
     def update(self, centre):
-        self.lines.set_segments(self._segments(centre))
+        self.segments = self._segments(centre)
+        self.lines.set_segments(self.segments)
         return self
 
 
