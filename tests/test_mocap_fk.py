@@ -168,3 +168,18 @@ def test_rerooted_hierarchy():
     assert rerooted_hierarchy(skel, "root") == skel.hierarchy
     with pytest.raises(KeyError):
         rerooted_hierarchy(skel, "tail")
+
+
+def test_column_form_equals_matrix_form(clip):
+    """FK applies M's elementary rotations to columns; local_rotations builds C M C^-1 with
+    matrix_from_euler. G_b = G_parent L_b must hold for every bone and frame."""
+    from kinlab.mocap import local_rotations
+
+    skel, motion = clip
+    motion = motion.select(slice(0, None, 11))
+    fk = forward_kinematics(skel, motion)
+    L = local_rotations(skel, motion)
+    for n in skel.bone_names[1:]:
+        Gp = fk.rotations[skel.parent(n)]
+        expected = Gp if L[n] is None else Gp @ L[n]
+        assert np.abs(fk.rotations[n] - expected).max() < 1e-12, n

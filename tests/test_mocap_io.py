@@ -117,12 +117,11 @@ def test_limits_are_kept_not_applied(mocap_more_dir):
 def test_fast_and_careful_passes_agree(clip):
     _, asf, amc = clip
     skel = read_asf(asf)
-    data = amc.read_bytes()
-    rows = list(map(bytes.split, data.splitlines()))
-    h = amc_module._header_end(rows)
-    fast = amc_module._parse_fast(rows, h, skel)
+    lines = amc.read_bytes().splitlines()
+    h = amc_module._header_end(lines)
+    fast = amc_module._parse_fast(lines, h, skel)
     assert fast is not None, "the fast pass should take every real clip"
-    frames, channels = amc_module._parse_careful(rows, h, skel, amc)
+    frames, channels = amc_module._parse_careful(list(map(bytes.split, lines)), h, skel, amc)
     assert np.array_equal(fast[0], frames)
     for n in channels:
         assert np.array_equal(fast[1][n], channels[n])
@@ -193,6 +192,20 @@ def test_frame_numbers_may_start_anywhere():
         back = parse_amc(format_amc(m), skel)
         assert back.frame_numbers.tolist() == list(range(first, first + 5))
         assert back == m
+
+
+def test_fast_pass_with_irregular_spacing():
+    """Tabs, double and trailing blanks: the fast pass splits line by line, same values."""
+    skel = sample_skeleton()
+    motion = sample_motion("walk").select(slice(0, 6))
+    text = format_amc(motion).encode()
+    messy = text.replace(b" ", b" \t ", 40).replace(b"\n", b"  \n", 30)
+    lines = messy.splitlines()
+    h = amc_module._header_end(lines)
+    assert amc_module._parse_fast(lines, h, skel) is not None
+    back = parse_amc(messy, skel)
+    assert np.array_equal(back.frame_numbers, motion.frame_numbers)
+    assert all(np.array_equal(back.channels[n], motion.channels[n]) for n in motion.channels)
 
 
 def test_bones_may_change_order_between_frames():

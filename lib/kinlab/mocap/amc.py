@@ -19,9 +19,8 @@ Values are never clipped to the ASF limits and never wrapped.
 from __future__ import annotations
 
 import math
-import operator
 import re
-from itertools import chain
+from itertools import chain, repeat
 from pathlib import Path
 from typing import Dict, List, Optional
 
@@ -42,12 +41,13 @@ def _text(tok: bytes) -> str:
     return tok.decode("utf-8", "surrogateescape")
 
 
-def _header_end(rows) -> int:
-    """Index of the first row that is neither blank, a comment nor a keyword."""
-    for k, toks in enumerate(rows):
+def _header_end(lines) -> int:
+    """Index of the first line that is neither blank, a comment nor a keyword."""
+    for k, line in enumerate(lines):
+        toks = line.split(None, 1)
         if toks and not toks[0].startswith(b"#") and not toks[0].startswith(b":"):
             return k
-    return len(rows)
+    return len(lines)
 
 
 def _header_lines(lines, h) -> List[str]:
@@ -64,28 +64,44 @@ def parse_amc(data, skeleton: Skeleton, fps: float = 120.0, path="<string>") -> 
     if not math.isfinite(fps) or fps <= 0:
         raise ValueError(f"fps must be a positive number, got {fps!r}")
     lines = data.splitlines()
-    rows = list(map(bytes.split, lines))
-    h = _header_end(rows)
+    h = _header_end(lines)
     header = _header_lines(lines, h)
     # float() and int() read "1_0" as 10; the careful pass rejects it, so keep such files there
-    fast = None if data.count(b"_") > sum(lines[k].count(b"_") for k in range(h)) else _parse_fast(rows, h, skeleton)
+    fast = None if data.count(b"_") > sum(lines[k].count(b"_") for k in range(h)) else _parse_fast(lines, h, skeleton)
     if fast is not None:
         frames, channels = fast
     else:
-        frames, channels = _parse_careful(rows, h, skeleton, path)
+        frames, channels = _parse_careful(list(map(bytes.split, lines)), h, skeleton, path)
     return Motion(skeleton, channels, frames, fps, header)
 
 
-def _parse_fast(rows, h, skeleton):
-    """The whole-file pass: ``None`` when anything does not fit the first frame's layout."""
-    body = rows[h:]
-    while body and not body[-1]:
-        body.pop()
-    if not body or len(body[0]) != 1:
+def _body_tokens(body, counts):
+    """All tokens of the body lines, if each line has exactly ``counts[k]`` tokens (else None).
+
+    Files written with single spaces (every CMU file, and :func:`write_amc`) are checked
+    by counting spaces and split in one call; anything else is split line by line.
+    """
+    if list(map(bytes.count, body, repeat(b" "))) == [c - 1 for c in counts]:
+        # one space between tokens on every line (a tab or a double space changes the
+        # count, and a token with a tab in it fails to convert later)
+        return b" ".join(body).split(b" ")
+    rows = list(map(bytes.split, body))
+    if list(map(len, rows)) != counts:
         return None
-    # the first frame's layout: bone rows until the next single-token row
+    return list(chain.from_iterable(rows))
+
+
+def _parse_fast(lines, h, skeleton):
+    """The whole-file pass: ``None`` when anything does not fit the first frame's layout."""
+    body = lines[h:]
+    while body and not body[-1].strip():
+        body.pop()
+    if not body or len(body[0].split()) != 1:
+        return None
+    # the first frame's layout: bone lines until the next single-token line
     layout = []
-    for toks in body[1:]:
+    for line in body[1:]:
+        toks = line.split()
         if len(toks) <= 1:
             break
         layout.append(toks[0])
@@ -99,33 +115,28 @@ def _parse_fast(rows, h, skeleton):
         return None
     F = len(body) // period
     dofs = [len(skeleton.bones[n].dof) for n in names]
-    if list(map(len, body)) != ([1] + [n + 1 for n in dofs]) * F:
+    pattern = [1] + [n + 1 for n in dofs]          # tokens per line in one frame
+    flat = _body_tokens(body, pattern * F)
+    if flat is None:
         return None
-    firsts = list(map(operator.itemgetter(0), body))
+    K = sum(pattern)                               # tokens per frame
+    tokens = np.array(flat, dtype=object).reshape(F, K)
+    starts = np.cumsum([0] + pattern[:-1])         # each line's first token within a frame
     for j, name in enumerate(layout):
-        if firsts[j + 1::period].count(name) != F:
+        if not np.all(tokens[:, starts[j + 1]] == name):
             return None
-    frame_toks = firsts[0::period]
+    frame_toks = tokens[:, 0].tolist()
     if not all(map(_INT.match, frame_toks)):
         return None
     ints = list(map(int, frame_toks))
     if max(map(abs, ints)) > _INT_MAX:
         return None
     frames = np.array(ints, dtype=np.int64)
-    flat = list(chain.from_iterable(body))
-    V = sum(dofs)
-    # positions of the values inside one frame's tokens: skip the frame number and names
-    offs = []
-    k = 1
-    for n in dofs:
-        offs.extend(range(k + 1, k + 1 + n))
-        k += n + 1
-    K = k
-    idx = (np.arange(F)[:, None] * K + np.asarray(offs)[None, :]).ravel().tolist()
-    vals = operator.itemgetter(*idx)(flat) if len(idx) > 1 else tuple(flat[i] for i in idx)
+    # the values: every column but the frame number and the names
+    offs = np.concatenate([np.arange(s + 1, s + 1 + n) for s, n in zip(starts[1:], dofs)])
     try:
-        values = np.array(list(map(float, vals)), dtype=np.float64).reshape(F, V)
-    except ValueError:
+        values = tokens[:, offs].astype(np.float64)  # float() of each token
+    except (ValueError, TypeError):
         return None
     if not np.all(np.isfinite(values)):  # float() also reads nan, inf and infinity
         return None

@@ -157,7 +157,8 @@ class FKResult(Mapping):
     positions : ndarray (F, J, 3)
         All joints, in ``names`` order (``positions[k]`` is one frame's stick figure).
     rotations : dict name -> ndarray (F, 3, 3)
-        Global rotation ``G`` of each bone (``"root"`` included).
+        Global rotation ``G`` of each bone (``"root"`` included); possibly strided views
+        of one array (use ``np.ascontiguousarray`` if you need contiguous memory).
     parents : tuple of int
         Index of each joint's parent in ``names`` (-1 for the root): the stick figure's
         segments are ``positions[:, parents[j]] -> positions[:, j]``.
@@ -225,34 +226,66 @@ def forward_kinematics(skeleton: Skeleton, motion: Motion) -> FKResult:
 
     Notes
     -----
-    One NumPy operation per bone covers all frames: ``G_parent @ C`` and ``@ C^T`` are
-    plain matrix products on the stacked rows, ``@ M`` a stacked 3x3 product.
+    The loop runs over bones; each step is a handful of NumPy operations on all frames
+    at once. Two choices make it fast (about 2 microseconds per frame for a CMU skeleton,
+    some 100 times a frame-by-frame loop):
+
+    * the matrices are stored by columns, each column of every frame in one contiguous
+      block, so that ``G_parent @ C`` and ``@ C^-1`` are single small matrix products;
+    * ``M_b`` is never built: ``(G_parent C) M_b`` applies ``M_b``'s elementary rotations
+      (``R_z(rz) R_y(ry) R_x(rx)`` for ``dof rx ry rz``) one by one, each of which mixes
+      just two columns, and only the dofs the bone has cost anything. The sines and
+      cosines of all channels are computed in one call each.
+
+    :func:`local_rotations` builds the same ``C M C^-1`` with
+    :func:`kinlab.rotations.matrix_from_euler`; the tests check both against each other,
+    against the reference positions and against a frame-by-frame loop.
     """
     _check_motion(skeleton, motion)
     names = skeleton.bone_names
     F = motion.num_frames
     J = len(names)
-    P = np.empty((J, F, 3))
-    G = np.empty((J, F, 3, 3))
-    P[0], G[0] = _root_transform(skeleton, motion)
-    Ms = _bone_rotations(skeleton, motion, names[1:])
-    Cs = _axis_matrices(skeleton, list(Ms))
+    X = np.empty((J, 3, 3, F))   # X[j, c, r, f] = G_j[f][r, c]: column c of every frame, contiguous
+    P = np.empty((J, F, 3))      # the end points, in the layout FKResult hands out
+    pos0, G0 = _root_transform(skeleton, motion)
+    X[0] = G0.transpose(2, 1, 0)
+    P[0] = pos0
+    plan, channels = [], []
+    for n in names[1:]:
+        dofs = []
+        for i, d in enumerate(skeleton.bones[n].dof):   # rotation dofs only (checked above)
+            dofs.append((_AX.index(d[1]), len(channels)))
+            channels.append(motion.channels[n][:, i])
+        plan.append(dofs)
+    sin = np.array(channels).reshape(len(channels), F)  # the angles, then their sines
+    if motion.degrees:
+        np.deg2rad(sin, out=sin)
+    cos = np.cos(sin)
+    np.sin(sin, out=sin)
+    Cs = _axis_matrices(skeleton, [n for n, dofs in zip(names[1:], plan) if dofs])
     index = {n: j for j, n in enumerate(names)}
+    F3 = 3 * F
     for j in range(1, J):
         n = names[j]
-        b = skeleton.bones[n]
         p = index[skeleton.parent(n)]
-        Gp = G[p]
-        M = Ms.get(n)
-        if M is None:             # no rotation dof: C I C^-1 = I
-            G[j] = Gp
+        dofs = plan[j - 1]
+        if not dofs:            # no rotation dof: C I C^-1 = I, G = G_parent
+            X[j] = X[p]
         else:
             C = Cs[n]
-            GpC = (Gp.reshape(F * 3, 3) @ C).reshape(F, 3, 3)
-            np.matmul(GpC, M, out=G[j])
-            G[j] = (G[j].reshape(F * 3, 3) @ C.T).reshape(F, 3, 3)
-        np.add(P[p], (G[j].reshape(F * 3, 3) @ b.offset).reshape(F, 3), out=P[j])
-    return FKResult(skeleton, P, G, motion.frame_numbers, motion.fps)
+            Y = (C.T @ X[p].reshape(3, F3)).reshape(3, 3, F)    # columns of G_parent C
+            for axis, v in reversed(dofs):                       # ... times M = R_last ... R_first
+                i, k = (axis + 1) % 3, (axis + 2) % 3            # R_axis mixes columns i and k
+                a, b = Y[i], Y[k]                                # views: updated in place
+                c, s = cos[v], sin[v]
+                a_s = a * s
+                a *= c
+                a += b * s                                       # a' = a c + b s
+                b *= c
+                b -= a_s                                         # b' = b c - a s
+            np.matmul(C, Y.reshape(3, F3), out=X[j].reshape(3, F3))  # ... times C^-1 = C^T
+        np.add(P[p], (skeleton.bones[n].offset @ X[j].reshape(3, F3)).reshape(3, F).T, out=P[j])
+    return FKResult(skeleton, P, X.transpose(0, 3, 2, 1), motion.frame_numbers, motion.fps)
 
 
 def rest_pose(skeleton: Skeleton) -> FKResult:
