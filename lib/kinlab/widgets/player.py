@@ -153,6 +153,10 @@ class TwoLinkIKExplorer(Explorer):
         self.arm = draw_chain(ax, start, color=COLORS["blue"], label="arm")
         self.target = draw_target(ax, target)
         ax.legend(loc="lower left", fontsize=10)
+        from matplotlib.ticker import MultipleLocator
+
+        for axis in (ax.xaxis, ax.yaxis):  # five labelled ticks per axis: each label costs a redraw
+            axis.set_major_locator(MultipleLocator(_nice(lim / 2)))
         controls = {
             "x": float_slider("target x", target[0], -lim, lim, 0.05),
             "y": float_slider("target y", target[1], -lim, lim, 0.05),
