@@ -138,3 +138,9 @@ def test_rest_pose_figure(ax3d):
     P = rest_pose(skel).positions[0]
     art = kp.draw_skeleton(ax3d, P, skeleton=skel)
     assert art.segments.shape == (30, 2, 3)
+
+
+def test_animation_html_uses_jpeg_frames(fk):
+    anim = kp.animate_skeleton(fk, frames=[0, 10])
+    html = kp.animation_html(anim)
+    assert "data:image/jpeg;base64" in html and "data:image/png" not in html

@@ -31,6 +31,7 @@ __all__ = [
     "draw_trajectory",
     "draw_filmstrip",
     "animate_skeleton",
+    "animation_html",
     "plot_joint_heights",
     "plot_top_view",
 ]
@@ -209,11 +210,16 @@ def setup_skeleton_axes(ax, points, margin=0.1, floor=True, spacing=None, units=
     ax.set_xlim(*B[0])
     ax.set_ylim(*B[1])
     ax.set_zlim(*B[2])
-    ax.set_box_aspect((1, 1, 1))
+    ax.set_box_aspect((1, 1, 1), zoom=0.88)  # room for the labels of the vertical axis
     ax.set_xlabel(f"z [{units}]")
     ax.set_ylabel(f"x [{units}]")
     ax.set_zlabel(f"y, up [{units}]")
-    if not ticks:
+    if ticks:
+        from matplotlib.ticker import MaxNLocator
+
+        for axis in (ax.xaxis, ax.yaxis, ax.zaxis):  # a few round numbers: 3-D tick labels crowd
+            axis.set_major_locator(MaxNLocator(4))
+    else:
         ax.set_xticklabels([])
         ax.set_yticklabels([])
         ax.set_zticklabels([])
@@ -304,6 +310,17 @@ def animate_skeleton(fk, frames=None, scale=1.0, size=(5.0, 5.0), dpi=72, title=
                                                                           else 1) / fk.fps)
     plt.close(fig)
     return anim
+
+
+def animation_html(anim, frame_format="jpeg", default_mode="loop"):
+    """An animation as self-contained HTML (``IPython.display.HTML(...)`` shows it).
+
+    The frames are JPEG images at the figure's own dpi, which keeps a notebook small.
+    """
+    import matplotlib as mpl
+
+    with mpl.rc_context({"animation.frame_format": frame_format, "savefig.dpi": "figure"}):
+        return anim.to_jshtml(default_mode=default_mode)
 
 
 def plot_joint_heights(ax, fk, joints, scale=1.0, units="ASF units", title="Joint heights"):
