@@ -126,7 +126,7 @@ def _clip_cases():
         Bench(f"FK of 143_35 ({F} frames, 31 joints)", lambda: forward_kinematics(skel, motion), ("speedup", 100),
               baseline=lambda: plain_fk(skel, motion), baseline_name="per-frame Python FK loop",
               unit="ms", repeat=7),
-        Bench(f"FK of 143_35, per frame", lambda: forward_kinematics(skel, motion), ("speedup", 100),
+        Bench("FK of 143_35, per frame", lambda: forward_kinematics(skel, motion), ("speedup", 100),
               baseline=lambda: plain_fk(skel, motion), baseline_name="per-frame Python FK loop",
               per=F, unit="us", repeat=5),
         Bench("read_amc 143_35 (1.0 MB)", lambda: read_amc(CLIP_AMC, skel), ("speedup", 1.5),

@@ -120,7 +120,7 @@ def test_amc_value_not_a_finite_number(files, token, what):
     if what is None:  # an empty token is one value too few
         _run_amc(files, edit, "bone 'lhumerus' needs 3 values (rx ry rz), got 2")
     else:
-        _run_amc(files, edit, f"bone 'lhumerus' ry: ", what)
+        _run_amc(files, edit, "bone 'lhumerus' ry: ", what)
 
 
 def test_amc_unknown_bone(files):

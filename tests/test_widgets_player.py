@@ -10,7 +10,7 @@ import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 
 from kinlab.ik import planar_chain_points, two_link  # noqa: E402
-from kinlab.mocap import CMU_METRES_PER_UNIT, forward_kinematics, sample_motion  # noqa: E402
+from kinlab.mocap import CMU_METRES_PER_UNIT, sample_motion  # noqa: E402
 from kinlab.plotting import to_plot  # noqa: E402
 from kinlab.widgets import Explorer, MocapPlayer, TwoLinkIKExplorer  # noqa: E402
 

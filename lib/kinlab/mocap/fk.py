@@ -13,7 +13,7 @@ The formulas (``shared/mocap/CONVENTIONS.md`` section 6; column vectors, y up):
 ``G_b`` is the bone's global rotation: it takes the rest-pose (world) direction of
 anything fixed to the bone to its direction in the frame. ``e_b`` is the bone's END point.
 
-The loop runs over bones only; every step is one NumPy operation on all frames.
+The loop runs over bones only; every step is a few NumPy operations on all frames at once.
 """
 
 from __future__ import annotations

@@ -41,7 +41,7 @@ them by inverse kinematics, so the stance foot never slides.
 from __future__ import annotations
 
 import argparse
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable, Dict, Tuple
 
@@ -51,7 +51,6 @@ from ..rotations import euler_from_matrix
 from ..transforms import rotation_x, rotation_y, rotation_z
 from .amc import format_amc
 from .asf import format_asf, parse_asf
-from .fk import forward_kinematics
 from .skeleton import CMU_METRES_PER_UNIT, Bone, Motion, Root, Skeleton
 
 __all__ = [
