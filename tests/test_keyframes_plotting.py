@@ -152,14 +152,14 @@ def test_profiles_and_angular_speed():
 def test_chain_strobe_floor_wall():
     fig, ax = plt.subplots()
     t = np.linspace(0, 1, 21)
-    frames = KF.planar_chain_points(np.stack([t, -t], -1), [1.0, 1.0])
+    frames = KF.planar_chain_points([1.0, 1.0], np.stack([t, -t], -1))
     arts = kp.draw_chain_strobe(ax, frames, every=5, keys={0: "k0", 20: "k1"}, label="keys", trail_label="trail",
                                 label_point=0)
     assert len(arts) == 5  # ghosts at frames 5, 10, 15 and the two keys (0 and 20)
     assert [a.get_text() for a in ax.texts] == ["k0", "k1"]
-    chain = kp.draw_planar_chain(ax, frames[3])
+    chain = kp.draw_chain(ax, frames[3])
     chain.update(frames[7])
-    np.testing.assert_allclose(np.array(chain.line.get_data()).T, frames[7])
+    np.testing.assert_allclose(np.array(chain.links.get_data()).T, frames[7])
     floor = kp.draw_floor(ax, 0.0, (-1, 1))
     wall = kp.draw_wall(ax, 0.5, (-1, 1))
     assert floor.get_y() == pytest.approx(-0.15) and wall.get_x() == pytest.approx(0.5)

@@ -9,9 +9,9 @@ from kinlab import keyframing as K
 
 
 def test_planar_chain_points_by_hand():
-    P = K.planar_chain_points([np.pi / 2, -np.pi / 2], [1.0, 2.0], base=(1.0, 1.0))
+    P = K.planar_chain_points([1.0, 2.0], [np.pi / 2, -np.pi / 2], base=(1.0, 1.0))
     np.testing.assert_allclose(P, [[1, 1], [1, 2], [3, 2]], atol=1e-12)
-    down = K.planar_chain_points([0.0, 0.0], [0.5, 0.5], base=(0, 1.0), base_angle=-np.pi / 2)
+    down = K.planar_chain_points([0.5, 0.5], [0.0, 0.0], base=(0, 1.0), base_angle=-np.pi / 2)
     np.testing.assert_allclose(down[-1], [0, 0], atol=1e-12)
 
 
@@ -19,21 +19,21 @@ def test_planar_chain_points_batches():
     rng = np.random.default_rng(0)
     ang = rng.normal(size=(7, 3))
     base = rng.normal(size=(7, 2))
-    P = K.planar_chain_points(ang, [1.0, 0.5, 0.25], base, base_angle=0.3)
+    P = K.planar_chain_points([1.0, 0.5, 0.25], ang, base, base_angle=0.3)
     assert P.shape == (7, 4, 2)
     for f in range(7):
-        np.testing.assert_allclose(P[f], K.planar_chain_points(ang[f], [1.0, 0.5, 0.25], base[f], 0.3))
+        np.testing.assert_allclose(P[f], K.planar_chain_points([1.0, 0.5, 0.25], ang[f], base[f], 0.3))
     # link lengths are kept
     np.testing.assert_allclose(np.linalg.norm(np.diff(P, axis=-2), axis=-1), np.broadcast_to([1, .5, .25], (7, 3)))
     # one base for all frames broadcasts
-    assert K.planar_chain_points(ang, [1.0, 0.5, 0.25]).shape == (7, 4, 2)
+    assert K.planar_chain_points([1.0, 0.5, 0.25], ang).shape == (7, 4, 2)
 
 
 def test_planar_chain_points_rejects_mismatch():
     with pytest.raises(ValueError, match="angles"):
-        K.planar_chain_points([0.1, 0.2], [1.0])
+        K.planar_chain_points([1.0], [0.1, 0.2])
     with pytest.raises(ValueError, match="base"):
-        K.planar_chain_points([0.1], [1.0], base=(0, 0, 0))
+        K.planar_chain_points([1.0], [0.1], base=(0, 0, 0))
 
 
 def test_interpolate_keys_linear():
@@ -76,7 +76,7 @@ def test_two_link_ik_reaches_reachable_targets(r, phi, bend):
     L = [1.0, 0.9]
     target = np.array([r * np.cos(phi), r * np.sin(phi)]) + [0.2, -0.1]
     ang = K.two_link_ik(target, L, base=(0.2, -0.1), base_angle=0.4, bend=bend)
-    end = K.planar_chain_points(ang, L, base=(0.2, -0.1), base_angle=0.4)[-1]
+    end = K.planar_chain_points(L, ang, base=(0.2, -0.1), base_angle=0.4)[-1]
     np.testing.assert_allclose(end, target, atol=1e-9)
     assert np.sign(ang[1]) in (bend, 0.0)
 
@@ -97,10 +97,10 @@ def test_enforce_halfplane_puts_end_on_the_line_and_leaves_others():
     hip = np.stack([-0.35 + 0.7 * t, np.full_like(t, 0.85)], -1)
     keys = K.two_link_ik(np.zeros((2, 2)), L, hip[[0, -1]], -np.pi / 2, bend=-1)
     ang = K.interpolate_keys([0, 1], keys, t)
-    before = K.planar_chain_points(ang, L, hip, -np.pi / 2)[:, -1]
+    before = K.planar_chain_points(L, ang, hip, -np.pi / 2)[:, -1]
     assert before[:, 1].min() < -0.05  # the foot sinks through the floor
     fixed, moved = K.enforce_halfplane(ang, L, hip, (0, 1), 0.0, -np.pi / 2, bend=-1)
-    after = K.planar_chain_points(fixed, L, hip, -np.pi / 2)[:, -1]
+    after = K.planar_chain_points(L, fixed, hip, -np.pi / 2)[:, -1]
     assert after[:, 1].min() > -1e-12
     np.testing.assert_allclose(after[moved, 1], 0.0, atol=1e-12)
     np.testing.assert_array_equal(fixed[~moved], ang[~moved])

@@ -5,7 +5,8 @@ interpolating those angles. Constraints that hold at every key, such as a plante
 the floor or a hand against a wall, are not constraints of the interpolation, so they
 break between keys. This module has what the notebook needs to show it and to fix it:
 
-* :func:`planar_chain_points` forward kinematics of a planar serial chain;
+* :func:`planar_chain_points` forward kinematics of a planar serial chain (from
+  :mod:`kinlab.ik`, re-exported);
 * :func:`interpolate_keys` piecewise-linear or Catmull-Rom interpolation of key values;
 * :func:`two_link_ik` the closed-form two-link solution, used here as a *constraint*
   (put the end point back on the allowed side); the full IK story is notebook 03;
@@ -22,7 +23,9 @@ from __future__ import annotations
 
 import numpy as np
 
+from . import ik as _ik
 from ._array import as_float, check_last
+from .ik import planar_chain_points
 
 __all__ = [
     "planar_chain_points",
@@ -31,46 +34,6 @@ __all__ = [
     "enforce_halfplane",
     "signed_distance",
 ]
-
-
-def planar_chain_points(angles, lengths, base=(0.0, 0.0), base_angle=0.0):
-    """Joint positions of a planar serial chain.
-
-    Parameters
-    ----------
-    angles : array_like, shape (..., n)
-        Relative joint angles (radians, counter-clockwise).
-    lengths : array_like, shape (n,)
-        Link lengths.
-    base : array_like, shape (..., 2)
-        Position of the first joint (a hip, a shoulder); broadcasts against ``angles``.
-    base_angle : float or array_like, shape (...)
-        Direction that ``angles[..., 0] = 0`` points to (``-pi/2`` for a leg hanging down).
-
-    Returns
-    -------
-    ndarray, shape (..., n + 1, 2)
-        The base, every joint, and the end point (a foot, a hand) last.
-
-    Examples
-    --------
-    >>> planar_chain_points([0.0, np.pi / 2], [1.0, 1.0]).round(12)
-    array([[0., 0.],
-           [1., 0.],
-           [1., 1.]])
-    """
-    angles = as_float(angles)
-    lengths = as_float(lengths)
-    if angles.ndim == 0 or lengths.ndim != 1 or angles.shape[-1] != lengths.shape[0]:
-        raise ValueError(f"need angles (..., n) and lengths (n,), got {angles.shape} and {lengths.shape}")
-    base = check_last(as_float(base), (2,), "base")
-    direction = as_float(base_angle)[..., None] + np.cumsum(angles, axis=-1)
-    steps = lengths[:, None] * np.stack([np.cos(direction), np.sin(direction)], axis=-1)  # (..., n, 2)
-    cum = np.cumsum(steps, axis=-2)
-    lead = np.broadcast_shapes(cum.shape[:-2], base.shape[:-1])
-    cum = np.broadcast_to(cum, lead + cum.shape[-2:])
-    b = np.broadcast_to(base, lead + (2,))
-    return np.concatenate([b[..., None, :], b[..., None, :] + cum], axis=-2)
 
 
 def interpolate_keys(key_times, key_values, t, method="linear"):
@@ -122,7 +85,7 @@ def interpolate_keys(key_times, key_values, t, method="linear"):
 
 
 def two_link_ik(target, lengths, base=(0.0, 0.0), base_angle=0.0, bend=1.0):
-    """Joint angles that put the end of a planar two-link chain at ``target`` (closed form).
+    """:func:`kinlab.ik.two_link` in this module's angle convention, for keyframes.
 
     Parameters
     ----------
@@ -130,24 +93,21 @@ def two_link_ik(target, lengths, base=(0.0, 0.0), base_angle=0.0, bend=1.0):
     lengths : array_like, shape (2,)
     base : array_like, shape (..., 2)
     base_angle : float
-        As in :func:`planar_chain_points`.
+        As in :func:`kinlab.ik.planar_chain_points`.
     bend : {1, -1}
         Sign of the second (knee or elbow) angle: the two mirror-image solutions.
 
     Returns
     -------
     ndarray, shape (..., 2)
-        Relative angles for :func:`planar_chain_points`. A target out of reach gives the
-        chain stretched straight towards it (closest reachable point); one inside the
-        inner radius ``|l1 - l2|`` gives the chain folded towards it.
+        Relative angles for ``planar_chain_points(lengths, angles, base, base_angle)``.
+        Targets out of reach are clamped to the nearest reachable point, silently (the
+        keyframing demos re-solve frames that are already near the constraint).
     """
     l1, l2 = as_float(lengths)
-    d = check_last(as_float(target), (2,), "target") - check_last(as_float(base), (2,), "base")
-    r2 = np.einsum("...i,...i->...", d, d)
-    c2 = np.clip((r2 - l1 * l1 - l2 * l2) / (2 * l1 * l2), -1.0, 1.0)
-    a2 = np.sign(bend) * np.arccos(c2)
-    a1 = np.arctan2(d[..., 1], d[..., 0]) - np.arctan2(l2 * np.sin(a2), l1 + l2 * np.cos(a2))
-    return np.stack([a1 - base_angle, a2], axis=-1)
+    sol = _ik.two_link(target, l1, l2, base=base, warn=False)
+    angles = sol.elbow_down if bend > 0 else sol.elbow_up
+    return angles - np.stack([as_float(base_angle), np.zeros_like(as_float(base_angle))], -1)
 
 
 def signed_distance(points, normal, offset):
@@ -186,7 +146,7 @@ def enforce_halfplane(angles, lengths, base, normal, offset, base_angle=0.0, ben
         Which frames were changed.
     """
     angles = check_last(as_float(angles), (2,), "angles")
-    pts = planar_chain_points(angles, lengths, base, base_angle)
+    pts = planar_chain_points(lengths, angles, base, base_angle)
     end = pts[..., -1, :]
     n = as_float(normal) / np.linalg.norm(as_float(normal))
     dist = signed_distance(end, n, offset)

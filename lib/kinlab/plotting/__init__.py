@@ -13,6 +13,8 @@ Submodules, all re-exported here:
 * :mod:`.keyframes` interpolation pictures: the handout's circle and sphere, lerp / nlerp /
   slerp marker paths, key sequences, poses along a path (small multiples, animations),
   angular-speed profiles, keyframed planar chains with floor and wall
+* :mod:`.skeleton` mocap stick figures (y up), floor, joint trajectories, animations
+* :mod:`.chains`  planar chains, reachable regions and targets for the IK figures
 
 Functions return the artists they create so that widgets can move them in place
 (``set_data``, ``set_verts``) instead of re-plotting.
@@ -25,3 +27,5 @@ from .gimbal import *  # noqa: F401,F403
 from .cube import *  # noqa: F401,F403
 from .planar import *  # noqa: F401,F403
 from .keyframes import *  # noqa: F401,F403
+from .skeleton import *  # noqa: F401,F403
+from .chains import *  # noqa: F401,F403

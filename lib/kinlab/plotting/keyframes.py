@@ -18,6 +18,7 @@ import numpy as np
 from .. import interpolation as _I
 from .. import quaternions as _Q
 from .. import rotations as _R
+from .chains import ChainArtist
 from .spatial import draw_mesh, draw_sphere, setup_3d
 from .style import COLORS, METHOD_COLORS
 
@@ -38,8 +39,6 @@ __all__ = [
     "ProfileArtist",
     "plot_profiles",
     "plot_angular_speed",
-    "ChainArtist",
-    "draw_planar_chain",
     "draw_chain_strobe",
     "draw_floor",
     "draw_wall",
@@ -582,36 +581,6 @@ def plot_angular_speed(ax, t, speeds: Mapping[str, np.ndarray], keys=None, degre
 # Keyframed planar chains, floor and wall
 # --------------------------------------------------------------------------------------
 
-class ChainArtist:
-    """A planar chain drawn as links and joints; ``update(points)`` moves it."""
-
-    def __init__(self, ax, points, color=COLORS["blue"], lw=4.0, alpha=1.0, joints=True, label=None,
-                 end_color=None, zorder=3):
-        P = np.asarray(points, float)
-        (self.line,) = ax.plot(P[:, 0], P[:, 1], "-", color=color, lw=lw, alpha=alpha, label=label,
-                               solid_capstyle="round", zorder=zorder)
-        self.joints = None
-        self.end = None
-        if joints:
-            (self.joints,) = ax.plot(P[:-1, 0], P[:-1, 1], "o", color=color, ms=lw + 3, alpha=alpha,
-                                     mec="white", zorder=zorder + 1)
-            (self.end,) = ax.plot(P[-1:, 0], P[-1:, 1], "o", color=end_color or color, ms=lw + 4,
-                                  alpha=alpha, mec="k", zorder=zorder + 1)
-
-    def update(self, points):
-        P = np.asarray(points, float)
-        self.line.set_data(P[:, 0], P[:, 1])
-        if self.joints is not None:
-            self.joints.set_data(P[:-1, 0], P[:-1, 1])
-            self.end.set_data(P[-1:, 0], P[-1:, 1])
-        return self
-
-
-def draw_planar_chain(ax, points, **kwargs):
-    """Draw one pose of a planar chain, ``points (n + 1, 2)`` from base to end point."""
-    return ChainArtist(ax, points, **kwargs)
-
-
 def draw_chain_strobe(ax, frames, every=10, color=COLORS["blue"], keys: Optional[Dict[int, str]] = None,
                       trail=True, label=None, trail_label=None, alpha_range=(0.18, 0.6), label_point=-1):
     """A stroboscopic picture of a moving chain: ghost poses, the end point's trail, keys bold.
@@ -638,11 +607,11 @@ def draw_chain_strobe(ax, frames, every=10, color=COLORS["blue"], keys: Optional
         if keys and f in keys:
             continue
         arts.append(ChainArtist(ax, frames[f], color=color, lw=2.0,
-                                alpha=a0 + (a1 - a0) * n / max(len(idx) - 1, 1), joints=True, zorder=2))
+                                alpha=a0 + (a1 - a0) * n / max(len(idx) - 1, 1), zorder=2))
     if trail:
         ax.plot(frames[:, -1, 0], frames[:, -1, 1], color=color, lw=2.2, ls="--", label=trail_label, zorder=4)
     for n, (f, lab) in enumerate((keys or {}).items()):
-        arts.append(ChainArtist(ax, frames[f], color="k", lw=3.5, joints=True, zorder=5,
+        arts.append(ChainArtist(ax, frames[f], color="k", lw=3.5, zorder=5,
                                 label=label if (label and n == 0) else None))
         ax.annotate(lab, frames[f, label_point], xytext=(6, 6), textcoords="offset points", fontsize=12)
     return arts

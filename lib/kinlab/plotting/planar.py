@@ -35,7 +35,6 @@ __all__ = [
     "arm_limits",
     "arm_steps_figure",
     "arm_steps_animation",
-    "animation_html",
     "arm_poses_figure",
     "arm_overlay_figure",
     "workspace_figure",
@@ -403,17 +402,6 @@ def arm_steps_animation(T, u, v, frames_per_step=3, hold=1, size=(7.0, 4.8), dpi
         return artist.artists()
 
     return FuncAnimation(fig, frame, frames=len(schedule), interval=interval, blit=False)
-
-
-def animation_html(anim, default_mode="once"):
-    """``anim.to_jshtml()`` with frames at the figure's own dpi (not ``savefig.dpi``).
-
-    The HTML embeds every frame as a PNG; display it with ``IPython.display.HTML``.
-    """
-    import matplotlib as mpl
-
-    with mpl.rc_context({"savefig.dpi": "figure", "animation.embed_limit": 40.0}):
-        return anim.to_jshtml(default_mode=default_mode)
 
 
 def arm_poses_figure(poses, titles, ncols=3, size=None, limits=None, ghost=None, frames=False, suptitle=None,

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import matplotlib as mpl
 
-__all__ = ["COLORS", "AXIS_COLORS", "METHOD_COLORS", "use_style", "subplots", "widget_figure"]
+__all__ = ["COLORS", "AXIS_COLORS", "METHOD_COLORS", "use_style", "subplots", "widget_figure", "animation_html"]
 
 #: Okabe-Ito colours (distinguishable with colour-blindness and on a projector).
 COLORS = {
@@ -83,3 +83,15 @@ def widget_figure(size=(7.0, 4.5), dpi=100):
     fig = Figure(figsize=size, dpi=dpi, layout="constrained")
     FigureCanvasAgg(fig)
     return fig
+
+
+def animation_html(anim, frame_format="png", default_mode="once", embed_limit_mb=40.0):
+    """A matplotlib animation as self-contained HTML (show it with ``IPython.display.HTML``).
+
+    Frames are embedded at the figure's own dpi (not ``savefig.dpi``); ``frame_format="jpeg"``
+    keeps long animations (mocap clips) small. ``default_mode`` is ``"once"``, ``"loop"``
+    or ``"reflect"``.
+    """
+    with mpl.rc_context({"animation.frame_format": frame_format, "savefig.dpi": "figure",
+                         "animation.embed_limit": embed_limit_mb}):
+        return anim.to_jshtml(default_mode=default_mode)

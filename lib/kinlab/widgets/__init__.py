@@ -7,7 +7,8 @@ control calls the explorer's ``update(**values)``, which moves the existing arti
 in a notebook shows the widget; ``explorer.figure`` is the figure itself for static use.
 
 Explorers: :class:`ArmExplorer` and :class:`ArmStepsExplorer` (notebook 01, module
-:mod:`.arm`), :class:`~kinlab.widgets.gimbal.GimbalExplorer` (notebook 05),
+:mod:`.arm`), :class:`MocapPlayer` and :class:`TwoLinkIKExplorer` (notebook 03, module
+:mod:`.player`), :class:`~kinlab.widgets.gimbal.GimbalExplorer` (notebook 05),
 :class:`~kinlab.widgets.slerp.SlerpExplorer` (notebook 08).
 """
 
@@ -15,7 +16,8 @@ from .base import Explorer, angle_slider, float_slider
 from .arm import ArmExplorer, ArmStepsExplorer
 from .gimbal import *  # noqa: F401,F403
 from .gimbal import __all__ as _gimbal_all
+from .player import MocapPlayer, TwoLinkIKExplorer
 from .slerp import SlerpExplorer, key_quaternion
 
 __all__ = (["Explorer", "angle_slider", "float_slider", "ArmExplorer", "ArmStepsExplorer",
-            "SlerpExplorer", "key_quaternion"] + list(_gimbal_all))
+            "MocapPlayer", "TwoLinkIKExplorer", "SlerpExplorer", "key_quaternion"] + list(_gimbal_all))
