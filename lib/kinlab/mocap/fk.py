@@ -78,6 +78,26 @@ def _rotation_layout(tokens) -> Tuple[str, list]:
     raise AssertionError(tokens)  # pragma: no cover - one token is always sorted
 
 
+def _sincos(angles, degrees):
+    r"""Sines and cosines of an array with one transcendental call instead of two.
+
+    With :math:`t = \tan(a/2)`: :math:`\sin a = 2t/(1+t^2)`, :math:`\cos a = (1-t^2)/(1+t^2)`,
+    exact to round-off for every angle (at :math:`a = \pm\pi`, :math:`t \approx 10^{16}`
+    and the formulas give 0 and -1). NumPy's float64 ``sin`` and ``cos`` are scalar libm
+    calls on many CPUs, so this halves the largest cost of clip-wide FK.
+    """
+    t = np.multiply(angles, (np.pi / 360.0) if degrees else 0.5)
+    np.tan(t, out=t)
+    d = t * t
+    cos = 1.0 - d
+    d += 1.0
+    np.reciprocal(d, out=d)
+    cos *= d
+    t *= 2.0
+    t *= d
+    return t, cos
+
+
 def _check_motion(skeleton: Skeleton, motion: Motion):
     if not isinstance(motion, Motion):
         raise TypeError(f"motion must be a Motion (from read_amc), got {type(motion).__name__}")
@@ -257,11 +277,8 @@ def forward_kinematics(skeleton: Skeleton, motion: Motion) -> FKResult:
             dofs.append((_AX.index(d[1]), len(channels)))
             channels.append(motion.channels[n][:, i])
         plan.append(dofs)
-    sin = np.array(channels).reshape(len(channels), F)  # the angles, then their sines
-    if motion.degrees:
-        np.deg2rad(sin, out=sin)
-    cos = np.cos(sin)
-    np.sin(sin, out=sin)
+    ang = np.array(channels).reshape(len(channels), F)
+    sin, cos = _sincos(ang, motion.degrees)
     Cs = _axis_matrices(skeleton, [n for n, dofs in zip(names[1:], plan) if dofs])
     index = {n: j for j, n in enumerate(names)}
     F3 = 3 * F
