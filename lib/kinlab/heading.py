@@ -23,9 +23,33 @@ with the pose. Two definitions are provided; use one consistently:
 Angles are radians; headings are wrapped to ``(-pi, pi]`` by :func:`wrap`.
 Note that the raw AMC ``ry`` is *not* the heading: with CMU's ``M = R_z R_y R_x`` it is
 the middle Euler angle; a pure 150 deg heading is stored as ``(rx, ry, rz) = (180, 30, 180)``.
+
+Washing out yaw (``shared/seed/ERRATA.md`` section 13): :func:`wash` turns a clip into
+per-frame *changes* of heading and of floor position, the latter expressed in the
+previous frame's heading frame, plus what does not depend on the heading (root height,
+the remainder rotation, every other joint). :func:`reanimate` integrates them again from
+any start heading and position; :func:`splice` continues one clip with another. With
+:math:`\psi_k` the heading of frame :math:`k` and :math:`p_k = (x_k, z_k)` the root on the
+floor:
+
+.. math::
+    \Delta\psi_k = \operatorname{wrap}(\psi_k - \psi_{k-1}), \qquad
+    d_k = R_y(-\psi_{k-1})\,(p_k - p_{k-1})
+
+    \psi'_k = \psi'_{k-1} + \Delta\psi_k, \qquad
+    p'_k = p'_{k-1} + R_y(\psi'_{k-1})\, d_k, \qquad
+    G'_k = R_y(\psi'_k)\, R_{\text{rest},k}
+
+where ``R_y(psi)`` acts on ``(x, z)`` as ``(x cos psi + z sin psi, -x sin psi + z cos psi)``.
+Because the deltas telescope, any yaw definition plays the clip back exactly; the
+definition (and its singularities) matters for what you *do* with the deltas.
 """
 
 from __future__ import annotations
+
+import warnings
+from dataclasses import dataclass, field
+from typing import Dict, Optional, Tuple
 
 import numpy as np
 
@@ -34,7 +58,9 @@ from . import rotations as _R
 from ._array import as_float, check_last
 from .transforms import rotation_y
 
-__all__ = ["wrap", "yaw_of", "split_yaw", "swing_twist", "yaw_deltas", "YAW_METHODS"]
+__all__ = ["wrap", "yaw_of", "split_yaw", "swing_twist", "yaw_deltas", "YAW_METHODS",
+           "rotate_xz", "heading_deltas", "integrate_heading", "root_transform", "root_channels",
+           "WashedMotion", "wash", "reanimate", "splice", "rest_angles", "WashReport", "wash_report"]
 
 YAW_METHODS = ("euler", "swing-twist")
 
@@ -124,3 +150,396 @@ def yaw_deltas(yaw):
     """
     yaw = as_float(yaw)
     return wrap(np.diff(yaw, axis=-1))
+
+
+# -- washing out yaw: deltas and their integration ------------------------------------------
+
+def rotate_xz(psi, xz):
+    r"""Apply :math:`R_y(\psi)` to floor vectors: ``(x, z) -> (x cos psi + z sin psi, -x sin psi + z cos psi)``.
+
+    Parameters
+    ----------
+    psi : array_like, shape (...)
+        Angles about +y, radians.
+    xz : array_like, shape (..., 2)
+        Vectors on the floor, ``(x, z)``; leading dimensions broadcast with ``psi``.
+
+    Returns
+    -------
+    ndarray, shape (..., 2)
+    """
+    psi = as_float(psi)
+    xz = check_last(as_float(xz), (2,), "xz")
+    c, s = np.cos(psi), np.sin(psi)
+    x, z = xz[..., 0], xz[..., 1]
+    return np.stack([c * x + s * z, -s * x + c * z], axis=-1)
+
+
+def heading_deltas(yaw, xz):
+    r"""Per-frame heading change and floor step in the previous frame's heading frame.
+
+    .. math:: \Delta\psi_k = \operatorname{wrap}(\psi_k - \psi_{k-1}), \qquad
+              d_k = R_y(-\psi_{k-1})\,(p_k - p_{k-1}),\quad k = 1, \dots, F-1
+
+    Parameters
+    ----------
+    yaw : array_like, shape (F,)
+        Heading of every frame, radians (wrapped or not).
+    xz : array_like, shape (F, 2)
+        Root position on the floor, ``(x, z)``.
+
+    Returns
+    -------
+    delta_yaw : ndarray, shape (F-1,)
+        Wrapped to ``(-pi, pi]``; entry ``k-1`` is the change from frame ``k-1`` to ``k``.
+    delta_xz : ndarray, shape (F-1, 2)
+        The step ``(sideways, forward)`` as the character saw it at frame ``k-1``: its
+        second component is along the heading, its first to the character's left
+        (+x in the rest pose).
+    """
+    yaw = as_float(yaw)
+    xz = check_last(as_float(xz), (2,), "xz")
+    if yaw.ndim != 1 or xz.shape != yaw.shape + (2,):
+        raise ValueError(f"yaw must have shape (F,) and xz shape (F, 2), got {yaw.shape} and {xz.shape}")
+    return yaw_deltas(yaw), rotate_xz(-yaw[:-1], np.diff(xz, axis=0))
+
+
+def integrate_heading(delta_yaw, delta_xz, start_yaw=0.0, start_xz=(0.0, 0.0)):
+    r"""Undo :func:`heading_deltas` from any start: the re-animation recurrences, without a loop.
+
+    :math:`\psi'_k = \psi'_0 + \sum_{j \le k} \Delta\psi_j` (a cumulative sum) and
+    :math:`p'_k = p'_0 + \sum_{j \le k} R_y(\psi'_{j-1})\, d_j` (each step rotated by the
+    integrated heading of the frame before it, then a cumulative sum).
+
+    Parameters
+    ----------
+    delta_yaw : array_like, shape (F-1,)
+    delta_xz : array_like, shape (F-1, 2)
+    start_yaw : float
+        Heading of the first frame, radians.
+    start_xz : array_like, shape (2,)
+        Floor position of the first frame.
+
+    Returns
+    -------
+    yaw : ndarray, shape (F,)
+        Integrated heading, *not* wrapped (it keeps counting turns).
+    xz : ndarray, shape (F, 2)
+    """
+    dy = as_float(delta_yaw)
+    dxz = check_last(as_float(delta_xz), (2,), "delta_xz")
+    if dy.ndim != 1 or dxz.shape != dy.shape + (2,):
+        raise ValueError(f"delta_yaw must have shape (F-1,) and delta_xz shape (F-1, 2), "
+                         f"got {dy.shape} and {dxz.shape}")
+    start_xz = np.asarray(start_xz, dtype=float)
+    if start_xz.shape != (2,):
+        raise ValueError(f"start_xz must be a floor position (x, z), got shape {start_xz.shape}")
+    yaw = float(start_yaw) + np.concatenate([[0.0], np.cumsum(dy)])
+    steps = rotate_xz(yaw[:-1], dxz)
+    xz = start_xz + np.concatenate([np.zeros((1, 2)), np.cumsum(steps, axis=0)])
+    return yaw, xz
+
+
+# -- the root of a clip ---------------------------------------------------------------------
+
+def _root_layout(skeleton):
+    """The root's rotation sequence and channel columns; refuses roots wash cannot rebuild."""
+    from .mocap.fk import _rotation_layout
+
+    order = skeleton.root.order
+    rot = [(i, t.lower()) for i, t in enumerate(order) if t[0] == "R"]
+    trans = {t: i for i, t in enumerate(order) if t[0] == "T"}
+    if len(rot) != 3 or len(trans) != 3:
+        raise ValueError(f"washing out yaw needs a root with all six channels (TX TY TZ and three rotations), "
+                         f"this skeleton's root has 'order {' '.join(order)}'")
+    seq, src = _rotation_layout([d for _, d in rot])
+    rot_cols = [rot[s][0] for s in src]
+    trans_cols = [trans["TX"], trans["TY"], trans["TZ"]]
+    return seq, rot_cols, trans_cols
+
+
+def _orientation(skeleton):
+    from .mocap.fk import axis_matrix
+
+    rt = skeleton.root
+    if np.any(rt.orientation != 0):
+        return axis_matrix(rt.orientation, rt.axis, skeleton.degrees)
+    return None
+
+
+def root_transform(motion):
+    """World position ``(F, 3)`` and rotation ``G (F, 3, 3)`` of the root of every frame.
+
+    The same as ``forward_kinematics(skeleton, motion)["root"]`` and ``.rotations["root"]``
+    (built by the same code in :mod:`kinlab.mocap.fk`: the channels in the ASF root's
+    ``order``, ``G = O M`` with ``O`` from ``orientation``; CMU: ``M = R_z R_y R_x``),
+    without the other bones.
+    """
+    from .mocap import Motion
+    from .mocap.fk import _root_transform
+
+    if not isinstance(motion, Motion):
+        raise TypeError(f"motion must be a kinlab.mocap.Motion (from read_amc), got {type(motion).__name__}")
+    return _root_transform(motion.skeleton, motion)
+
+
+def root_channels(skeleton, position, rotation, degrees=True):
+    """The AMC root channels ``(F, 6)`` (in the ASF root's ``order``) of world transforms.
+
+    The inverse of :func:`root_transform`: ``M = O^T G`` decomposed in the root's Euler
+    sequence (CMU: ``"xyz"``, ``M = R_z(RZ) R_y(RY) R_x(RX)``), translations minus the
+    root's ``position`` offset. Angles come back wrapped (first and third in
+    ``[-180, 180)``, the middle one in ``[-90, 90]``), so they may differ from the numbers
+    in a file by whole turns or by the other Euler solution; the matrices agree to
+    round-off, including at gimbal lock (``|RY| = 90``).
+
+    Parameters
+    ----------
+    skeleton : Skeleton
+    position : array_like, shape (F, 3)
+    rotation : array_like, shape (F, 3, 3)
+    degrees : bool
+        Angles in degrees (AMC files) or radians.
+    """
+    seq, rot_cols, trans_cols = _root_layout(skeleton)
+    P = check_last(as_float(position), (3,), "position")
+    G = check_last(as_float(rotation), (3, 3), "rotation")
+    O = _orientation(skeleton)
+    M = G if O is None else np.matmul(O.T, G)
+    with warnings.catch_warnings():
+        # root matrices at gimbal lock are expected (a pitch of 90 deg in a flip): the
+        # angles still rebuild the matrix exactly, which is all that is needed here
+        warnings.simplefilter("ignore", _R.GimbalLockWarning)
+        ang = _R.euler_from_matrix(M, seq, degrees=degrees)
+    out = np.empty(P.shape[:-1] + (6,))
+    out[..., rot_cols] = ang
+    out[..., trans_cols] = P - skeleton.root.position
+    return out
+
+
+def rest_angles(rest, method="euler"):
+    r"""Yaw-free parameters ``(..., 2)`` (radians) of remainder rotations from :func:`split_yaw`.
+
+    ``"euler"``: ``(pitch, roll)`` with :math:`R_\text{rest} = R_x(\theta) R_z(\phi)`
+    (:math:`\theta = \operatorname{asin}(-R_{12})`, :math:`\phi = \operatorname{atan2}(R_{10}, R_{11})`;
+    at :math:`|\theta| = 90°` only their combination is defined).
+    ``"swing-twist"``: the swing's rotation vector ``(w_x, w_z)`` (its y part is 0):
+    the tilt axis on the floor times the tilt angle.
+    """
+    _check_method(method)
+    rest = check_last(as_float(rest), (3, 3), "rest")
+    if method == "euler":
+        theta = np.arcsin(np.clip(-rest[..., 1, 2], -1.0, 1.0))
+        phi = np.arctan2(rest[..., 1, 0], rest[..., 1, 1])
+        return np.stack([theta, phi], axis=-1)
+    w = _R.rotation_vector_from_matrix(rest, check=False)
+    return w[..., [0, 2]]
+
+
+@dataclass(eq=False)
+class WashedMotion:
+    """A clip with its heading washed out (what :func:`wash` returns; :func:`reanimate` undoes it).
+
+    Attributes
+    ----------
+    skeleton : Skeleton
+        The clip's skeleton.
+    method : str
+        The yaw definition used, ``"euler"`` or ``"swing-twist"`` (see the module docstring).
+    start_yaw : float
+        Heading of the first frame, radians, in ``(-pi, pi]``.
+    start_xz : ndarray, shape (2,)
+        Root position ``(x, z)`` on the floor in the first frame (raw ASF units).
+    delta_yaw : ndarray, shape (F-1,)
+        Heading change from frame ``k-1`` to frame ``k``, radians, wrapped to ``(-pi, pi]``.
+    delta_xz : ndarray, shape (F-1, 2)
+        The root's floor step from frame ``k-1`` to ``k`` in frame ``k-1``'s heading frame
+        (``[1]`` forward along the heading, ``[0]`` to the character's left), raw units.
+    height : ndarray, shape (F,)
+        Root height (world y), kept absolute, raw units.
+    rest : ndarray, shape (F, 3, 3)
+        Remainder rotation ``R_y(-psi_k) G_k``: the roll and pitch of the root.
+    channels : dict name -> ndarray (F, n)
+        Every non-root channel, untouched (degrees, as in the AMC file).
+    frame_numbers : ndarray of int, shape (F,)
+    fps : float
+    header : tuple of str
+        Copied from the motion, so that :func:`reanimate` writes the same kind of file.
+    """
+
+    skeleton: object
+    method: str
+    start_yaw: float
+    start_xz: np.ndarray
+    delta_yaw: np.ndarray
+    delta_xz: np.ndarray
+    height: np.ndarray
+    rest: np.ndarray
+    channels: Dict[str, np.ndarray]
+    frame_numbers: np.ndarray
+    fps: float = 120.0
+    header: Tuple[str, ...] = field(default=(":FULLY-SPECIFIED", ":DEGREES"))
+
+    @property
+    def num_frames(self) -> int:
+        return int(self.height.shape[0])
+
+    @property
+    def rest_angles(self) -> np.ndarray:
+        """``(F, 2)`` yaw-free angles of :attr:`rest` in radians (see :func:`rest_angles`)."""
+        return rest_angles(self.rest, self.method)
+
+    @property
+    def turn_rate(self) -> np.ndarray:
+        """Heading change per second ``(F-1,)``, radians per second."""
+        return self.delta_yaw * self.fps
+
+    def heading(self, start_yaw=None):
+        """The integrated (unwrapped) heading ``(F,)`` from ``start_yaw`` (default: the original)."""
+        s = self.start_yaw if start_yaw is None else start_yaw
+        return float(s) + np.concatenate([[0.0], np.cumsum(self.delta_yaw)])
+
+    def with_deltas(self, delta_yaw=None, delta_xz=None) -> "WashedMotion":
+        """A copy with other deltas (for example a slower turn: ``w.with_deltas(0.5 * w.delta_yaw)``)."""
+        dy = self.delta_yaw if delta_yaw is None else np.asarray(delta_yaw, dtype=float)
+        dxz = self.delta_xz if delta_xz is None else np.asarray(delta_xz, dtype=float)
+        if dy.shape != self.delta_yaw.shape or dxz.shape != self.delta_xz.shape:
+            raise ValueError(f"deltas must keep their shapes {self.delta_yaw.shape} and {self.delta_xz.shape}")
+        return WashedMotion(self.skeleton, self.method, self.start_yaw, self.start_xz, dy, dxz, self.height,
+                            self.rest, self.channels, self.frame_numbers, self.fps, self.header)
+
+    def __repr__(self):
+        turn = float(np.rad2deg(self.delta_yaw.sum())) if self.delta_yaw.size else 0.0
+        return (f"WashedMotion({self.num_frames} frames, method={self.method!r}, "
+                f"start_yaw={np.rad2deg(self.start_yaw):.2f} deg, total turn {turn:+.1f} deg)")
+
+
+def wash(motion, method="euler") -> WashedMotion:
+    """Wash the heading out of a clip: per-frame deltas in the heading frame, the rest kept.
+
+    Parameters
+    ----------
+    motion : Motion
+        A clip whose root has six channels (every CMU file); the root transform is built
+        from the ASF root's ``order`` (CMU: ``M = R_z(RZ) R_y(RY) R_x(RX)``).
+    method : {"euler", "swing-twist"}
+        The yaw definition (see the module docstring). Playback is exact with either.
+
+    Returns
+    -------
+    WashedMotion
+
+    Examples
+    --------
+    >>> from kinlab.mocap import sample_motion
+    >>> w = wash(sample_motion("walk"))
+    >>> w.delta_yaw.shape, w.delta_xz.shape, w.rest.shape
+    ((600,), (600, 2), (601, 3, 3))
+    """
+    _check_method(method)
+    pos, G = root_transform(motion)
+    _root_layout(motion.skeleton)          # refuse roots that cannot be written back
+    if motion.num_frames < 1:
+        raise ValueError("the motion has no frames")
+    yaw, rest = split_yaw(G, method)
+    xz = pos[:, [0, 2]]
+    dy, dxz = heading_deltas(yaw, xz)
+    channels = {k: v.copy() for k, v in motion.channels.items() if k != "root"}
+    return WashedMotion(motion.skeleton, method, float(wrap(yaw[0])), xz[0].copy(), dy, dxz, pos[:, 1].copy(),
+                        rest, channels, motion.frame_numbers.copy(), motion.fps, motion.header)
+
+
+def reanimate(washed: WashedMotion, start_yaw=None, start_xz=None):
+    r"""Re-animate a washed clip from a start heading and floor position; returns a Motion.
+
+    With the defaults (the original first frame's heading and position) the clip comes
+    back: forward kinematics agrees with the original to round-off. Other values move the
+    whole clip rigidly: :math:`p' = R_y(\Delta)(p - p_0) + p'_0` and
+    :math:`G' = R_y(\Delta) G` with :math:`\Delta = \psi'_0 - \psi_0`; heights, roll and
+    pitch and every joint angle are unchanged.
+
+    Parameters
+    ----------
+    washed : WashedMotion
+    start_yaw : float, optional
+        Heading of the first frame, radians.
+    start_xz : array_like (2,), optional
+        Root ``(x, z)`` of the first frame.
+
+    Returns
+    -------
+    Motion
+        Root channels rebuilt from the new matrices in the ASF root's order (see
+        :func:`root_channels`: the angles may differ from the file's by wrapping); all
+        other channels, the frame numbers, fps and header as in the original.
+    """
+    from .mocap import Motion
+
+    if not isinstance(washed, WashedMotion):
+        raise TypeError(f"reanimate needs a WashedMotion (from wash), got {type(washed).__name__}")
+    y0 = washed.start_yaw if start_yaw is None else float(start_yaw)
+    p0 = washed.start_xz if start_xz is None else start_xz
+    yaw, xz = integrate_heading(washed.delta_yaw, washed.delta_xz, y0, p0)
+    G = np.matmul(rotation_y(yaw), washed.rest)
+    pos = np.stack([xz[:, 0], washed.height, xz[:, 1]], axis=-1)
+    channels = dict(washed.channels)
+    channels["root"] = root_channels(washed.skeleton, pos, G, degrees=_degrees(washed))
+    return Motion(washed.skeleton, channels, washed.frame_numbers, washed.fps, washed.header)
+
+
+def _degrees(washed):
+    flags = {h.strip().upper() for h in washed.header}
+    if ":RADIANS" in flags:
+        return False
+    if ":DEGREES" in flags:
+        return True
+    return washed.skeleton.degrees
+
+
+def splice(a, b, method="euler"):
+    r"""Clip ``b`` continued from where clip ``a`` ends, heading and position matched.
+
+    ``b`` is re-animated so that its first frame follows ``a``'s last frame by ``b``'s own
+    first step: the heading changes by :math:`\Delta\psi^b_1` and the root moves by
+    :math:`R_y(\psi^a_\text{last})\, d^b_1`. So the spliced clip's deltas are ``a``'s, then
+    ``b``'s first delta at the join, then ``b``'s: no jump in heading or position and no
+    standing-still frame. Heights, roll, pitch and joint angles of both clips are kept
+    (a pose jump at the join remains: choosing where to cut is what notebook 11's
+    distance matrices are for).
+
+    Parameters
+    ----------
+    a, b : Motion
+        Two clips on the same skeleton, at the same frame rate; ``b`` needs at least
+        two frames.
+    method : {"euler", "swing-twist"}
+
+    Returns
+    -------
+    Motion
+        ``a.num_frames + b.num_frames`` frames, numbered on from ``a``'s first frame
+        number, with ``a``'s header.
+    """
+    from .mocap import Motion
+
+    for name, m in (("a", a), ("b", b)):
+        if not isinstance(m, Motion):
+            raise TypeError(f"splice: {name} must be a Motion, got {type(m).__name__}")
+    if a.skeleton != b.skeleton:
+        raise ValueError("splice: the two clips must be on the same skeleton")
+    if a.fps != b.fps:
+        raise ValueError(f"splice: the clips have different frame rates ({a.fps:g} and {b.fps:g} fps); "
+                         "resample one first")
+    if b.num_frames < 2:
+        raise ValueError("splice: b needs at least two frames (its first step continues a)")
+    if a.degrees != b.degrees:
+        raise ValueError("splice: one clip stores degrees and the other radians")
+    pa, Ga = root_transform(a)
+    last_yaw = float(yaw_of(Ga[-1], method))
+    wb = wash(b, method)
+    yaw0 = last_yaw + wb.delta_yaw[0]
+    xz0 = pa[-1, [0, 2]] + rotate_xz(last_yaw, wb.delta_xz[0])
+    mb = reanimate(wb, start_yaw=yaw0, start_xz=xz0)
+    ch = {k: np.concatenate([a.channels[k], mb.channels[k]]) for k in a.channels}
+    fn = a.frame_numbers[0] + np.arange(a.num_frames + b.num_frames)
+    return Motion(a.skeleton, ch, fn, a.fps, a.header)
