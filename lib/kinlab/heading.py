@@ -543,3 +543,107 @@ def splice(a, b, method="euler"):
     ch = {k: np.concatenate([a.channels[k], mb.channels[k]]) for k in a.channels}
     fn = a.frame_numbers[0] + np.arange(a.num_frames + b.num_frames)
     return Motion(a.skeleton, ch, fn, a.fps, a.header)
+
+
+# -- one call for a whole clip ----------------------------------------------------------------
+
+@dataclass(eq=False)
+class WashReport:
+    """What :func:`wash_report` measured on a clip (angles in radians, lengths in raw units).
+
+    Attributes
+    ----------
+    frames, seconds : int, float
+        Length of the clip.
+    method : str
+        Yaw definition used.
+    total_turn : float
+        Integrated heading change from the first to the last frame.
+    max_turn_step : float
+        Largest ``|delta yaw|`` of one frame (large values mean a singularity was crossed).
+    max_ry_vs_yaw : float
+        Largest difference between the raw AMC ``RY`` channel and the heading, wrapped.
+    round_trip_error : float
+        Largest FK joint-position difference after wash and re-animation from the
+        original start.
+    rigid_error : float
+        Largest FK difference between the clip re-animated from ``start_yaw``/``start_xz``
+        and the original moved rigidly there.
+    start_yaw, start_xz :
+        The new start used for ``moved``.
+    washed : WashedMotion
+    moved : Motion
+        The clip re-animated from the new start.
+    """
+
+    frames: int
+    seconds: float
+    method: str
+    total_turn: float
+    max_turn_step: float
+    max_ry_vs_yaw: float
+    round_trip_error: float
+    rigid_error: float
+    start_yaw: float
+    start_xz: np.ndarray
+    washed: WashedMotion
+    moved: object
+
+    def rows(self):
+        """``(quantity, value)`` rows, rounded, for :func:`kinlab.notebook.table`."""
+        from .notebook import roundoff
+
+        d = np.rad2deg
+        return [("frames (seconds)", f"{self.frames} ({self.seconds:.2f} s)"),
+                ("yaw method", self.method),
+                ("total turn", f"{d(self.total_turn):+.1f}°"),
+                ("largest turn in one frame", f"{d(self.max_turn_step):.2f}°"),
+                ("largest |raw RY - yaw|", f"{d(self.max_ry_vs_yaw):.1f}°"),
+                ("round trip, FK error", roundoff(self.round_trip_error, 1e-9)),
+                ("new start, error vs rigid move", roundoff(self.rigid_error, 1e-9))]
+
+    def __str__(self):
+        w = max(len(q) for q, _ in self.rows())
+        return "\n".join(f"{q:<{w}}  {v}" for q, v in self.rows())
+
+
+def wash_report(motion, method="euler", start_yaw=None, start_xz=(0.0, 0.0)) -> WashReport:
+    """Wash a clip, play it back, move it, and measure everything (the notebook's analysis).
+
+    Parameters
+    ----------
+    motion : Motion
+    method : {"euler", "swing-twist"}
+    start_yaw : float, optional
+        New heading of the first frame (default: a quarter turn left of the original).
+    start_xz : array_like (2,)
+        New floor position of the first frame.
+    """
+    from .mocap import forward_kinematics
+
+    w = wash(motion, method)
+    if start_yaw is None:
+        start_yaw = w.start_yaw + np.pi / 2
+    start_xz = np.asarray(start_xz, dtype=float)
+    skel = motion.skeleton
+    fk = forward_kinematics(skel, motion)
+    back = forward_kinematics(skel, reanimate(w))
+    moved = reanimate(w, start_yaw, start_xz)
+    fk2 = forward_kinematics(skel, moved)
+    p0 = np.array([w.start_xz[0], 0.0, w.start_xz[1]])
+    p1 = np.array([start_xz[0], 0.0, start_xz[1]])
+    rigid = np.einsum("ij,fnj->fni", rotation_y(start_yaw - w.start_yaw), fk.positions - p0) + p1
+    seq, rot_cols, _ = _root_layout(skel)
+    ry = motion.channels["root"][:, rot_cols[seq.index("y")]]
+    ry = np.deg2rad(ry) if motion.degrees else ry
+    _, G = root_transform(motion)
+    yaw = yaw_of(G, method)
+    heading = w.heading()
+    return WashReport(
+        frames=motion.num_frames, seconds=motion.duration, method=method,
+        total_turn=float(heading[-1] - heading[0]),
+        max_turn_step=float(np.abs(w.delta_yaw).max()) if w.delta_yaw.size else 0.0,
+        max_ry_vs_yaw=float(np.abs(wrap(ry - yaw)).max()),
+        round_trip_error=float(np.abs(back.positions - fk.positions).max()),
+        rigid_error=float(np.abs(fk2.positions - rigid).max()),
+        start_yaw=float(start_yaw), start_xz=start_xz, washed=w, moved=moved)
