@@ -15,6 +15,8 @@ Submodules, all re-exported here:
   angular-speed profiles, keyframed planar chains with floor and wall
 * :mod:`.skeleton` mocap stick figures (y up), floor, joint trajectories, animations
 * :mod:`.chains`  planar chains, reachable regions and targets for the IK figures
+* :mod:`.heading` root paths with heading arrows, headings over time, the wash overview (notebook 10)
+* :mod:`.metrics` distance matrices with transition candidates, foot contacts (notebook 11)
 
 Functions return the artists they create so that widgets can move them in place
 (``set_data``, ``set_verts``) instead of re-plotting.
@@ -29,3 +31,5 @@ from .planar import *  # noqa: F401,F403
 from .keyframes import *  # noqa: F401,F403
 from .skeleton import *  # noqa: F401,F403
 from .chains import *  # noqa: F401,F403
+from .heading import *  # noqa: F401,F403
+from .metrics import *  # noqa: F401,F403
