@@ -24,7 +24,9 @@ class Bench:
       ("within", k)    kinlab time <= k * baseline time
       ("max_ms", x)    kinlab time <= x milliseconds (baseline optional, for context)
     ``per`` divides times to report per element (``unit='ns'``) or keeps whole-call
-    times (``unit='ms'``/``'s'``).
+    times (``unit='ms'``/``'s'``). ``baseline_scale`` multiplies the measured baseline
+    time, for a baseline too slow to run in full (timed on a part of the work and scaled
+    up; say so in the case name).
     """
 
     name: str
@@ -38,6 +40,7 @@ class Bench:
     warmup: int = 1
     note: str = ""
     extra: dict = field(default_factory=dict)
+    baseline_scale: float = 1.0
 
 
 def median_time(f, repeat=7, warmup=1, min_time=0.0):

@@ -55,7 +55,7 @@ def main(argv=None):
     print("|---|---|---|---|---|---|---|")
     for b in load_cases(args.only):
         t = median_time(b.run, repeat=b.repeat, warmup=b.warmup)
-        tb = median_time(b.baseline, repeat=b.repeat, warmup=b.warmup) if b.baseline else None
+        tb = median_time(b.baseline, repeat=b.repeat, warmup=b.warmup) * b.baseline_scale if b.baseline else None
         ok, ratio, goal = evaluate(b, t, tb)
         row = (f"| {b.name} | {fmt(t, b)} | {b.baseline_name or '-'} | "
                f"{fmt(tb, b) if tb else '-'} | {ratio} | {goal} | {'yes' if ok else 'NO'} |")

@@ -282,3 +282,24 @@ def test_washed_motion_holds_what_it_says():
     fields = {f.name for f in dataclasses.fields(w)}
     assert {"method", "start_yaw", "start_xz", "delta_yaw", "delta_xz", "height", "rest", "channels",
             "frame_numbers", "fps", "header"} <= fields
+
+
+def test_wash_report_and_overview(request):
+    import matplotlib.pyplot as plt
+
+    from kinlab import plotting as kp
+
+    _, walk = _sample("walk")
+    rep = H.wash_report(walk)
+    assert rep.frames == 601 and rep.round_trip_error < TOL and rep.rigid_error < TOL
+    assert 110 < np.rad2deg(rep.total_turn) < 125 and np.rad2deg(rep.max_ry_vs_yaw) > 30
+    assert "round trip, FK error" in str(rep) and "< 1e-09" in str(rep)
+    _, flip = _load(request, next(c for c in CLIPS if c[2] == "87_backflip.amc"))
+    rep = H.wash_report(flip, "swing-twist", start_yaw=0.3, start_xz=(5.0, 5.0))
+    assert rep.round_trip_error < TOL and rep.rigid_error < TOL and np.rad2deg(rep.max_turn_step) > 45
+    fig, rep = kp.wash_overview(walk)
+    ax = fig.axes[0]
+    assert len(ax.lines) >= 4 and ax.yaxis_inverted() and ax.get_xlabel() == "x [m]"
+    heading_line = fig.axes[1].lines[0]
+    assert np.allclose(heading_line.get_ydata(), np.rad2deg(rep.washed.heading()))
+    plt.close(fig)
