@@ -474,6 +474,7 @@ def reanimate(washed: WashedMotion, start_yaw=None, start_xz=None):
         other channels, the frame numbers, fps and header as in the original.
     """
     from .mocap import Motion
+    from .mocap.skeleton import header_degrees
 
     if not isinstance(washed, WashedMotion):
         raise TypeError(f"reanimate needs a WashedMotion (from wash), got {type(washed).__name__}")
@@ -483,17 +484,8 @@ def reanimate(washed: WashedMotion, start_yaw=None, start_xz=None):
     G = np.matmul(rotation_y(yaw), washed.rest)
     pos = np.stack([xz[:, 0], washed.height, xz[:, 1]], axis=-1)
     channels = dict(washed.channels)
-    channels["root"] = root_channels(washed.skeleton, pos, G, degrees=_degrees(washed))
+    channels["root"] = root_channels(washed.skeleton, pos, G, degrees=header_degrees(washed.header, washed.skeleton))
     return Motion(washed.skeleton, channels, washed.frame_numbers, washed.fps, washed.header)
-
-
-def _degrees(washed):
-    flags = {h.strip().upper() for h in washed.header}
-    if ":RADIANS" in flags:
-        return False
-    if ":DEGREES" in flags:
-        return True
-    return washed.skeleton.degrees
 
 
 def splice(a, b, method="euler"):

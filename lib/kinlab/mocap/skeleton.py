@@ -370,6 +370,16 @@ class Skeleton:
                 f"{self.num_knobs} knobs)")
 
 
+def header_degrees(header, skeleton) -> bool:
+    """Whether AMC angles are degrees: ``:RADIANS`` / ``:DEGREES`` in the header, else the ASF's unit."""
+    flags = {h.strip().upper() for h in header}
+    if ":RADIANS" in flags:
+        return False
+    if ":DEGREES" in flags:
+        return True
+    return skeleton.degrees
+
+
 class Motion:
     """An AMC clip: per-bone channels over frames, exactly as in the file.
 
@@ -477,12 +487,7 @@ class Motion:
     @property
     def degrees(self) -> bool:
         """Whether the angle channels are degrees (``:RADIANS`` in the header says not)."""
-        flags = {h.strip().upper() for h in self.header}
-        if ":RADIANS" in flags:
-            return False
-        if ":DEGREES" in flags:
-            return True
-        return self.skeleton.degrees
+        return header_degrees(self.header, self.skeleton)
 
     def channel(self, bone: str, dof: str) -> np.ndarray:
         """One channel ``(F,)``, e.g. ``motion.channel("lfemur", "rx")`` or ``("root", "ty")``."""
