@@ -96,3 +96,19 @@ def test_run_notebooks_clean_is_deterministic():
     assert out.outputs[0].text == "a\nb\n"
     assert out.outputs[1].data[WIDGET_MIME]["model_id"] == "kinlab-cell000-output1"
     assert "execution" not in out.metadata
+
+
+def test_run_notebooks_clean_names_animations_deterministically():
+    from nbformat.v4 import new_code_cell, new_notebook, new_output
+
+    from kinlab.tools.run_notebooks import clean
+
+    uid = "0123456789abcdef0123456789abcdef"
+    html = f'<img id="_anim_img{uid}"><script>var anim{uid} = 1;</script>'
+    nb = new_notebook()
+    c = new_code_cell("anim")
+    c.execution_count = 1
+    c.outputs = [new_output("display_data", data={"text/html": html, "text/plain": "<HTML>"})]
+    nb.cells = [c]
+    out = clean(nb).cells[0].outputs[0].data["text/html"]
+    assert uid not in out and out.count("kinlab000o0") == 2

@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import re
 import sys
 import time
 from pathlib import Path
@@ -25,6 +26,7 @@ CELL_TIMEOUT = 120
 
 
 WIDGET_MIME = "application/vnd.jupyter.widget-view+json"
+ANIM_ID = re.compile(r"_anim_img([0-9a-f]{32})")
 #: also dropped by the git filter (see the Makefile): timings and saved widget state
 EXTRA_KEYS = ["cell.metadata.execution", "metadata.widgets"]
 
@@ -35,7 +37,12 @@ def clean(nb):
     * volatile metadata is dropped exactly as the git filter does (nbstripout);
     * consecutive stream outputs are merged (how the kernel chunks stdout is timing);
     * widget views point to model ids that change every run and whose state is not
-      saved; they are renumbered deterministically (the text fallback stays).
+      saved; they are renumbered deterministically (the text fallback stays);
+    * matplotlib animations (``to_jshtml``) name their elements after a random uuid,
+      replaced by a name derived from the cell.
+
+    Only timings (cells marked ``NBVAL_IGNORE_OUTPUT`` for that reason) still differ
+    from run to run.
     """
     from nbstripout import strip_output
 
@@ -56,6 +63,12 @@ def clean(nb):
             view = out.get("data", {}).get(WIDGET_MIME)
             if view is not None:
                 view["model_id"] = f"kinlab-cell{i:03d}-output{j}"
+            html = out.get("data", {}).get("text/html")
+            if html is not None:
+                text = "".join(html) if isinstance(html, list) else html
+                found = ANIM_ID.search(text)
+                if found:   # matplotlib's to_jshtml names its elements after a random uuid
+                    out["data"]["text/html"] = text.replace(found.group(1), f"kinlab{i:03d}o{j}")
     return nb
 
 
