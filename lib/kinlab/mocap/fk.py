@@ -88,14 +88,13 @@ def _sincos(angles, degrees):
     """
     t = np.multiply(angles, (np.pi / 360.0) if degrees else 0.5)
     np.tan(t, out=t)
-    d = t * t
-    cos = 1.0 - d
-    d += 1.0
-    np.reciprocal(d, out=d)
-    cos *= d
+    c = t * t                 # two arrays only, as np.sin and np.cos would need
     t *= 2.0
-    t *= d
-    return t, cos
+    c += 1.0
+    t /= c                    # sin a = 2t / (1 + t^2)
+    np.divide(2.0, c, out=c)
+    c -= 1.0                  # cos a = 2 / (1 + t^2) - 1
+    return t, c
 
 
 def _check_motion(skeleton: Skeleton, motion: Motion):
@@ -282,6 +281,8 @@ def forward_kinematics(skeleton: Skeleton, motion: Motion) -> FKResult:
     Cs = _axis_matrices(skeleton, [n for n, dofs in zip(names[1:], plan) if dofs])
     index = {n: j for j, n in enumerate(names)}
     F3 = 3 * F
+    Y = np.empty((3, 3, F))          # scratch, reused for every bone (no allocation in the loop)
+    t1, t2, off = np.empty((3, 3, F))
     for j in range(1, J):
         n = names[j]
         p = index[skeleton.parent(n)]
@@ -290,18 +291,19 @@ def forward_kinematics(skeleton: Skeleton, motion: Motion) -> FKResult:
             X[j] = X[p]
         else:
             C = Cs[n]
-            Y = (C.T @ X[p].reshape(3, F3)).reshape(3, 3, F)    # columns of G_parent C
-            for axis, v in reversed(dofs):                       # ... times M = R_last ... R_first
-                i, k = (axis + 1) % 3, (axis + 2) % 3            # R_axis mixes columns i and k
-                a, b = Y[i], Y[k]                                # views: updated in place
+            np.matmul(C.T, X[p].reshape(3, F3), out=Y.reshape(3, F3))   # columns of G_parent C
+            for axis, v in reversed(dofs):                               # ... times M = R_last ... R_first
+                i, k = (axis + 1) % 3, (axis + 2) % 3                    # R_axis mixes columns i and k
+                a, b = Y[i], Y[k]                                        # views: updated in place
                 c, s = cos[v], sin[v]
-                a_s = a * s
+                np.multiply(a, s, out=t1)                                # a s
                 a *= c
-                a += b * s                                       # a' = a c + b s
+                a += np.multiply(b, s, out=t2)                           # a' = a c + b s
                 b *= c
-                b -= a_s                                         # b' = b c - a s
-            np.matmul(C, Y.reshape(3, F3), out=X[j].reshape(3, F3))  # ... times C^-1 = C^T
-        np.add(P[p], (skeleton.bones[n].offset @ X[j].reshape(3, F3)).reshape(3, F).T, out=P[j])
+                b -= t1                                                  # b' = b c - a s
+            np.matmul(C, Y.reshape(3, F3), out=X[j].reshape(3, F3))      # ... times C^-1 = C^T
+        np.matmul(skeleton.bones[n].offset, X[j].reshape(3, F3), out=off.reshape(F3))
+        np.add(P[p], off.T, out=P[j])
     return FKResult(skeleton, P, X.transpose(0, 3, 2, 1), motion.frame_numbers, motion.fps)
 
 
