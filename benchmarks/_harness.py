@@ -44,15 +44,28 @@ class Bench:
 
 
 def median_time(f, repeat=7, warmup=1, min_time=0.0):
-    """Median wall time (s) of ``repeat`` calls of ``f`` after ``warmup`` calls."""
+    """Median wall time (s) of ``repeat`` calls of ``f`` after ``warmup`` calls.
+
+    As :mod:`timeit` does, the garbage collector is off while a call is timed (it is run
+    once before the repeats), so a collection of unrelated objects never lands inside a
+    measurement.
+    """
     for _ in range(warmup):
         f()
+    gc.collect()
     times = []
-    for _ in range(repeat):
-        gc.collect()
-        t0 = time.perf_counter()
-        f()
-        times.append(time.perf_counter() - t0)
+    enabled = gc.isenabled()
+    try:
+        for _ in range(repeat):
+            gc.disable()
+            t0 = time.perf_counter()
+            f()
+            times.append(time.perf_counter() - t0)
+            if enabled:
+                gc.enable()
+    finally:
+        if enabled:
+            gc.enable()
     return statistics.median(times)
 
 
