@@ -148,6 +148,10 @@ def test_widgets_render_and_respond(lab, browser, name):
             assert changed, f"{name}: dragging slider {label!r} did not change its figure"
             print(f"{name}: slider {i + 1}/{n} ({label}) changes its figure", flush=True)
         page.screenshot(path=str(SHOTS / f"{Path(name).stem}.png"), full_page=True)
+        outputs = panel.locator(".jp-OutputArea-output:has(.widget-slider)")
+        for k in range(outputs.count()):          # each widget after its sliders were dragged
+            outputs.nth(k).evaluate(CENTRE_IN_PANEL)
+            outputs.nth(k).screenshot(path=str(SHOTS / f"{Path(name).stem}-widget{k + 1}.png"))
     finally:
         page.close()
 
