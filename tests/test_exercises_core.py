@@ -91,3 +91,14 @@ def test_comparators():
 def test_html_repr_is_escaped():
     r = check_function(lambda x, y: "<b>", ref, CASES, name="f")
     assert "<b>" not in r._repr_html_()
+
+
+def test_close_for_hints():
+    from kinlab.exercises import close
+    assert close([1.0, 2.0], np.array([1.0, 2.0 + 1e-12]))
+    assert not close([1.0, 2.0], [1.0, 2.0, 3.0])
+    assert not close("abc", [1.0])
+    assert not close([np.nan], [np.nan])
+    q = np.array([0.5, 0.5, 0.5, 0.5])
+    assert close(-q, q, up_to_sign=True) and not close(-q, q)
+    assert close([np.pi - 1e-12], [-np.pi + 1e-12], angles=True)

@@ -25,6 +25,7 @@ Writing a checker (in a topic module)::
 from ._core import (
     Case,
     CheckResult,
+    close,
     compare_allclose,
     compare_angles,
     compare_rotation_quaternion,
@@ -40,6 +41,7 @@ from .matrix_interpolation import *  # noqa: F401,F403,E402
 __all__ = [
     "Case",
     "CheckResult",
+    "close",
     "check_function",
     "make_checker",
     "compare_allclose",

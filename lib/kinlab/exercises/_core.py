@@ -74,6 +74,27 @@ class CheckResult:
                 f'font-family: monospace; white-space: pre-wrap">{body}</div>')
 
 
+def close(a, b, atol=1e-9, up_to_sign=False, angles=False) -> bool:
+    """True when ``a`` and ``b`` are numeric arrays of one shape, finite and equal to ``atol``.
+
+    For hint functions, which test whether a wrong answer is a *known* mistake.
+    ``up_to_sign``: ``-b`` counts too (quaternions as rotations); ``angles``: equal
+    modulo 2 pi.
+    """
+    try:
+        a = np.asarray(a, dtype=float)
+        b = np.asarray(b, dtype=float)
+    except (TypeError, ValueError):
+        return False
+    if a.shape != b.shape or not np.all(np.isfinite(a)):
+        return False
+    if angles:
+        return bool(np.all(np.abs((a - b + np.pi) % (2 * np.pi) - np.pi) <= atol))
+    if np.all(np.abs(a - b) <= atol):
+        return True
+    return bool(up_to_sign and np.all(np.abs(a + b) <= atol))
+
+
 def compare_allclose(expected, got, atol=1e-9, rtol=1e-9) -> Optional[str]:
     """None when ``got`` matches ``expected`` numerically (shape included), else why not."""
     try:

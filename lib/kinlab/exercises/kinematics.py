@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..ik import planar_chain_points, two_link
-from ._core import Case, compare_allclose, make_checker
+from ._core import Case, close, compare_allclose, make_checker
 
 __all__ = ["check_fk_two_link", "check_elbow_angle"]
 
@@ -20,22 +20,15 @@ def _fk_reference(l1, l2, theta1, theta2):
     return planar_chain_points([l1, l2], [theta1, theta2])[-1]
 
 
-def _close(a, b):
-    try:
-        return np.allclose(np.asarray(a, dtype=float), np.asarray(b, dtype=float), atol=1e-9)
-    except (TypeError, ValueError):
-        return False
-
-
 def _fk_hints(case, expected, got):
     l1, l2, t1, t2 = case.args
-    if _close(got, planar_chain_points([l1, l2], [t1, t2])[1]):
+    if close(got, planar_chain_points([l1, l2], [t1, t2])[1]):
         return "that is the elbow; add the forearm, l2 long, to reach the end of the arm"
-    if _close(got, l1 * np.array([np.cos(t1), np.sin(t1)]) + l2 * np.array([np.cos(t2), np.sin(t2)])):
+    if close(got, l1 * np.array([np.cos(t1), np.sin(t1)]) + l2 * np.array([np.cos(t2), np.sin(t2)])):
         return "theta2 is measured from the upper arm, not from the x axis: the forearm points at theta1 + theta2"
-    if _close(got, expected[::-1]):
+    if close(got, expected[::-1]):
         return "x and y are swapped: x = l1 cos(theta1) + ..., y = l1 sin(theta1) + ..."
-    if _close(got, _fk_reference(l1, l2, np.deg2rad(t1), np.deg2rad(t2))):
+    if close(got, _fk_reference(l1, l2, np.deg2rad(t1), np.deg2rad(t2))):
         return "the angles are already in radians: use np.cos(theta1), not np.cos(np.radians(theta1))"
     return None
 

@@ -13,7 +13,7 @@ import numpy as np
 from ..metrics import point_cloud_alignment
 from ..rotations import angle_between, matrix_from_axis_angle, random_matrices
 from ..transforms import rotation_y
-from ._core import Case, compare_allclose, compare_angles, make_checker
+from ._core import Case, close, compare_allclose, compare_angles, make_checker
 
 __all__ = ["check_geodesic_angles", "check_alignment_angle"]
 
@@ -23,11 +23,6 @@ def _as(x):
         return np.asarray(x, dtype=float)
     except (TypeError, ValueError):
         return None
-
-
-def _same(a, b, atol=1e-7):
-    a, b = _as(a), _as(b)
-    return a is not None and b is not None and a.shape == b.shape and bool(np.all(np.abs(a - b) <= atol))
 
 
 # -- 1. geodesic angles ----------------------------------------------------------------------
@@ -40,12 +35,12 @@ def _geo_hints(case, expected, got):
     if g.shape == expected.shape and np.isnan(g).any():
         return ("NaN: round-off can push (trace - 1) / 2 a hair above 1 for equal rotations; "
                 "clip it to [-1, 1] before np.arccos")
-    if _same(g, angle_between(np.swapaxes(Ra, -1, -2), Rb)):
+    if close(g, angle_between(np.swapaxes(Ra, -1, -2), Rb), atol=1e-7):
         return "that is the angle of Ra @ Rb; the rotation from Ra to Rb is Ra.T @ Rb"
-    if _same(g, np.rad2deg(expected), 1e-5):
+    if close(g, np.rad2deg(expected), 1e-5):
         return "return radians, not degrees"
     tr = np.trace(np.swapaxes(Ra, -1, -2) @ Rb, axis1=-2, axis2=-1)
-    if _same(g, np.arccos(np.clip(tr / 3, -1, 1))):
+    if close(g, np.arccos(np.clip(tr / 3, -1, 1)), atol=1e-7):
         return "cos(theta) = (trace - 1) / 2 (a rotation by theta has trace 1 + 2 cos theta)"
     if g.shape != expected.shape:
         return "one angle per pair: sum over the matrix indices only, keep the leading dimensions"

@@ -12,33 +12,24 @@ import numpy as np
 
 from .. import quaternions as _Q
 from .. import rotations as _R
-from ._core import Case, compare_allclose, make_checker
+from ._core import Case, close, compare_allclose, make_checker
 
 __all__ = ["check_quaternion_product", "check_rotate_vector"]
 
 _I, _J, _K = np.eye(4)[1], np.eye(4)[2], np.eye(4)[3]
 
 
-def _close(a, b, atol=1e-9):
-    try:
-        a = np.asarray(a, float)
-        b = np.asarray(b, float)
-    except (TypeError, ValueError):
-        return False
-    return a.shape == b.shape and bool(np.all(np.isfinite(a))) and bool(np.allclose(a, b, atol=atol, rtol=0))
-
-
 def _product_hints(case, expected, got):
     p, q = (np.asarray(a, float) for a in case.args)
-    if _close(got, _Q.multiply(q, p)):
+    if close(got, _Q.multiply(q, p)):
         return ("you computed q p instead of p q: the product is not commutative. The cross-product"
                 " term is v1 x v2 (first factor's vector first); yours has v2 x v1.")
     s1, v1, s2, v2 = p[0], p[1:], q[0], q[1:]
-    if _close(got, np.concatenate([[s1 * s2 + v1 @ v2], s1 * v2 + s2 * v1 + np.cross(v1, v2)])):
+    if close(got, np.concatenate([[s1 * s2 + v1 @ v2], s1 * v2 + s2 * v1 + np.cross(v1, v2)])):
         return "the scalar part is s1 s2 - v1 . v2 (minus: i i = -1), not plus."
-    if _close(got, np.concatenate([[s1 * s2 - v1 @ v2], s1 * v2 + s2 * v1])):
+    if close(got, np.concatenate([[s1 * s2 - v1 @ v2], s1 * v2 + s2 * v1])):
         return "the cross-product term v1 x v2 is missing from the vector part."
-    if _close(got, p * q):
+    if close(got, p * q):
         return "that is the component-wise product; use [s1 s2 - v1.v2, s1 v2 + s2 v1 + v1 x v2]."
     return None
 
@@ -73,10 +64,10 @@ def _rotate_hints(case, expected, got):
     if g.shape == (4,):
         return ("return the vector part only: q [0, v] q^-1 has scalar part 0, and the rotated vector is"
                 " its last three components.")
-    if _close(got, _Q.rotate(_Q.conjugate(q), v)):
+    if close(got, _Q.rotate(_Q.conjugate(q), v)):
         return ("you computed q^-1 [0, v] q, the rotation by -theta (the transposed matrix). The rotation"
                 " q applies as q [0, v] q^-1: q on the left.")
-    if _close(got, v):
+    if close(got, v):
         return "the vector did not move: multiply q [0, v] and then by q^-1 (both products)."
     return None
 

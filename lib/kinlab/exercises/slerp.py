@@ -13,20 +13,9 @@ import numpy as np
 from .. import interpolation as _I
 from .. import quaternions as _Q
 from .. import rotations as _R
-from ._core import Case, compare_rotation_quaternion, make_checker
+from ._core import Case, close, compare_rotation_quaternion, make_checker
 
 __all__ = ["check_slerp"]
-
-
-def _as_rot(a, b, atol=1e-9):
-    try:
-        a = np.asarray(a, float)
-        b = np.asarray(b, float)
-    except (TypeError, ValueError):
-        return False
-    if a.shape != b.shape or not np.all(np.isfinite(a)):
-        return False
-    return bool(np.allclose(a, b, atol=atol, rtol=0) or np.allclose(a, -b, atol=atol, rtol=0))
 
 
 def _slerp_hints(case, expected, got):
@@ -39,14 +28,14 @@ def _slerp_hints(case, expected, got):
         return ("NaN or infinity: for (nearly) equal keys sin(theta) is 0 and acos(q1 . q2) rounds to 0,"
                 " so the weights are 0/0. When theta is tiny use nlerp (or write the weights with"
                 " np.sinc), and compute theta = 2 atan2(|q1 - q2|, |q1 + q2|) rather than acos.")
-    if _as_rot(g, _I.slerp(q1, q2, t, shortest=False)):
+    if close(g, _I.slerp(q1, q2, t, shortest=False), up_to_sign=True):
         return ("this is the long way round: when q1 . q2 < 0, replace q2 by -q2 first (the same"
                 " rotation), so the arc is at most 90 degrees on the 4-D sphere.")
-    if _as_rot(g, _I.slerp(q1, q2, 1.0 - t)):
+    if close(g, _I.slerp(q1, q2, 1.0 - t), up_to_sign=True):
         return "t runs the wrong way: t = 0 must give q1 and t = 1 must give q2."
     if g.shape == (4,) and abs(np.linalg.norm(g) - 1.0) > 1e-6:
         return "the result is not a unit quaternion: check the weights sin((1-t) theta)/sin theta and sin(t theta)/sin theta."
-    if _as_rot(g, _I.nlerp(q1, q2, t), atol=1e-9):
+    if close(g, _I.nlerp(q1, q2, t), atol=1e-9, up_to_sign=True):
         return "that is nlerp (same path, wrong spacing): slerp uses the sine weights."
     return None
 

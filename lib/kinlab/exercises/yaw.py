@@ -19,27 +19,9 @@ import numpy as np
 from .. import heading as _H
 from ..rotations import matrix_from_euler, random_matrices
 from ..transforms import rotation_x, rotation_y, rotation_z
-from ._core import Case, compare_allclose, compare_angles, make_checker
+from ._core import Case, close, compare_allclose, compare_angles, make_checker
 
 __all__ = ["check_heading_of", "check_heading_deltas", "check_reanimate_step"]
-
-
-def _close(a, b, atol=1e-9):
-    try:
-        a = np.asarray(a, dtype=float)
-        b = np.asarray(b, dtype=float)
-        return a.shape == b.shape and bool(np.all(np.abs(_H.wrap(a - b)) <= atol))
-    except (TypeError, ValueError):
-        return False
-
-
-def _close_plain(a, b, atol=1e-9):
-    try:
-        a = np.asarray(a, dtype=float)
-        b = np.asarray(b, dtype=float)
-        return a.shape == b.shape and np.allclose(a, b, atol=atol)
-    except (TypeError, ValueError):
-        return False
 
 
 # -- 1. the heading of a root matrix --------------------------------------------------------
@@ -51,16 +33,16 @@ def _heading_reference(M):
 def _heading_hints(case, expected, got):
     (M,) = case.args
     M = np.asarray(M)
-    if _close(got, np.arcsin(np.clip(-M[2, 0], -1, 1))):
+    if close(got, np.arcsin(np.clip(-M[2, 0], -1, 1)), angles=True):
         return ("that is the AMC ry: the middle angle of R_z R_y R_x, not the heading. Decompose with yaw "
                 "first, M = R_y(psi) R_x(theta) R_z(phi): psi = atan2(M[0, 2], M[2, 2])")
-    if _close(got, np.arctan(M[0, 2] / M[2, 2])):
+    if close(got, np.arctan(M[0, 2] / M[2, 2]), angles=True):
         return "np.arctan(a / b) only returns -90..90 deg: use np.arctan2(a, b), which knows the quadrant"
-    if _close(got, np.arctan2(M[2, 2], M[0, 2])):
+    if close(got, np.arctan2(M[2, 2], M[0, 2]), angles=True):
         return "the arguments of np.arctan2 are swapped: atan2(sin-like, cos-like) = atan2(M[0, 2], M[2, 2])"
-    if _close(got, np.rad2deg(expected), 1e-6):
+    if close(got, np.rad2deg(expected), 1e-6, angles=True):
         return "return radians, not degrees"
-    if _close(got, -expected):
+    if close(got, -expected, angles=True):
         return "the sign is flipped: the body's forward axis is M[:, 2], and R_y(psi) takes +z to (sin psi, 0, cos psi)"
     return None
 
@@ -114,17 +96,17 @@ def _deltas_hints(case, expected, got):
     if not isinstance(got, (tuple, list)) or len(got) != 2:
         return "return two arrays: (dyaw of shape (F-1,), dlocal of shape (F-1, 2))"
     dy, dl = got
-    if _close_plain(dy, np.diff(yaw)) and not _close_plain(np.diff(yaw), expected[0]):
+    if close(dy, np.diff(yaw)) and not close(np.diff(yaw), expected[0]):
         return ("the heading deltas are not wrapped: a step from 179 to -179 deg is +2 deg, not -358; "
                 "use np.arctan2(np.sin(d), np.cos(d))")
     step = np.diff(xz, axis=0)
-    if _close_plain(dl, step):
+    if close(dl, step):
         return "those are world-frame steps: rotate each by R_y(-yaw[k-1]) into the previous frame's heading frame"
-    if _close_plain(dl, _H.rotate_xz(-yaw[1:], step)):
+    if close(dl, _H.rotate_xz(-yaw[1:], step)):
         return "use the heading of the previous frame, yaw[k-1], not of the current one"
-    if _close_plain(dl, _H.rotate_xz(yaw[:-1], step)):
+    if close(dl, _H.rotate_xz(yaw[:-1], step)):
         return "rotated the wrong way: into the heading frame is R_y(-yaw[k-1]), i.e. undo the heading"
-    if _close_plain(dl, _H.rotate_xz(-yaw[:-1], step)[:, ::-1]):
+    if close(dl, _H.rotate_xz(-yaw[:-1], step)[:, ::-1]):
         return "the columns are swapped: keep the order (x, z)"
     return None
 
@@ -166,11 +148,11 @@ def _step_hints(case, expected, got):
         return "return a pair (yaw, xz)"
     _, g = got
     xp = np.asarray(xp, dtype=float)
-    if _close_plain(g, xp + _H.rotate_xz(yp + dy, dl)):
+    if close(g, xp + _H.rotate_xz(yp + dy, dl)):
         return "rotate the step by the heading of the previous frame (yaw_prev), as it was measured in that frame"
-    if _close_plain(g, xp + _H.rotate_xz(-yp, dl)):
+    if close(g, xp + _H.rotate_xz(-yp, dl)):
         return "rotated the wrong way: out of the heading frame is R_y(+yaw_prev)"
-    if _close_plain(g, xp + np.asarray(dl)):
+    if close(g, xp + np.asarray(dl)):
         return "the step is in the heading frame: rotate it by R_y(yaw_prev) before adding it"
     return None
 
