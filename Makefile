@@ -35,8 +35,11 @@ git-filter:
 	  git config diff.ipynb.textconv ".venv/bin/python -m nbstripout --keep-output --keep-count -t" ; \
 	fi
 
+# JupyterLab refuses to run as root without --allow-root (containers, CI boxes).
+LAB_FLAGS := $(if $(filter 0,$(shell id -u 2>/dev/null)),--allow-root,)
+
 lab: $(STAMP)
-	$(BIN)/jupyter lab notebooks/00_start_here.ipynb
+	$(BIN)/jupyter lab $(LAB_FLAGS) notebooks/00_start_here.ipynb
 
 # Unit tests and every notebook under strict nbval (outputs and counts compared).
 test: $(STAMP)
