@@ -57,7 +57,6 @@ check_rodrigues = make_checker(
     random_cases=_rodrigues_random,
     name="rodrigues",
     arg_names=["axis", "angle"],
-    compare=lambda e, g: compare_allclose(e, g, atol=1e-9),
     hint="R = I + sin(angle) K + (1 - cos(angle)) K @ K with K = [n]_x for the UNIT axis n",
     hints=_rodrigues_hints,
     doc="Check rodrigues(axis, angle): the 3x3 rotation by angle (radians) about axis (any length).",

@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..rotations import EULER_SEQUENCES, elementary_rotation, matrix_from_euler, parse_euler_sequence
-from ._core import Case, compare_allclose, make_checker
+from ._core import Case, make_checker
 
 __all__ = ["check_euler_to_matrix", "check_lock_sign", "lock_values"]
 
@@ -59,7 +59,6 @@ check_euler_to_matrix = make_checker(
     random_cases=_e2m_random,
     name="euler_to_matrix",
     arg_names=["angles", "seq"],
-    compare=lambda e, g: compare_allclose(e, g, atol=1e-9),
     hint="build R_x, R_y, R_z and multiply them in the order the convention says",
     hints=_e2m_hints,
     doc="Check euler_to_matrix(angles, seq): angles (3,) radians, seq one of the 24 conventions.",

@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..ik import planar_chain_points, two_link
-from ._core import Case, close, compare_allclose, make_checker
+from ._core import Case, close, make_checker
 
 __all__ = ["check_fk_two_link", "check_elbow_angle"]
 
@@ -44,7 +44,6 @@ check_fk_two_link = make_checker(
                               for _ in range(20)],
     name="fk_two_link",
     arg_names=["l1", "l2", "theta1", "theta2"],
-    compare=lambda e, g: compare_allclose(e, g, atol=1e-9),
     hint="the elbow is at l1 (cos theta1, sin theta1); the forearm adds l2 (cos(theta1 + theta2), "
          "sin(theta1 + theta2))",
     hints=_fk_hints,
@@ -90,7 +89,6 @@ check_elbow_angle = make_checker(
     random_cases=lambda rng: _reachable_targets(rng, 20),
     name="elbow_angle",
     arg_names=["x", "y", "l1", "l2"],
-    compare=lambda e, g: compare_allclose(e, g, atol=1e-9),
     hint="law of cosines: cos v = (x^2 + y^2 - l1^2 - l2^2) / (2 l1 l2), and v = arccos(...) >= 0",
     hints=_elbow_hints,
     doc="Check elbow_angle(x, y, l1, l2) -> the elbow-down joint angle (>= 0, radians).",

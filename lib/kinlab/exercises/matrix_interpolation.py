@@ -104,7 +104,6 @@ check_lerp_determinant = make_checker(
     random_cases=lambda rng: [Case(float(rng.uniform(-np.pi, np.pi)), float(rng.uniform(0, 1))) for _ in range(8)],
     name="lerp_determinant",
     arg_names=["delta", "t"],
-    compare=lambda e, g: compare_allclose(e, g, atol=1e-9),
     hint="write the lerp's xz-block [[a, b], [-b, a]] and take its determinant; the y row is (0, 1, 0)",
     hints=_det_hints,
     doc="Check lerp_determinant(delta, t) = det((1-t) R_y(0) + t R_y(delta)), delta in radians.",

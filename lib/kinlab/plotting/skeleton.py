@@ -16,7 +16,7 @@ from typing import Optional, Sequence
 
 import numpy as np
 
-from .spatial import draw_path
+from .spatial import draw_path, setup_3d
 from .style import COLORS
 
 __all__ = [
@@ -205,26 +205,13 @@ def setup_skeleton_axes(ax, points, margin=0.1, floor=True, spacing=None, units=
     half = size / 2
     ylo = min(lo[1], 0.0) - 0.02 * size
     box = np.array([[mid[0] - half, mid[0] + half], [ylo, ylo + size], [mid[2] - half, mid[2] + half]])
-    B = box[list(PLOT_AXES)]
-    ax.set_xlim(*B[0])
-    ax.set_ylim(*B[1])
-    ax.set_zlim(*B[2])
-    ax.set_box_aspect((1, 1, 1), zoom=0.88)  # room for the labels of the vertical axis
-    ax.set_xlabel(f"z [{units}]")
-    ax.set_ylabel(f"x [{units}]")
-    ax.set_zlabel(f"y, up [{units}]")
+    setup_3d(ax, lim=box[list(PLOT_AXES)], labels=(f"z [{units}]", f"x [{units}]", f"y, up [{units}]"),
+             title=title, view=view, ticks=ticks, zoom=0.88)   # zoom: room for the vertical axis' labels
     if ticks:
         from matplotlib.ticker import MaxNLocator
 
         for axis in (ax.xaxis, ax.yaxis, ax.zaxis):  # a few round numbers: 3-D tick labels crowd
             axis.set_major_locator(MaxNLocator(4))
-    else:
-        ax.set_xticklabels([])
-        ax.set_yticklabels([])
-        ax.set_zticklabels([])
-    if title:
-        ax.set_title(title)
-    ax.view_init(*view)
     if not floor:
         return None
     if spacing is None:

@@ -26,7 +26,7 @@ __all__ = [
 ]
 
 
-def setup_3d(ax, lim=1.2, labels=("x", "y", "z"), title=None, view=(22, 35), ticks=False):
+def setup_3d(ax, lim=1.2, labels=("x", "y", "z"), title=None, view=(22, 35), ticks=False, zoom=1.0):
     """Equal, labelled 3-D axes spanning ``[-lim, lim]`` on every axis.
 
     Parameters
@@ -39,6 +39,8 @@ def setup_3d(ax, lim=1.2, labels=("x", "y", "z"), title=None, view=(22, 35), tic
     view : (elev, azim) in degrees
     ticks : bool
         Keep tick labels (off by default: the axes' letters are what matters).
+    zoom : float
+        Below 1 leaves room around the box (for long axis labels).
     """
     L = np.asarray(lim, dtype=float)
     if L.ndim == 0:
@@ -46,7 +48,7 @@ def setup_3d(ax, lim=1.2, labels=("x", "y", "z"), title=None, view=(22, 35), tic
     ax.set_xlim(*L[0])
     ax.set_ylim(*L[1])
     ax.set_zlim(*L[2])
-    ax.set_box_aspect(L[:, 1] - L[:, 0])
+    ax.set_box_aspect(L[:, 1] - L[:, 0], zoom=zoom)
     ax.set_xlabel(labels[0])
     ax.set_ylabel(labels[1])
     ax.set_zlabel(labels[2])
