@@ -14,8 +14,10 @@ Conventions (``shared/mocap/CONVENTIONS.md``; the same as CMU's data and mocapPl
 Reading: :func:`read_asf`, :func:`read_amc` (and :func:`parse_asf`, :func:`parse_amc` for
 text in memory); writing: :func:`write_asf`, :func:`write_amc` (:func:`format_asf`,
 :func:`format_amc`). Malformed files raise :class:`ParseError`. Kinematics:
-:func:`forward_kinematics`, :func:`forward_kinematics_rerooted`. Bundled clips:
-:func:`sample_skeleton`, :func:`sample_motion` (synthesised by :mod:`kinlab.mocap.synth`).
+:func:`forward_kinematics`, :func:`root_transform`, :func:`forward_kinematics_rerooted`.
+Bundled clips: :func:`cmu_clip` (real CMU capture: walk ``"07_05"``, run ``"09_06"``,
+standing ``"14_24_f099-120"``) and :func:`sample_skeleton`, :func:`sample_motion`
+(synthesised by :mod:`kinlab.mocap.synth`, for controlled motions).
 """
 
 from .amc import format_amc, parse_amc, read_amc, write_amc
@@ -29,8 +31,19 @@ from .fk import (
     local_rotations,
     rerooted_hierarchy,
     rest_pose,
+    root_layout,
+    root_transform,
 )
-from .samples import SAMPLE_MOTIONS, sample_motion, sample_skeleton
+from .samples import (
+    CMU_ACKNOWLEDGEMENT,
+    CMU_CLIPS,
+    SAMPLE_MOTIONS,
+    cmu_clip,
+    cmu_clip_path,
+    cmu_skeleton,
+    sample_motion,
+    sample_skeleton,
+)
 from .skeleton import CMU_METRES_PER_UNIT, Bone, Motion, Root, Skeleton
 
 __all__ = [
@@ -51,6 +64,8 @@ __all__ = [
     "FKResult",
     "forward_kinematics",
     "forward_kinematics_rerooted",
+    "root_transform",
+    "root_layout",
     "rerooted_hierarchy",
     "local_rotations",
     "rest_pose",
@@ -58,4 +73,9 @@ __all__ = [
     "sample_skeleton",
     "sample_motion",
     "SAMPLE_MOTIONS",
+    "cmu_clip",
+    "cmu_skeleton",
+    "cmu_clip_path",
+    "CMU_CLIPS",
+    "CMU_ACKNOWLEDGEMENT",
 ]

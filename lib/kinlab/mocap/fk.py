@@ -29,6 +29,8 @@ from .skeleton import ROTATION_DOFS, TRANSLATION_DOFS, Motion, Skeleton, euler_s
 __all__ = [
     "FKResult",
     "forward_kinematics",
+    "root_transform",
+    "root_layout",
     "forward_kinematics_rerooted",
     "rerooted_hierarchy",
     "rest_pose",
@@ -136,30 +138,83 @@ def _bone_rotations(skeleton: Skeleton, motion: Motion, names) -> Dict[str, np.n
     return out
 
 
-def _root_transform(skeleton: Skeleton, motion: Motion):
-    """Root position ``(F, 3)`` and rotation ``G_root (F, 3, 3)``."""
+def root_layout(skeleton: Skeleton):
+    """The root's rotation sequence and channel columns, as :func:`root_transform` reads them.
+
+    Returns
+    -------
+    seq : str
+        The :func:`kinlab.rotations.matrix_from_euler` sequence of the root rotation
+        (fixed axes, the first listed applied first; CMU ``order TX TY TZ RX RY RZ``:
+        ``"xyz"``, ``M = R_z(RZ) R_y(RY) R_x(RX)``).
+    rot_cols : list of int or None
+        For each of the three angles of ``seq``, its column in the AMC root channels
+        (``None`` for a rotation the root does not have: that angle is 0).
+    trans_cols : dict
+        ``{"TX": column, ...}`` for the translation channels the root has.
+    """
+    rot = [(i, t.lower()) for i, t in enumerate(skeleton.root.order) if t[0] == "R"]
+    trans = {t: i for i, t in enumerate(skeleton.root.order) if t[0] == "T"}
+    if not rot:
+        return "xyz", [None, None, None], trans
+    seq, src = _rotation_layout([d for _, d in rot])
+    return seq, [None if s is None else rot[s][0] for s in src], trans
+
+
+def root_transform(skeleton: Skeleton, motion: Motion):
+    """World position ``(F, 3)`` and rotation ``G_root (F, 3, 3)`` of the root of every frame.
+
+    The channels are read in the ASF root's ``order`` (:func:`root_layout`):
+    ``position + (TX, TY, TZ)`` and ``G = O M`` with ``O`` from ``orientation`` (the
+    identity in CMU files) and ``M`` the Euler angles, the first listed applied first
+    (CMU: ``M = R_z(RZ) R_y(RY) R_x(RX)``, kinlab's ``"xyz"``).
+
+    Parameters
+    ----------
+    skeleton : Skeleton
+    motion : Motion
+        Its root channels, ``(F, n)``.
+
+    Returns
+    -------
+    position : ndarray, shape (F, 3)
+    rotation : ndarray, shape (F, 3, 3)
+    """
+    _check_motion(skeleton, motion)
     F = motion.num_frames
     rt = skeleton.root
     ch = motion.channels["root"]
     pos = np.broadcast_to(rt.position, (F, 3)).copy()
-    rot = []
-    for i, t in enumerate(rt.order):
-        if t[0] == "T":
-            pos[:, _AX.index(t[1].lower())] += ch[:, i]
-        else:
-            rot.append((i, t.lower()))
-    if rot:
-        seq, src = _rotation_layout([d for _, d in rot])
+    seq, cols, trans = root_layout(skeleton)
+    for t, i in trans.items():
+        pos[:, _AX.index(t[1].lower())] += ch[:, i]
+    if any(c is not None for c in cols):
         ang = np.zeros((F, 3))
-        for j, s in enumerate(src):
-            if s is not None:
-                ang[:, j] = ch[:, rot[s][0]]
+        for j, c in enumerate(cols):
+            if c is not None:
+                ang[:, j] = ch[:, c]
         G = matrix_from_euler(ang, seq, degrees=motion.degrees)
     else:
         G = np.broadcast_to(np.eye(3), (F, 3, 3)).copy()
     if np.any(rt.orientation != 0):
         O = axis_matrix(rt.orientation, rt.axis, skeleton.degrees)
         G = np.matmul(O, G)
+    return pos, G
+
+
+def _given_root(root, F):
+    """Validate an explicit ``root=(position, rotation)`` for :func:`forward_kinematics`."""
+    try:
+        pos, G = root
+    except (TypeError, ValueError):
+        raise TypeError("root must be a pair (position (F, 3), rotation (F, 3, 3))") from None
+    pos = np.asarray(pos, dtype=np.float64)
+    G = np.asarray(G, dtype=np.float64)
+    if pos.shape != (F, 3) or G.shape != (F, 3, 3):
+        raise ValueError(f"root must be (position, rotation) of shapes ({F}, 3) and ({F}, 3, 3) for this "
+                         f"{F}-frame motion, got {pos.shape} and {G.shape}")
+    if not (np.all(np.isfinite(pos)) and np.all(np.isfinite(G))):
+        raise ValueError("the root position or rotation holds NaN or infinity")
     return pos, G
 
 
@@ -227,7 +282,7 @@ class FKResult(Mapping):
         return f"FKResult({len(self.names)} joints x {self.num_frames} frames)"
 
 
-def forward_kinematics(skeleton: Skeleton, motion: Motion) -> FKResult:
+def forward_kinematics(skeleton: Skeleton, motion: Motion, root=None) -> FKResult:
     """Joint positions and global rotations of every frame of a clip.
 
     Parameters
@@ -235,6 +290,10 @@ def forward_kinematics(skeleton: Skeleton, motion: Motion) -> FKResult:
     skeleton : Skeleton
     motion : Motion
         Its channels must fit ``skeleton`` (usually ``motion.skeleton is skeleton``).
+    root : (position, rotation), optional
+        World position ``(F, 3)`` and rotation ``(F, 3, 3)`` of the root to use instead
+        of the root channels (for example a re-animated root before it is written back as
+        AMC angles). By default they come from :func:`root_transform`.
 
     Returns
     -------
@@ -266,7 +325,7 @@ def forward_kinematics(skeleton: Skeleton, motion: Motion) -> FKResult:
     J = len(names)
     X = np.empty((J, 3, 3, F))   # X[j, c, r, f] = G_j[f][r, c]: column c of every frame, contiguous
     P = np.empty((J, F, 3))      # the end points, in the layout FKResult hands out
-    pos0, G0 = _root_transform(skeleton, motion)
+    pos0, G0 = root_transform(skeleton, motion) if root is None else _given_root(root, F)
     X[0] = G0.transpose(2, 1, 0)
     P[0] = pos0
     plan, channels = [], []
