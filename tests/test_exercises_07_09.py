@@ -30,7 +30,8 @@ def _product_formula(p, q):
 
 
 def test_product_reference_and_formula_pass():
-    assert EQ.check_quaternion_product(Q.multiply)
+    assert EQ.check_quaternion_product(lambda p, q: Q.multiply(p, q))     # kinlab inside a student's function
+    assert "kinlab's own kinlab.quaternions.multiply" in repr(EQ.check_quaternion_product(Q.multiply))
     r = EQ.check_quaternion_product(_product_formula)
     assert r and r.status == "passed" and "13 cases" in r.message
 

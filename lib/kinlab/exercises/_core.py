@@ -2,13 +2,21 @@
 
 from __future__ import annotations
 
+import functools
 import html
+import inspect
+import signal
+import threading
 from dataclasses import dataclass, field
 from typing import Any, Callable, Optional, Sequence
 
 import numpy as np
 
+from .._assignment import OwnCodeRequired, forbidden, qualified_name
+
 SEED = 20261212  # one fixed seed: a checker gives the same verdict every run
+#: Seconds a student's function may run on one case before the checker stops it.
+TIME_LIMIT = 10.0
 
 
 @dataclass
@@ -34,6 +42,14 @@ class Case:
 
 
 def _show(x) -> str:
+    try:
+        return _show_unsafe(x)
+    except Exception:  # noqa: BLE001 - a message must never crash
+        r = repr(x)
+        return r if len(r) <= 80 else r[:77] + "..."
+
+
+def _show_unsafe(x) -> str:
     if isinstance(x, np.ndarray) or (isinstance(x, (list, tuple)) and x and
                                        all(isinstance(v, (int, float, np.floating)) for v in np.ravel(np.asarray(x, dtype=object)))):
         try:
@@ -81,6 +97,8 @@ def close(a, b, atol=1e-9, up_to_sign=False, angles=False) -> bool:
     ``up_to_sign``: ``-b`` counts too (quaternions as rotations); ``angles``: equal
     modulo 2 pi.
     """
+    if not_numbers(a) is not None or not_numbers(b) is not None:
+        return False
     try:
         a = np.asarray(a, dtype=float)
         b = np.asarray(b, dtype=float)
@@ -95,8 +113,46 @@ def close(a, b, atol=1e-9, up_to_sign=False, angles=False) -> bool:
     return bool(up_to_sign and np.all(np.abs(a + b) <= atol))
 
 
+def not_numbers(got) -> Optional[str]:
+    """Why ``got`` is not a real number or array of them (``None`` when it is one).
+
+    Strings (even ``"1.0"``), ``None``, dicts, sympy objects, ragged lists and complex
+    numbers are all refused with a sentence that says what came back.
+    """
+    if got is None:
+        return "your function returned None: did you forget `return`?"
+    if isinstance(got, (str, bytes)):
+        return f"expected numbers, got text: {_show(got)} (numbers are not strings)"
+    if isinstance(got, (dict, set, frozenset)):
+        return f"expected numbers, got a {type(got).__name__}: {_show(got)}"
+    if type(got).__module__.split(".")[0] == "sympy":
+        return (f"expected NumPy numbers, got a sympy {type(got).__name__}: convert with "
+                "np.array(..., dtype=float), or use NumPy functions")
+    if callable(got):
+        return f"expected numbers, got a function ({_show(got)}): did you forget to call it?"
+    try:
+        a = np.asarray(got)
+    except (TypeError, ValueError):
+        return f"expected an array, got a ragged {type(got).__name__} (rows of different lengths): {_show(got)}"
+    if a.dtype.kind == "c":
+        return "the result is complex; a real number was expected (a square root or arccos of a negative number?)"
+    if a.dtype.kind in "USa":
+        return f"expected numbers, got text: {_show(got)} (numbers are not strings)"
+    if a.dtype.kind == "O":
+        bad = next((v for v in a.ravel() if not isinstance(v, (int, float, np.integer, np.floating, bool, np.bool_))),
+                   None)
+        if bad is not None:
+            return not_numbers(bad) or f"expected numbers, got {type(bad).__name__} inside: {_show(got)}"
+    if a.dtype.kind not in "biuf" and a.dtype.kind != "O":
+        return f"expected numbers, got {a.dtype} values: {_show(got)}"
+    return None
+
+
 def compare_allclose(expected, got, atol=1e-9, rtol=1e-9) -> Optional[str]:
     """None when ``got`` matches ``expected`` numerically (shape included), else why not."""
+    why = not_numbers(got)
+    if why is not None:
+        return why
     try:
         g = np.asarray(got, dtype=float)
     except (TypeError, ValueError):
@@ -120,7 +176,8 @@ def compare_allclose(expected, got, atol=1e-9, rtol=1e-9) -> Optional[str]:
 def compare_angles(expected, got, atol=1e-9) -> Optional[str]:
     """Like :func:`compare_allclose` but angles equal modulo 2 pi count as equal."""
     msg = compare_allclose(expected, got, atol=atol)
-    if msg is None or msg.startswith(("expected numbers", "expected shape", "the result")):
+    if msg is None or not_numbers(got) is not None or np.shape(got) != np.shape(expected) \
+            or not np.all(np.isfinite(np.asarray(got, dtype=float))):
         return msg
     d = (np.asarray(got, dtype=float) - np.asarray(expected, dtype=float) + np.pi) % (2 * np.pi) - np.pi
     return None if np.all(np.abs(d) <= atol) else msg
@@ -135,6 +192,103 @@ def compare_rotation_quaternion(expected, got, atol=1e-9) -> Optional[str]:
     return None if alt is None else msg
 
 
+class _TimedOut(BaseException):
+    """Raised inside a student's function when its time is up (BaseException: not caught by
+    a student's own ``except Exception``)."""
+
+
+def _time_limit(seconds):
+    """Context manager: raise :class:`_TimedOut` after ``seconds`` (main thread, Unix only)."""
+    import contextlib
+
+    usable = (seconds and hasattr(signal, "setitimer") and threading.current_thread() is threading.main_thread())
+    if not usable:
+        return contextlib.nullcontext()
+
+    @contextlib.contextmanager
+    def limit():
+        def alarm(signum, frame):
+            raise _TimedOut()
+
+        old = signal.signal(signal.SIGALRM, alarm)
+        signal.setitimer(signal.ITIMER_REAL, seconds)
+        try:
+            yield
+        finally:
+            signal.setitimer(signal.ITIMER_REAL, 0)
+            signal.signal(signal.SIGALRM, old)
+
+    return limit()
+
+
+def kinlab_function(fn) -> Optional[str]:
+    """The qualified name of ``fn`` when it is one of kinlab's own functions, else None.
+
+    Sees through ``functools.partial`` and decorators.
+    """
+    while isinstance(fn, functools.partial):
+        fn = fn.func
+    try:
+        fn = inspect.unwrap(fn)
+    except ValueError:
+        return None
+    module = getattr(fn, "__module__", None) or ""
+    if module == "kinlab" or module.startswith("kinlab."):
+        return qualified_name(fn)
+    return None
+
+
+def refuse_kinlab(student, name) -> Optional[CheckResult]:
+    """A failed result when ``student`` is a kinlab function rather than the student's own."""
+    own = kinlab_function(student)
+    if own is None:
+        return None
+    return CheckResult(name, False, f"✘ {name}: that is kinlab's own {own}; the exercise asks for your own "
+                                    "function (write it in the cell above, then pass it here)", "failed")
+
+
+def call_student(student, args=(), kwargs=None, *, name, where="", forbid=(), time_limit=TIME_LIMIT):
+    """Run the student's function once, safely: ``(value, None)`` or ``(None, CheckResult)``.
+
+    The call is made on copies of array arguments, with :func:`~kinlab._assignment.forbidden`
+    guarding the library functions that solve exercises (and those in ``forbid``), and
+    stopped after ``time_limit`` seconds. Every way it can go wrong becomes a one-line
+    :class:`CheckResult`: not implemented yet, calls kinlab's answer, runs too long,
+    raised an exception.
+    """
+    kwargs = kwargs or {}
+    on = f"\n  on {where}" if where else ""
+    try:
+        with forbidden(forbid), _time_limit(time_limit):
+            return student(*_copy(args), **_copy(kwargs)), None
+    except NotImplementedError:
+        return None, CheckResult(
+            name, False,
+            f"… {name}: not implemented yet. Replace the `raise NotImplementedError` line"
+            " with your code, run the cell, then run this check again.",
+            "not implemented")
+    except OwnCodeRequired as exc:
+        return None, CheckResult(name, False, f"✘ {name}: {exc}{on}", "failed")
+    except _TimedOut:
+        return None, CheckResult(name, False, f"✘ {name} was stopped after {time_limit:g} s without returning "
+                                              f"(an endless loop, or a loop over far too many items?){on}",
+                                 "timed out")
+    except RecursionError:
+        return None, CheckResult(name, False, f"✘ {name} raised RecursionError: it calls itself without end{on}",
+                                 "error")
+    except Exception as exc:  # noqa: BLE001 - report, never a traceback
+        text = str(exc).strip().splitlines()[0] if str(exc).strip() else ""
+        return None, CheckResult(name, False, f"✘ {name} raised {type(exc).__name__}: {text}{on}", "error")
+
+
+def _safe(fn, *args, default=None):
+    """``fn(*args)``, or ``default`` when it raises (hints and comparisons must never crash)."""
+    try:
+        return fn(*args)
+    except Exception:  # noqa: BLE001
+        return default
+
+
 def check_function(
     student: Callable,
     reference: Callable,
@@ -145,6 +299,8 @@ def check_function(
     compare: Callable[[Any, Any], Optional[str]] = compare_allclose,
     hint: str = "",
     hints: Optional[Callable[[Case, Any, Any], Optional[str]]] = None,
+    forbid: Sequence[str] = (),
+    time_limit: float = TIME_LIMIT,
 ) -> CheckResult:
     """Run ``student`` and ``reference`` on every case and report the first difference.
 
@@ -163,32 +319,42 @@ def check_function(
     hints : callable, optional
         ``hints(case, expected, got) -> str or None``: a hint for a specific mistake
         (for example "you applied the matrices in the opposite order").
+    forbid : sequence of str
+        Qualified names of :func:`~kinlab._assignment.refusable` library functions the
+        student's function may not call (every assignment function is refused anyway).
+    time_limit : float
+        Seconds per case before the student's function is stopped.
+
+    Returns
+    -------
+    CheckResult
+        Whatever the student's function does (returns None, a string, a complex number,
+        raises, loops), the result is one clear message, never a traceback.
     """
     name = name or getattr(student, "__name__", "your function")
     if not callable(student):
         return CheckResult(name, False, f"✘ {name}: expected a function, got {type(student).__name__}", "error")
+    refused = refuse_kinlab(student, name)
+    if refused is not None:
+        return refused
     for n, case in enumerate(cases, 1):
         expected = reference(*case.args, **case.kwargs)
-        try:
-            got = student(*_copy(case.args), **_copy(case.kwargs))
-        except NotImplementedError:
-            return CheckResult(
-                name, False,
-                f"… {name}: not implemented yet. Replace the `raise NotImplementedError` line"
-                " with your code, run the cell, then run this check again.",
-                "not implemented")
-        except Exception as exc:  # noqa: BLE001 - report, never a traceback
-            where = f"case {n} of {len(cases)}" + (f" ({case.label})" if case.label else "")
-            return CheckResult(
-                name, False,
-                f"✘ {name} raised {type(exc).__name__}: {exc}\n  on {where}: {case.describe(arg_names)}",
-                "error")
-        why = compare(expected, got)
+        where = f"case {n} of {len(cases)}" + (f" ({case.label})" if case.label else "")
+        got, failed = call_student(student, case.args, case.kwargs, name=name,
+                                   where=f"{where}: {case.describe(arg_names)}", forbid=forbid,
+                                   time_limit=time_limit)
+        if failed is not None:
+            return failed
+        why = None
+        if got is None and expected is not None:
+            why = not_numbers(None)
+        if why is None:
+            why = _safe(compare, expected, got, default="could not compare the result: "
+                        f"expected something like {_show(expected)}, got {_show(got)}")
         if why is not None:
-            where = f"case {n} of {len(cases)}" + (f" ({case.label})" if case.label else "")
             lines = [f"✘ {name} is not right yet: {where}", f"  input: {case.describe(arg_names)}",
                      "  " + why.replace("\n", "\n  ")]
-            specific = hints(case, expected, got) if hints else None
+            specific = _safe(hints, case, expected, got) if hints else None
             if specific:
                 lines.append(f"  hint: {specific}")
             elif hint:
@@ -216,18 +382,25 @@ def make_checker(
     hint: str = "",
     hints: Optional[Callable] = None,
     doc: str = "",
+    forbid: Sequence[str] = (),
+    time_limit: float = TIME_LIMIT,
 ) -> Callable[[Callable], CheckResult]:
     """Build a checker ``check(student_function) -> CheckResult`` for one exercise.
 
     Fixed ``cases`` run first (edge cases belong there), then ``random_cases(rng)`` with
-    a fixed seed, so the verdict is reproducible.
+    a fixed seed, so the verdict is reproducible. ``forbid`` and ``time_limit`` as for
+    :func:`check_function`. The checker keeps ``reference`` as ``check.reference`` (the
+    tests use it; the notebooks never show it).
     """
 
     def check(student: Callable) -> CheckResult:
         rng = np.random.default_rng(SEED)
         all_cases = list(cases) + (list(random_cases(rng)) if random_cases else [])
         return check_function(student, reference, all_cases, name=name or getattr(student, "__name__", None),
-                              arg_names=arg_names, compare=compare, hint=hint, hints=hints)
+                              arg_names=arg_names, compare=compare, hint=hint, hints=hints, forbid=forbid,
+                              time_limit=time_limit)
+
+    check.reference = reference
 
     check.__doc__ = doc or f"Check your implementation of {name or 'the exercise'} (run it on fixed and random cases)."
     check.__name__ = f"check_{name}" if name else "check"

@@ -1,0 +1,110 @@
+"""Library functions that are also exercises, and the guard that keeps them out of answers.
+
+Some functions of ``kinlab`` are what a student writes in an exercise (the yaw wash of
+notebook 10 is the whole of assignment 2). They are marked with :func:`assignment`:
+
+* in the instructor's library they work as usual, except while a checker runs a
+  student's function: then calling one of them raises :class:`OwnCodeRequired`, and
+  the checker answers that the exercise asks for the student's own code;
+* ``make student`` replaces their bodies by a ``raise NotImplementedError`` that says
+  which notebook and exercise write them (:mod:`kinlab.tools.student` finds them by
+  this decorator), so the student edition never ships the answer.
+
+Other functions that solve an exercise in one call (``euler_from_matrix`` for the AMC
+root channels, say) are marked with :func:`refusable`: they keep working everywhere, but
+a checker may list them in its ``forbid`` set, and calling them from the student's
+function during that check raises :class:`OwnCodeRequired` too.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import functools
+from contextvars import ContextVar
+from typing import Callable, Dict, FrozenSet, Iterable, Tuple
+
+__all__ = ["OwnCodeRequired", "assignment", "refusable", "ASSIGNMENT_FUNCTIONS", "forbidden", "qualified_name"]
+
+
+class OwnCodeRequired(RuntimeError):
+    """Raised when a student's function calls the library function that solves the exercise."""
+
+    def __init__(self, name: str, where: str = ""):
+        self.name = name
+        self.where = where
+        text = f"your function calls {name}"
+        if where:
+            text += f", which you write yourself in {where}"
+        super().__init__(text + ": the exercise asks for your own code")
+
+
+#: ``qualified name -> "notebook N, Exercise k (what)"`` of every :func:`assignment` function.
+ASSIGNMENT_FUNCTIONS: Dict[str, str] = {}
+
+# Names a running check refuses (None outside a check).
+_FORBIDDEN: ContextVar[FrozenSet[str]] = ContextVar("kinlab_forbidden", default=frozenset())
+
+
+def qualified_name(fn) -> str:
+    """``module.qualname`` of a function (``kinlab.heading.wash``)."""
+    return f"{getattr(fn, '__module__', '?')}.{getattr(fn, '__qualname__', getattr(fn, '__name__', '?'))}"
+
+
+def _guarded(fn, where: str):
+    name = qualified_name(fn)
+
+    @functools.wraps(fn)
+    def wrapper(*args, **kwargs):
+        refused = _FORBIDDEN.get()
+        if refused and (name in refused or "*assignment*" in refused and name in ASSIGNMENT_FUNCTIONS):
+            raise OwnCodeRequired(name, where)
+        return fn(*args, **kwargs)
+
+    wrapper.__kinlab_exercise__ = where
+    return wrapper
+
+
+def assignment(notebook: int, exercise: int, what: str) -> Callable:
+    """Mark a library function as the answer to an exercise (see the module docstring).
+
+    Parameters
+    ----------
+    notebook : int
+        The notebook whose exercise writes it (``10`` for ``10_yaw_wash``).
+    exercise : int
+        The exercise number in that notebook.
+    what : str
+        A few words on the exercise, used in messages.
+    """
+    where = f"notebook {notebook:02d}, Exercise {exercise} ({what})"
+
+    def mark(fn):
+        ASSIGNMENT_FUNCTIONS[qualified_name(fn)] = where
+        return _guarded(fn, where)
+
+    return mark
+
+
+def refusable(fn):
+    """Mark a function that a checker may refuse inside a student's answer (``forbid=``)."""
+    return _guarded(fn, "")
+
+
+@contextlib.contextmanager
+def forbidden(names: Iterable[str] = (), assignments: bool = True):
+    """Within the block, calling the named functions (and every assignment function) raises.
+
+    Parameters
+    ----------
+    names : iterable of str
+        Qualified names (``"kinlab.rotations.euler_from_matrix"``) of :func:`refusable`
+        functions to refuse as well.
+    assignments : bool
+        Refuse every :func:`assignment` function (the default).
+    """
+    refused: Tuple[str, ...] = tuple(names) + (("*assignment*",) if assignments else ())
+    token = _FORBIDDEN.set(frozenset(refused))
+    try:
+        yield
+    finally:
+        _FORBIDDEN.reset(token)
