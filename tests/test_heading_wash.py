@@ -8,7 +8,7 @@ with both methods on every clip. The singularities show up in the deltas instead
 backflip (87_backflip) the Euler yaw jumps by about 160 deg in one frame when the body's
 forward axis passes the vertical, and the swing-twist yaw by about 75 deg near upside
 down; test_backflip_singularities_show_in_the_deltas pins that down. "euler" stays the
-default (it passes on every clip, and it is the lecture's "yaw, roll, pitch").
+default ("yxz": it passes on every clip; "yzx" is the slide's literal "yaw, roll, pitch").
 """
 
 from __future__ import annotations
@@ -89,13 +89,13 @@ def test_backflip_singularities_show_in_the_deltas(request):
     _, flip = _load(request, next(c for c in CLIPS if c[2] == "87_backflip.amc"))
     _, walk = _load(request, next(c for c in CLIPS if c[2] == "07_05.amc"))
     jumps = {m: np.rad2deg(np.abs(H.wash(flip, m).delta_yaw).max()) for m in H.YAW_METHODS}
-    assert jumps["euler"] > 120           # the forward axis passes the vertical: yaw flips by ~180
+    assert jumps["yxz"] > 120             # the forward axis passes the vertical: yaw flips by ~180
     assert jumps["swing-twist"] > 45      # near upside down the twist is ill-conditioned
     for m in H.YAW_METHODS:               # an ordinary walk turns by a few degrees per frame at most
         assert np.rad2deg(np.abs(H.wash(walk, m).delta_yaw).max()) < 10
     # the Euler jump happens where the pelvis' forward axis is (nearly) vertical
     pos, G = H.root_transform(flip)
-    k = int(np.argmax(np.abs(H.wash(flip, "euler").delta_yaw)))
+    k = int(np.argmax(np.abs(H.wash(flip, "yxz").delta_yaw)))
     assert np.abs(G[k:k + 2, 1, 2]).max() > 0.9
 
 
@@ -206,10 +206,15 @@ def test_rest_angles(method):
     th, ph = rng.uniform(-1.2, 1.2, 100), rng.uniform(-2, 2, 100)
     G = rotation_y(rng.uniform(-3, 3, 100)) @ rotation_x(th) @ rotation_z(ph)
     yaw, rest = H.split_yaw(G, method)
-    a = H.rest_angles(rest, method)
-    if method == "euler":
-        assert np.allclose(a, np.column_stack([th, ph]))
+    if method == "yxz":
+        assert np.allclose(H.rest_angles(rest, method), np.column_stack([th, ph]))
+    elif method == "yzx":
+        _, rest2 = H.split_yaw(rotation_y(rng.uniform(-3, 3, 100)) @ rotation_z(ph / 2) @ rotation_x(th), method)
+        w = H.WashedMotion(mocap.sample_motion("walk").select(slice(0, 100)), 0.0, (0.0, 0.0), np.zeros(99),
+                           np.zeros((99, 2)), np.zeros(100), rest2, method)
+        assert np.allclose(w.rest_angles, np.column_stack([th, ph / 2]))
     else:
+        a = H.rest_angles(rest, method)
         w = np.column_stack([a[:, 0], np.zeros(100), a[:, 1]])
         assert np.allclose(R.matrix_from_rotation_vector(w), rest)
 
@@ -271,6 +276,7 @@ def test_washed_motion_holds_what_it_says():
     assert w.delta_yaw.shape == (F - 1,) and w.delta_xz.shape == (F - 1, 2)
     assert w.height.shape == (F,) and w.rest.shape == (F, 3, 3) and w.rest_angles.shape == (F, 2)
     assert "root" not in w.channels and set(w.channels) == set(walk.channels) - {"root"}
+    assert w.motion is walk and w.skeleton is skel and w.fps == walk.fps
     pos, G = H.root_transform(walk)
     assert np.isclose(w.start_yaw, H.yaw_of(G[0])) and np.allclose(w.start_xz, pos[0, [0, 2]])
     assert np.allclose(w.height, pos[:, 1])
@@ -280,8 +286,11 @@ def test_washed_motion_holds_what_it_says():
     assert 110 < np.rad2deg(w.heading()[-1] - w.heading()[0]) < 125
     assert "WashedMotion(601 frames" in repr(w)
     fields = {f.name for f in dataclasses.fields(w)}
-    assert {"method", "start_yaw", "start_xz", "delta_yaw", "delta_xz", "height", "rest", "channels",
-            "frame_numbers", "fps", "header"} <= fields
+    assert fields == {"motion", "method", "start_yaw", "start_xz", "delta_yaw", "delta_xz", "height", "rest"}
+    with pytest.raises(ValueError, match=r"delta_xz must have shape \(600, 2\)"):
+        H.WashedMotion(walk, 0.0, (0, 0), w.delta_yaw, w.delta_xz[1:], w.height, w.rest)
+    with pytest.raises(TypeError, match="washed Motion"):
+        H.WashedMotion(None, 0.0, (0, 0), w.delta_yaw, w.delta_xz, w.height, w.rest)
 
 
 def test_wash_report_and_overview(request):
@@ -295,7 +304,7 @@ def test_wash_report_and_overview(request):
     assert 110 < np.rad2deg(rep.total_turn) < 125 and np.rad2deg(rep.max_ry_vs_yaw) > 30
     assert "round trip, FK error" in str(rep) and "< 1e-09" in str(rep)
     _, flip = _load(request, next(c for c in CLIPS if c[2] == "87_backflip.amc"))
-    rep = H.wash_report(flip, "swing-twist", start_yaw=0.3, start_xz=(5.0, 5.0))
+    rep = H.wash_report(flip, lambda m: H.wash(m, "swing-twist"), start_yaw=0.3, start_xz=(5.0, 5.0))
     assert rep.round_trip_error < TOL and rep.rigid_error < TOL and np.rad2deg(rep.max_turn_step) > 45
     fig, rep = kp.wash_overview(walk)
     ax = fig.axes[0]

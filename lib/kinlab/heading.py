@@ -1,34 +1,38 @@
 r"""Washing out yaw: the heading of a character and the rest of its orientation.
 
 The heading (yaw) is a rotation about the world's vertical axis **+y** (motion capture is
-y up). A root orientation ``R`` is split as
+y up; the rest pose faces +z). A root orientation ``R`` is split as
 
 .. math:: R = R_y(\psi)\, R_\text{rest}
 
 where :math:`\psi` is the heading and :math:`R_\text{rest}` the roll and pitch that stay
-with the pose. Two definitions are provided; use one consistently:
+with the pose. Three definitions are provided (``method=``); use one consistently:
 
-``"euler"`` (default)
-    The Y-first Euler decomposition :math:`R = R_y(\psi) R_x(\theta) R_z(\phi)` (intrinsic
-    ``"YXZ"``): :math:`\psi = \operatorname{atan2}(R_{02}, R_{22})`, the direction of the
-    body's forward axis +z projected onto the floor. Singular when the body z axis is
-    vertical (:math:`|R_{12}| = 1`, lying prone or supine): the heading is then undefined,
-    and it jumps by 180 deg when the pitch passes 90 deg.
+``"yxz"`` (default; ``"euler"`` is accepted as its old name)
+    Yaw first, then pitch, then roll: :math:`R = R_y(\psi) R_x(\theta) R_z(\phi)`
+    (intrinsic ``"YXZ"``). :math:`\psi` is the direction of the body's forward axis +z
+    projected onto the floor. Singular when that axis is vertical
+    (:math:`|R_{12}| = 1`: lying prone or supine, mid-somersault); the heading jumps by
+    180 deg when the pitch passes 90 deg.
+``"yzx"``
+    The lecture slide's literal "yaw, roll, pitch": :math:`R = R_y(\psi) R_z(\phi) R_x(\theta)`
+    (intrinsic ``"YZX"``). :math:`\psi` is the direction of the body's left axis +x on the
+    floor, turned by 90 deg. Singular when that axis is vertical (:math:`|R_{10}| = 1`:
+    lying on one side, mid-cartwheel).
 ``"swing-twist"``
-    The twist of the quaternion about +y: :math:`\psi = 2\operatorname{atan2}(q_y, q_w)`;
-    the remainder (the swing) has a horizontal axis. Undefined when
-    :math:`q_w = q_y = 0` (a 180 deg tilt about a horizontal axis: upside down) and
-    ill-conditioned near it.
+    The twist of the quaternion about +y (:func:`twist_yaw`); the remainder (the swing)
+    has a horizontal axis. Undefined when :math:`q_w = q_y = 0` (a half turn about a
+    horizontal axis: upside down) and ill-conditioned near it.
 
-Angles are radians; headings are wrapped to ``(-pi, pi]`` by :func:`wrap`.
-Note that the raw AMC ``ry`` is *not* the heading: with CMU's ``M = R_z R_y R_x`` it is
-the middle Euler angle; a pure 150 deg heading is stored as ``(rx, ry, rz) = (180, 30, 180)``.
+Angles are radians; headings are wrapped to ``(-pi, pi]`` by :func:`wrap`. The raw AMC
+``ry`` is *not* the heading: with CMU's ``M = R_z R_y R_x`` it is the middle Euler angle;
+a pure 150 deg heading is stored as ``(rx, ry, rz) = (180, 30, 180)``.
 
-Washing out yaw (``shared/seed/ERRATA.md`` section 13): :func:`wash` turns a clip into
-per-frame *changes* of heading and of floor position, the latter expressed in the
-previous frame's heading frame, plus what does not depend on the heading (root height,
-the remainder rotation, every other joint). :func:`reanimate` integrates them again from
-any start heading and position; :func:`splice` continues one clip with another. With
+Washing out yaw (assignment 2): :func:`wash` turns a clip into per-frame *changes* of
+heading and of floor position, the latter expressed in the previous frame's heading frame,
+plus what does not depend on the heading (root height, the remainder rotation, every other
+joint). :func:`reanimate_root` and :func:`reanimate` integrate them again from any start
+heading and position; :func:`splice` continues one clip with another. With
 :math:`\psi_k` the heading of frame :math:`k` and :math:`p_k = (x_k, z_k)` the root on the
 floor:
 
@@ -43,63 +47,153 @@ floor:
 where ``R_y(psi)`` acts on ``(x, z)`` as ``(x cos psi + z sin psi, -x sin psi + z cos psi)``.
 Because the deltas telescope, any yaw definition plays the clip back exactly; the
 definition (and its singularities) matters for what you *do* with the deltas.
+
+Students write these functions themselves in notebook 10 (they are marked with
+:func:`kinlab._assignment.assignment`): the student edition ships them as stubs, and an
+exercise checker refuses an answer that calls them.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import warnings
-from dataclasses import dataclass, field
-from typing import Dict, Optional, Tuple
+from dataclasses import dataclass
+from typing import Callable, Optional
 
 import numpy as np
 
 from . import quaternions as _Q
 from . import rotations as _R
 from ._array import as_float, check_last
+from ._assignment import assignment
+from .mocap import Motion, forward_kinematics
+from .mocap import root_layout as _mocap_root_layout
+from .mocap import root_transform as _mocap_root_transform
+from .mocap.fk import axis_matrix
+from .mocap.skeleton import header_degrees
 from .transforms import rotation_y
 
-__all__ = ["wrap", "yaw_of", "split_yaw", "swing_twist", "yaw_deltas", "YAW_METHODS",
-           "rotate_xz", "heading_deltas", "integrate_heading", "root_transform", "root_channels",
-           "WashedMotion", "wash", "reanimate", "splice", "rest_angles", "WashReport", "wash_report"]
+__all__ = ["wrap", "YAW_METHODS", "yaw_of", "twist_yaw", "yaw_roll_pitch", "split_yaw", "swing_twist",
+           "rest_angles", "yaw_deltas", "rotate_xz", "heading_deltas", "integrate_heading", "root_transform",
+           "root_channels", "WashedMotion", "wash", "reanimate_root", "reanimate", "splice", "WashReport",
+           "wash_report"]
 
-YAW_METHODS = ("euler", "swing-twist")
+#: The yaw definitions (see the module docstring).
+YAW_METHODS = ("yxz", "yzx", "swing-twist")
 
 
 def wrap(a):
-    """Wrap angles (radians) to ``(-pi, pi]`` (``atan2(sin a, cos a)``, with -pi sent to pi)."""
+    """Wrap angles (radians) to ``(-pi, pi]`` (``atan2(sin a, cos a)``, with -pi sent to pi).
+
+    Parameters
+    ----------
+    a : array_like, shape (...)
+
+    Returns
+    -------
+    ndarray, shape (...)
+    """
     a = as_float(a)
     r = np.arctan2(np.sin(a), np.cos(a))
     return np.where(r <= -np.pi, r + 2 * np.pi, r)
 
 
-def _check_method(method):
+def _method(method):
+    if method == "euler":
+        return "yxz"
     if method not in YAW_METHODS:
         raise ValueError(f"method must be one of {YAW_METHODS}, got {method!r}")
+    return method
 
 
-def yaw_of(R, method="euler"):
-    """Heading angle about +y of rotation matrices ``(..., 3, 3)``; shape ``(...)``.
+# -- the heading of one rotation ----------------------------------------------------------------
 
-    See the module docstring for the two definitions and where each is singular.
+def twist_yaw(R):
+    r"""Swing-twist heading of rotations ``(..., 3, 3)``: :math:`\psi = 2\operatorname{atan2}(q_y, q_w)`.
+
+    The angle of the twist about +y in ``q = twist * swing`` (:func:`swing_twist`),
+    wrapped to ``(-pi, pi]``. Undefined for a half turn about a horizontal axis.
+
+    Parameters
+    ----------
+    R : array_like, shape (..., 3, 3)
+
+    Returns
+    -------
+    ndarray, shape (...)
     """
-    _check_method(method)
-    R = check_last(as_float(R), (3, 3), "R")
-    if method == "euler":
-        return np.arctan2(R[..., 0, 2], R[..., 2, 2])
-    q = _R.quaternion_from_matrix(R, check=False)
+    q = _R.quaternion_from_matrix(check_last(as_float(R), (3, 3), "R"), check=False)
     return wrap(2.0 * np.arctan2(q[..., 2], q[..., 0]))
 
 
-def split_yaw(R, method="euler"):
+@assignment(10, 1, "the heading of a root matrix")
+def yaw_of(R, method="yxz"):
+    """Heading angle about +y of rotation matrices ``(..., 3, 3)``; shape ``(...)``.
+
+    Parameters
+    ----------
+    R : array_like, shape (..., 3, 3)
+        Root rotations (world from body).
+    method : {"yxz", "yzx", "swing-twist"}
+        The yaw definition (module docstring).
+
+    Returns
+    -------
+    ndarray, shape (...)
+        Radians in ``(-pi, pi]``.
+    """
+    method = _method(method)
+    R = check_last(as_float(R), (3, 3), "R")
+    if method == "yxz":
+        return np.arctan2(R[..., 0, 2], R[..., 2, 2])
+    if method == "yzx":
+        return yaw_roll_pitch(R)[0]
+    return twist_yaw(R)
+
+
+@assignment(10, 2, "yaw, roll, pitch: the Y-Z-X decomposition")
+def yaw_roll_pitch(R):
+    r"""The slide's "yaw, roll, pitch": :math:`R = R_y(\psi)\,R_z(\phi)\,R_x(\theta)`.
+
+    Yaw about the world's vertical axis first (outermost), then roll about the body's
+    forward axis, then pitch about its left axis. At the lock (the body's x axis
+    vertical, a roll of +-90 deg) only a combination of yaw and pitch is defined: pitch 0
+    is chosen, and the angles still rebuild ``R``.
+
+    Parameters
+    ----------
+    R : array_like, shape (..., 3, 3)
+
+    Returns
+    -------
+    yaw, roll, pitch : ndarray, shape (...)
+        Radians; ``roll`` in ``[-pi/2, pi/2]``.
+    """
+    # psi = atan2(-R20, R00), phi = asin(R10), theta = atan2(-R12, R11); at |R10| = 1 the
+    # intrinsic "YZX" decomposition of kinlab.rotations sets the third angle to 0.
+    R = check_last(as_float(R), (3, 3), "R")
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", _R.GimbalLockWarning)   # the lock is documented above
+        a = _R.euler_from_matrix(R, "YZX")
+    return a[..., 0], a[..., 1], a[..., 2]
+
+
+@assignment(10, 3, "washing a whole clip")
+def split_yaw(R, method="yxz"):
     r"""Split rotations into heading and remainder: ``R = R_y(yaw) @ rest``.
+
+    Parameters
+    ----------
+    R : array_like, shape (..., 3, 3)
+    method : {"yxz", "yzx", "swing-twist"}
 
     Returns
     -------
     yaw : ndarray, shape (...)
     rest : ndarray, shape (..., 3, 3)
-        :math:`R_y(-\psi) R`: for ``"euler"`` it is :math:`R_x(\theta) R_z(\phi)` (its
-        forward axis has no sideways component); for ``"swing-twist"`` a rotation about
-        a horizontal axis.
+        :math:`R_y(-\psi) R`: for ``"yxz"`` it is :math:`R_x(\theta) R_z(\phi)` (its
+        forward axis has no sideways component), for ``"yzx"`` :math:`R_z(\phi) R_x(\theta)`,
+        for ``"swing-twist"`` a rotation about a horizontal axis.
     """
     yaw = yaw_of(R, method)
     return yaw, rotation_y(-yaw) @ as_float(R)
@@ -142,17 +236,57 @@ def swing_twist(q, axis=(0.0, 1.0, 0.0)):
     return tw, _Q.multiply(_Q.conjugate(tw), q)
 
 
+def rest_angles(rest, method="yxz"):
+    r"""Yaw-free parameters ``(..., 2)`` (radians) of remainder rotations from :func:`split_yaw`.
+
+    The remainder keeps the same second row as the rotation it came from (a turn about
+    +y does not change the y row), so for ``"yxz"`` these angles need no heading at all.
+
+    Parameters
+    ----------
+    rest : array_like, shape (..., 3, 3)
+    method : {"yxz", "swing-twist"}
+        ``"yxz"``: ``(pitch, roll)`` with :math:`R_\text{rest} = R_x(\theta) R_z(\phi)`
+        (:math:`\theta = \operatorname{asin}(-R_{12})`, :math:`\phi = \operatorname{atan2}(R_{10}, R_{11})`);
+        ``"swing-twist"``: the swing's rotation vector ``(w_x, w_z)`` (its y part is 0).
+        For ``"yzx"`` use :func:`yaw_roll_pitch`.
+
+    Returns
+    -------
+    ndarray, shape (..., 2)
+    """
+    method = _method(method)
+    rest = check_last(as_float(rest), (3, 3), "rest")
+    if method == "yxz":
+        theta = np.arcsin(np.clip(-rest[..., 1, 2], -1.0, 1.0))
+        phi = np.arctan2(rest[..., 1, 0], rest[..., 1, 1])
+        return np.stack([theta, phi], axis=-1)
+    if method == "yzx":
+        raise ValueError("rest_angles: for the 'yzx' decomposition use yaw_roll_pitch (roll, pitch)")
+    w = _R.rotation_vector_from_matrix(rest, check=False)
+    return w[..., [0, 2]]
+
+
+# -- washing out yaw: deltas and their integration ------------------------------------------
+
+@assignment(10, 3, "washing a whole clip")
 def yaw_deltas(yaw):
     """Frame-to-frame heading changes ``wrap(yaw[k] - yaw[k-1])``, shape ``(..., F-1)``.
 
     Wrapping matters for anything that operates on the deltas (scaling, filtering):
     an unwrapped step across +-180 deg reads as almost a full turn.
+
+    Parameters
+    ----------
+    yaw : array_like, shape (..., F)
+
+    Returns
+    -------
+    ndarray, shape (..., F-1)
     """
     yaw = as_float(yaw)
     return wrap(np.diff(yaw, axis=-1))
 
-
-# -- washing out yaw: deltas and their integration ------------------------------------------
 
 def rotate_xz(psi, xz):
     r"""Apply :math:`R_y(\psi)` to floor vectors: ``(x, z) -> (x cos psi + z sin psi, -x sin psi + z cos psi)``.
@@ -175,6 +309,7 @@ def rotate_xz(psi, xz):
     return np.stack([c * x + s * z, -s * x + c * z], axis=-1)
 
 
+@assignment(10, 3, "washing a whole clip")
 def heading_deltas(yaw, xz):
     r"""Per-frame heading change and floor step in the previous frame's heading frame.
 
@@ -204,6 +339,7 @@ def heading_deltas(yaw, xz):
     return yaw_deltas(yaw), rotate_xz(-yaw[:-1], np.diff(xz, axis=0))
 
 
+@assignment(10, 4, "re-animating a whole clip")
 def integrate_heading(delta_yaw, delta_xz, start_yaw=0.0, start_xz=(0.0, 0.0)):
     r"""Undo :func:`heading_deltas` from any start: the re-animation recurrences, without a loop.
 
@@ -231,67 +367,65 @@ def integrate_heading(delta_yaw, delta_xz, start_yaw=0.0, start_xz=(0.0, 0.0)):
     if dy.ndim != 1 or dxz.shape != dy.shape + (2,):
         raise ValueError(f"delta_yaw must have shape (F-1,) and delta_xz shape (F-1, 2), "
                          f"got {dy.shape} and {dxz.shape}")
-    start_xz = np.asarray(start_xz, dtype=float)
-    if start_xz.shape != (2,):
-        raise ValueError(f"start_xz must be a floor position (x, z), got shape {start_xz.shape}")
+    start_xz = _floor_point(start_xz)
     yaw = float(start_yaw) + np.concatenate([[0.0], np.cumsum(dy)])
     steps = rotate_xz(yaw[:-1], dxz)
     xz = start_xz + np.concatenate([np.zeros((1, 2)), np.cumsum(steps, axis=0)])
     return yaw, xz
 
 
+def _floor_point(p):
+    p = np.asarray(p, dtype=float)
+    if p.shape != (2,):
+        raise ValueError(f"start_xz must be a floor position (x, z), got shape {p.shape}")
+    return p
+
+
 # -- the root of a clip ---------------------------------------------------------------------
 
-def _root_layout(skeleton):
-    """The root's rotation sequence and channel columns; refuses roots wash cannot rebuild."""
-    from .mocap.fk import _rotation_layout
-
-    order = skeleton.root.order
-    rot = [(i, t.lower()) for i, t in enumerate(order) if t[0] == "R"]
-    trans = {t: i for i, t in enumerate(order) if t[0] == "T"}
-    if len(rot) != 3 or len(trans) != 3:
+def _six_channel_layout(skeleton):
+    """The root's Euler sequence and columns; refuses roots that a wash cannot write back."""
+    seq, rot_cols, trans = _mocap_root_layout(skeleton)
+    if any(c is None for c in rot_cols) or len(trans) != 3:
         raise ValueError(f"washing out yaw needs a root with all six channels (TX TY TZ and three rotations), "
-                         f"this skeleton's root has 'order {' '.join(order)}'")
-    seq, src = _rotation_layout([d for _, d in rot])
-    rot_cols = [rot[s][0] for s in src]
-    trans_cols = [trans["TX"], trans["TY"], trans["TZ"]]
-    return seq, rot_cols, trans_cols
-
-
-def _orientation(skeleton):
-    from .mocap.fk import axis_matrix
-
-    rt = skeleton.root
-    if np.any(rt.orientation != 0):
-        return axis_matrix(rt.orientation, rt.axis, skeleton.degrees)
-    return None
+                         f"this skeleton's root has 'order {' '.join(skeleton.root.order)}'")
+    return seq, rot_cols, [trans["TX"], trans["TY"], trans["TZ"]]
 
 
 def root_transform(motion):
     """World position ``(F, 3)`` and rotation ``G (F, 3, 3)`` of the root of every frame.
 
-    The same as ``forward_kinematics(skeleton, motion)["root"]`` and ``.rotations["root"]``
-    (built by the same code in :mod:`kinlab.mocap.fk`: the channels in the ASF root's
-    ``order``, ``G = O M`` with ``O`` from ``orientation``; CMU: ``M = R_z R_y R_x``),
-    without the other bones.
-    """
-    from .mocap import Motion
-    from .mocap.fk import _root_transform
+    :func:`kinlab.mocap.root_transform` of ``motion.skeleton`` and ``motion`` (the
+    channels in the ASF root's ``order``, ``G = O M`` with ``O`` from ``orientation``;
+    CMU: ``M = R_z R_y R_x``), the same as ``forward_kinematics(...)["root"]`` and
+    ``.rotations["root"]`` without the other bones.
 
+    Parameters
+    ----------
+    motion : Motion
+
+    Returns
+    -------
+    position : ndarray, shape (F, 3)
+    rotation : ndarray, shape (F, 3, 3)
+    """
     if not isinstance(motion, Motion):
         raise TypeError(f"motion must be a kinlab.mocap.Motion (from read_amc), got {type(motion).__name__}")
-    return _root_transform(motion.skeleton, motion)
+    return _mocap_root_transform(motion.skeleton, motion)
 
 
+@assignment(10, 5, "back to the root's AMC channels")
 def root_channels(skeleton, position, rotation, degrees=True):
     """The AMC root channels ``(F, 6)`` (in the ASF root's ``order``) of world transforms.
 
-    The inverse of :func:`root_transform`: ``M = O^T G`` decomposed in the root's Euler
-    sequence (CMU: ``"xyz"``, ``M = R_z(RZ) R_y(RY) R_x(RX)``), translations minus the
-    root's ``position`` offset. Angles come back wrapped (first and third in
+    The inverse of :func:`root_transform`: the rotation (after undoing the root's
+    ``orientation``) as the three Euler angles of the root's ``order`` (CMU: ``RX RY RZ``,
+    ``M = R_z(RZ) R_y(RY) R_x(RX)``), the position minus the root's ``position`` offset,
+    each in its column of ``order``. Angles come back wrapped (first and third in
     ``[-180, 180)``, the middle one in ``[-90, 90]``), so they may differ from the numbers
     in a file by whole turns or by the other Euler solution; the matrices agree to
-    round-off, including at gimbal lock (``|RY| = 90``).
+    round-off, including at gimbal lock (``|RY| = 90``, where only a combination of
+    ``RX`` and ``RZ`` is defined and ``RZ = 0`` is chosen).
 
     Parameters
     ----------
@@ -300,12 +434,18 @@ def root_channels(skeleton, position, rotation, degrees=True):
     rotation : array_like, shape (F, 3, 3)
     degrees : bool
         Angles in degrees (AMC files) or radians.
+
+    Returns
+    -------
+    ndarray, shape (F, 6)
     """
-    seq, rot_cols, trans_cols = _root_layout(skeleton)
+    # CMU: RY = asin(-M20), RX = atan2(M21, M22), RZ = atan2(M10, M00); at |M20| = 1
+    # kinlab.rotations.euler_from_matrix sets the third angle (RZ) to 0.
+    seq, rot_cols, trans_cols = _six_channel_layout(skeleton)
     P = check_last(as_float(position), (3,), "position")
     G = check_last(as_float(rotation), (3, 3), "rotation")
-    O = _orientation(skeleton)
-    M = G if O is None else np.matmul(O.T, G)
+    rt = skeleton.root
+    M = G if not np.any(rt.orientation != 0) else np.matmul(axis_matrix(rt.orientation, rt.axis, skeleton.degrees).T, G)
     with warnings.catch_warnings():
         # root matrices at gimbal lock are expected (a pitch of 90 deg in a flip): the
         # angles still rebuild the matrix exactly, which is all that is needed here
@@ -313,41 +453,25 @@ def root_channels(skeleton, position, rotation, degrees=True):
         ang = _R.euler_from_matrix(M, seq, degrees=degrees)
     out = np.empty(P.shape[:-1] + (6,))
     out[..., rot_cols] = ang
-    out[..., trans_cols] = P - skeleton.root.position
+    out[..., trans_cols] = P - rt.position
     return out
-
-
-def rest_angles(rest, method="euler"):
-    r"""Yaw-free parameters ``(..., 2)`` (radians) of remainder rotations from :func:`split_yaw`.
-
-    ``"euler"``: ``(pitch, roll)`` with :math:`R_\text{rest} = R_x(\theta) R_z(\phi)`
-    (:math:`\theta = \operatorname{asin}(-R_{12})`, :math:`\phi = \operatorname{atan2}(R_{10}, R_{11})`;
-    at :math:`|\theta| = 90°` only their combination is defined).
-    ``"swing-twist"``: the swing's rotation vector ``(w_x, w_z)`` (its y part is 0):
-    the tilt axis on the floor times the tilt angle.
-    """
-    _check_method(method)
-    rest = check_last(as_float(rest), (3, 3), "rest")
-    if method == "euler":
-        theta = np.arcsin(np.clip(-rest[..., 1, 2], -1.0, 1.0))
-        phi = np.arctan2(rest[..., 1, 0], rest[..., 1, 1])
-        return np.stack([theta, phi], axis=-1)
-    w = _R.rotation_vector_from_matrix(rest, check=False)
-    return w[..., [0, 2]]
 
 
 @dataclass(eq=False)
 class WashedMotion:
     """A clip with its heading washed out (what :func:`wash` returns; :func:`reanimate` undoes it).
 
+    Build one from the seven fields below; everything else (skeleton, the other joints'
+    channels, frame numbers, frame rate, header) comes from ``motion``. Shapes are
+    checked when it is made.
+
     Attributes
     ----------
-    skeleton : Skeleton
-        The clip's skeleton.
-    method : str
-        The yaw definition used, ``"euler"`` or ``"swing-twist"`` (see the module docstring).
+    motion : Motion
+        The washed clip. Its root channels are not used again; its other channels are
+        kept as they are.
     start_yaw : float
-        Heading of the first frame, radians, in ``(-pi, pi]``.
+        Heading of the first frame, radians.
     start_xz : ndarray, shape (2,)
         Root position ``(x, z)`` on the floor in the first frame (raw ASF units).
     delta_yaw : ndarray, shape (F-1,)
@@ -359,26 +483,61 @@ class WashedMotion:
         Root height (world y), kept absolute, raw units.
     rest : ndarray, shape (F, 3, 3)
         Remainder rotation ``R_y(-psi_k) G_k``: the roll and pitch of the root.
-    channels : dict name -> ndarray (F, n)
-        Every non-root channel, untouched (degrees, as in the AMC file).
-    frame_numbers : ndarray of int, shape (F,)
-    fps : float
-    header : tuple of str
-        Copied from the motion, so that :func:`reanimate` writes the same kind of file.
+    method : str
+        The yaw definition used (module docstring).
     """
 
-    skeleton: object
-    method: str
+    motion: Motion
     start_yaw: float
     start_xz: np.ndarray
     delta_yaw: np.ndarray
     delta_xz: np.ndarray
     height: np.ndarray
     rest: np.ndarray
-    channels: Dict[str, np.ndarray]
-    frame_numbers: np.ndarray
-    fps: float = 120.0
-    header: Tuple[str, ...] = field(default=(":FULLY-SPECIFIED", ":DEGREES"))
+    method: str = "yxz"
+
+    def __post_init__(self):
+        if not isinstance(self.motion, Motion):
+            raise TypeError(f"WashedMotion.motion must be the washed Motion, got {type(self.motion).__name__}")
+        F = self.motion.num_frames
+        if F < 1:
+            raise ValueError("the motion has no frames")
+        self.start_yaw = float(np.asarray(self.start_yaw, dtype=float))
+        shapes = {"start_xz": (2,), "delta_yaw": (F - 1,), "delta_xz": (F - 1, 2), "height": (F,),
+                  "rest": (F, 3, 3)}
+        for name, shape in shapes.items():
+            value = np.asarray(getattr(self, name), dtype=float)
+            if value.shape != shape:
+                raise ValueError(f"WashedMotion.{name} must have shape {shape} for this {F}-frame clip, "
+                                 f"got {value.shape}")
+            if not np.all(np.isfinite(value)):
+                raise ValueError(f"WashedMotion.{name} holds NaN or infinity")
+            setattr(self, name, value)
+        if not np.isfinite(self.start_yaw):
+            raise ValueError("WashedMotion.start_yaw must be a finite angle")
+        self.method = _method(self.method)
+
+    @property
+    def skeleton(self):
+        """The clip's skeleton."""
+        return self.motion.skeleton
+
+    @property
+    def channels(self):
+        """Every non-root channel ``{name: (F, n)}``, as in the AMC file (degrees)."""
+        return {k: v for k, v in self.motion.channels.items() if k != "root"}
+
+    @property
+    def frame_numbers(self) -> np.ndarray:
+        return self.motion.frame_numbers
+
+    @property
+    def fps(self) -> float:
+        return self.motion.fps
+
+    @property
+    def header(self):
+        return self.motion.header
 
     @property
     def num_frames(self) -> int:
@@ -386,7 +545,11 @@ class WashedMotion:
 
     @property
     def rest_angles(self) -> np.ndarray:
-        """``(F, 2)`` yaw-free angles of :attr:`rest` in radians (see :func:`rest_angles`)."""
+        """``(F, 2)`` yaw-free angles of :attr:`rest` in radians (:func:`rest_angles`; for
+        ``"yzx"`` the ``(pitch, roll)`` of :func:`yaw_roll_pitch`)."""
+        if self.method == "yzx":
+            _, roll, pitch = yaw_roll_pitch(self.rest)
+            return np.stack([pitch, roll], axis=-1)
         return rest_angles(self.rest, self.method)
 
     @property
@@ -405,8 +568,7 @@ class WashedMotion:
         dxz = self.delta_xz if delta_xz is None else np.asarray(delta_xz, dtype=float)
         if dy.shape != self.delta_yaw.shape or dxz.shape != self.delta_xz.shape:
             raise ValueError(f"deltas must keep their shapes {self.delta_yaw.shape} and {self.delta_xz.shape}")
-        return WashedMotion(self.skeleton, self.method, self.start_yaw, self.start_xz, dy, dxz, self.height,
-                            self.rest, self.channels, self.frame_numbers, self.fps, self.header)
+        return dataclasses.replace(self, delta_yaw=dy, delta_xz=dxz)
 
     def __repr__(self):
         turn = float(np.rad2deg(self.delta_yaw.sum())) if self.delta_yaw.size else 0.0
@@ -414,7 +576,8 @@ class WashedMotion:
                 f"start_yaw={np.rad2deg(self.start_yaw):.2f} deg, total turn {turn:+.1f} deg)")
 
 
-def wash(motion, method="euler") -> WashedMotion:
+@assignment(10, 3, "washing a whole clip")
+def wash(motion, method="yxz") -> WashedMotion:
     """Wash the heading out of a clip: per-frame deltas in the heading frame, the rest kept.
 
     Parameters
@@ -422,8 +585,8 @@ def wash(motion, method="euler") -> WashedMotion:
     motion : Motion
         A clip whose root has six channels (every CMU file); the root transform is built
         from the ASF root's ``order`` (CMU: ``M = R_z(RZ) R_y(RY) R_x(RX)``).
-    method : {"euler", "swing-twist"}
-        The yaw definition (see the module docstring). Playback is exact with either.
+    method : {"yxz", "yzx", "swing-twist"}
+        The yaw definition (see the module docstring). Playback is exact with each.
 
     Returns
     -------
@@ -431,25 +594,53 @@ def wash(motion, method="euler") -> WashedMotion:
 
     Examples
     --------
-    >>> from kinlab.mocap import sample_motion
-    >>> w = wash(sample_motion("walk"))
+    >>> from kinlab.mocap import cmu_clip
+    >>> w = wash(cmu_clip("07_05")[1])
     >>> w.delta_yaw.shape, w.delta_xz.shape, w.rest.shape
-    ((600,), (600, 2), (601, 3, 3))
+    ((516,), (516, 2), (517, 3, 3))
     """
-    _check_method(method)
+    method = _method(method)
     pos, G = root_transform(motion)
-    _root_layout(motion.skeleton)          # refuse roots that cannot be written back
+    _six_channel_layout(motion.skeleton)          # refuse roots that cannot be written back
     if motion.num_frames < 1:
         raise ValueError("the motion has no frames")
     yaw, rest = split_yaw(G, method)
     xz = pos[:, [0, 2]]
     dy, dxz = heading_deltas(yaw, xz)
-    channels = {k: v.copy() for k, v in motion.channels.items() if k != "root"}
-    return WashedMotion(motion.skeleton, method, float(wrap(yaw[0])), xz[0].copy(), dy, dxz, pos[:, 1].copy(),
-                        rest, channels, motion.frame_numbers.copy(), motion.fps, motion.header)
+    return WashedMotion(motion, float(wrap(yaw[0])), xz[0].copy(), dy, dxz, pos[:, 1].copy(), rest, method)
 
 
-def reanimate(washed: WashedMotion, start_yaw=None, start_xz=None):
+@assignment(10, 4, "re-animating a whole clip")
+def reanimate_root(washed: WashedMotion, start_yaw=None, start_xz=None):
+    r"""The root's world position and rotation re-animated from a start heading and position.
+
+    Parameters
+    ----------
+    washed : WashedMotion
+    start_yaw : float, optional
+        Heading of the first frame, radians (default: the original).
+    start_xz : array_like (2,), optional
+        Root ``(x, z)`` of the first frame (default: the original).
+
+    Returns
+    -------
+    position : ndarray, shape (F, 3)
+        :math:`(x'_k, y_k, z'_k)`: the integrated floor path at the original heights.
+    rotation : ndarray, shape (F, 3, 3)
+        :math:`G'_k = R_y(\psi'_k)\,R_{\text{rest},k}`.
+    """
+    if not isinstance(washed, WashedMotion):
+        raise TypeError(f"reanimate needs a WashedMotion (from wash), got {type(washed).__name__}")
+    y0 = washed.start_yaw if start_yaw is None else float(start_yaw)
+    p0 = washed.start_xz if start_xz is None else start_xz
+    yaw, xz = integrate_heading(washed.delta_yaw, washed.delta_xz, y0, p0)
+    G = np.matmul(rotation_y(yaw), washed.rest)
+    pos = np.stack([xz[:, 0], washed.height, xz[:, 1]], axis=-1)
+    return pos, G
+
+
+@assignment(10, 4, "re-animating a whole clip")
+def reanimate(washed: WashedMotion, start_yaw=None, start_xz=None) -> Motion:
     r"""Re-animate a washed clip from a start heading and floor position; returns a Motion.
 
     With the defaults (the original first frame's heading and position) the clip comes
@@ -473,22 +664,15 @@ def reanimate(washed: WashedMotion, start_yaw=None, start_xz=None):
         :func:`root_channels`: the angles may differ from the file's by wrapping); all
         other channels, the frame numbers, fps and header as in the original.
     """
-    from .mocap import Motion
-    from .mocap.skeleton import header_degrees
-
-    if not isinstance(washed, WashedMotion):
-        raise TypeError(f"reanimate needs a WashedMotion (from wash), got {type(washed).__name__}")
-    y0 = washed.start_yaw if start_yaw is None else float(start_yaw)
-    p0 = washed.start_xz if start_xz is None else start_xz
-    yaw, xz = integrate_heading(washed.delta_yaw, washed.delta_xz, y0, p0)
-    G = np.matmul(rotation_y(yaw), washed.rest)
-    pos = np.stack([xz[:, 0], washed.height, xz[:, 1]], axis=-1)
-    channels = dict(washed.channels)
-    channels["root"] = root_channels(washed.skeleton, pos, G, degrees=header_degrees(washed.header, washed.skeleton))
-    return Motion(washed.skeleton, channels, washed.frame_numbers, washed.fps, washed.header)
+    pos, G = reanimate_root(washed, start_yaw, start_xz)
+    src = washed.motion
+    channels = dict(src.channels)
+    channels["root"] = root_channels(washed.skeleton, pos, G, degrees=header_degrees(src.header, src.skeleton))
+    return Motion(src.skeleton, channels, src.frame_numbers, src.fps, src.header)
 
 
-def splice(a, b, method="euler"):
+@assignment(10, 7, "splicing two clips")
+def splice(a, b, method="yxz"):
     r"""Clip ``b`` continued from where clip ``a`` ends, heading and position matched.
 
     ``b`` is re-animated so that its first frame follows ``a``'s last frame by ``b``'s own
@@ -504,7 +688,7 @@ def splice(a, b, method="euler"):
     a, b : Motion
         Two clips on the same skeleton, at the same frame rate; ``b`` needs at least
         two frames.
-    method : {"euler", "swing-twist"}
+    method : {"yxz", "yzx", "swing-twist"}
 
     Returns
     -------
@@ -512,8 +696,6 @@ def splice(a, b, method="euler"):
         ``a.num_frames + b.num_frames`` frames, numbered on from ``a``'s first frame
         number, with ``a``'s header.
     """
-    from .mocap import Motion
-
     for name, m in (("a", a), ("b", b)):
         if not isinstance(m, Motion):
             raise TypeError(f"splice: {name} must be a Motion, got {type(m).__name__}")
@@ -547,8 +729,6 @@ class WashReport:
     ----------
     frames, seconds : int, float
         Length of the clip.
-    method : str
-        Yaw definition used.
     total_turn : float
         Integrated heading change from the first to the last frame.
     max_turn_step : float
@@ -564,13 +744,14 @@ class WashReport:
     start_yaw, start_xz :
         The new start used for ``moved``.
     washed : WashedMotion
-    moved : Motion
-        The clip re-animated from the new start.
+    raw_ry : ndarray (F,)
+        The AMC ``RY`` channel, radians.
+    moved_root : (ndarray (F, 3), ndarray (F, 3, 3))
+        The root re-animated from the new start.
     """
 
     frames: int
     seconds: float
-    method: str
     total_turn: float
     max_turn_step: float
     max_ry_vs_yaw: float
@@ -579,63 +760,73 @@ class WashReport:
     start_yaw: float
     start_xz: np.ndarray
     washed: WashedMotion
-    moved: object
+    raw_ry: np.ndarray
+    moved_root: tuple
 
     def rows(self):
-        """``(quantity, value)`` rows, rounded, for :func:`kinlab.notebook.table`."""
-        from .notebook import roundoff
-
+        """``(quantity, value)`` rows: angles in degrees, errors as bounds when at round-off."""
         d = np.rad2deg
+
+        def err(x):
+            return "< 1e-09 (round-off)" if x < 1e-9 else f"{x:.3g}"
+
         return [("frames (seconds)", f"{self.frames} ({self.seconds:.2f} s)"),
-                ("yaw method", self.method),
+                ("yaw method", self.washed.method),
                 ("total turn", f"{d(self.total_turn):+.1f}°"),
                 ("largest turn in one frame", f"{d(self.max_turn_step):.2f}°"),
                 ("largest |raw RY - yaw|", f"{d(self.max_ry_vs_yaw):.1f}°"),
-                ("round trip, FK error", roundoff(self.round_trip_error, 1e-9)),
-                ("new start, error vs rigid move", roundoff(self.rigid_error, 1e-9))]
+                ("round trip, FK error", err(self.round_trip_error)),
+                ("new start, error vs rigid move", err(self.rigid_error))]
 
     def __str__(self):
         w = max(len(q) for q, _ in self.rows())
         return "\n".join(f"{q:<{w}}  {v}" for q, v in self.rows())
 
 
-def wash_report(motion, method="euler", start_yaw=None, start_xz=(0.0, 0.0)) -> WashReport:
+def wash_report(motion, wash_fn: Optional[Callable] = None, reanimate_fn: Optional[Callable] = None,
+                start_yaw=None, start_xz=(0.0, 0.0)) -> WashReport:
     """Wash a clip, play it back, move it, and measure everything (the notebook's analysis).
 
     Parameters
     ----------
     motion : Motion
-    method : {"euler", "swing-twist"}
+    wash_fn : callable, optional
+        ``wash_fn(motion) -> WashedMotion`` (the student's own; default :func:`wash`).
+    reanimate_fn : callable, optional
+        ``reanimate_fn(washed, start_yaw, start_xz) -> (position (F, 3), rotation (F, 3, 3))``
+        (the student's own; default :func:`reanimate_root`).
     start_yaw : float, optional
         New heading of the first frame (default: a quarter turn left of the original).
     start_xz : array_like (2,)
         New floor position of the first frame.
-    """
-    from .mocap import forward_kinematics
 
-    w = wash(motion, method)
+    Returns
+    -------
+    WashReport
+    """
+    wash_fn = wash if wash_fn is None else wash_fn
+    root_fn = reanimate_root if reanimate_fn is None else reanimate_fn
+    w = wash_fn(motion)
     if start_yaw is None:
         start_yaw = w.start_yaw + np.pi / 2
-    start_xz = np.asarray(start_xz, dtype=float)
+    start_xz = _floor_point(start_xz)
     skel = motion.skeleton
     fk = forward_kinematics(skel, motion)
-    back = forward_kinematics(skel, reanimate(w))
-    moved = reanimate(w, start_yaw, start_xz)
-    fk2 = forward_kinematics(skel, moved)
+    back = forward_kinematics(skel, motion, root=root_fn(w, w.start_yaw, w.start_xz))
+    moved = root_fn(w, start_yaw, start_xz)
+    fk2 = forward_kinematics(skel, motion, root=moved)
     p0 = np.array([w.start_xz[0], 0.0, w.start_xz[1]])
     p1 = np.array([start_xz[0], 0.0, start_xz[1]])
     rigid = np.einsum("ij,fnj->fni", rotation_y(start_yaw - w.start_yaw), fk.positions - p0) + p1
-    seq, rot_cols, _ = _root_layout(skel)
+    seq, rot_cols, _ = _six_channel_layout(skel)
     ry = motion.channels["root"][:, rot_cols[seq.index("y")]]
     ry = np.deg2rad(ry) if motion.degrees else ry
-    _, G = root_transform(motion)
-    yaw = yaw_of(G, method)
     heading = w.heading()
     return WashReport(
-        frames=motion.num_frames, seconds=motion.duration, method=method,
+        frames=motion.num_frames, seconds=motion.duration,
         total_turn=float(heading[-1] - heading[0]),
         max_turn_step=float(np.abs(w.delta_yaw).max()) if w.delta_yaw.size else 0.0,
-        max_ry_vs_yaw=float(np.abs(wrap(ry - yaw)).max()),
+        max_ry_vs_yaw=float(np.abs(wrap(ry - heading)).max()),
         round_trip_error=float(np.abs(back.positions - fk.positions).max()),
         rigid_error=float(np.abs(fk2.positions - rigid).max()),
-        start_yaw=float(start_yaw), start_xz=start_xz, washed=w, moved=moved)
+        start_yaw=float(start_yaw), start_xz=start_xz, washed=w, raw_ry=ry, moved_root=moved)

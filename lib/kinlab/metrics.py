@@ -259,15 +259,32 @@ def root_features(motion):
     r"""Root height, pitch and roll of every frame, shape ``(F, 3)``: what stays when the yaw is washed out.
 
     From the Y-first decomposition :math:`G = R_y(\psi) R_x(\theta) R_z(\phi)` of the
-    root's world rotation (:mod:`kinlab.heading`, method ``"euler"``): column 0 the
+    root's world rotation (:mod:`kinlab.heading`, method ``"yxz"``): column 0 the
     height (world y, length units), column 1 the pitch :math:`\theta`, column 2 the roll
-    :math:`\phi` (radians). Position on the floor and heading are deliberately absent.
-    """
-    from .heading import rest_angles, root_transform, split_yaw
+    :math:`\phi` (radians). Position on the floor and heading are deliberately absent,
+    and the heading is not even needed: a turn about +y leaves the second row of ``G``
+    unchanged, and :math:`\theta = \operatorname{asin}(-G_{12})`,
+    :math:`\phi = \operatorname{atan2}(G_{10}, G_{11})` come from that row alone.
 
-    pos, G = root_transform(motion)
-    _, rest = split_yaw(G, "euler")
-    return np.column_stack([pos[:, 1], rest_angles(rest, "euler")])
+    Parameters
+    ----------
+    motion : Motion or FKResult
+        A clip, or its forward kinematics (for example a clip moved rigidly).
+
+    Returns
+    -------
+    ndarray, shape (F, 3)
+    """
+    from .heading import rest_angles
+    from .mocap import FKResult, Motion, root_transform
+
+    if isinstance(motion, FKResult):
+        pos, G = motion["root"], motion.rotations["root"]
+    elif isinstance(motion, Motion):
+        pos, G = root_transform(motion.skeleton, motion)
+    else:
+        raise TypeError(f"root_features needs a Motion or an FKResult, got {type(motion).__name__}")
+    return np.column_stack([pos[:, 1], rest_angles(G, "yxz")])
 
 
 def _root_weight_vector(weights):

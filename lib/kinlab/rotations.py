@@ -51,6 +51,7 @@ import numpy as np
 
 from . import quaternions as _Q
 from ._array import as_float, blockwise, check_last
+from ._assignment import refusable
 from .transforms import rotation_x, rotation_y, rotation_z
 
 __all__ = [
@@ -291,6 +292,7 @@ def _extract_canonical(C, proper, zero_first):
     return a, b, c, off
 
 
+@refusable
 def euler_from_matrix(R, seq, degrees=False, warn=True, check=True):
     """Euler angles of rotation matrices, in any of the 24 conventions.
 
@@ -377,6 +379,7 @@ def quaternion_from_euler(angles, seq, degrees=False):
     return _Q.canonical(q)
 
 
+@refusable
 def euler_from_quaternion(q, seq, degrees=False, warn=True, normalize=False):
     """Euler angles ``(..., 3)`` of unit quaternions ``(..., 4)``; see :func:`euler_from_matrix`."""
     return euler_from_matrix(matrix_from_quaternion(q, normalize=normalize), seq,

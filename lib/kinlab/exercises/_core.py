@@ -50,6 +50,8 @@ def _show(x) -> str:
 
 
 def _show_unsafe(x) -> str:
+    if isinstance(x, np.ndarray) and x.size > 12 and x.ndim > 1:
+        return f"an array of shape {x.shape}, starting {_show_unsafe(x[0])} ..."
     if isinstance(x, np.ndarray) or (isinstance(x, (list, tuple)) and x and
                                        all(isinstance(v, (int, float, np.floating)) for v in np.ravel(np.asarray(x, dtype=object)))):
         try:
@@ -291,7 +293,7 @@ def _safe(fn, *args, default=None):
 
 def check_function(
     student: Callable,
-    reference: Callable,
+    reference: Optional[Callable],
     cases: Sequence[Case],
     *,
     name: Optional[str] = None,
@@ -301,12 +303,16 @@ def check_function(
     hints: Optional[Callable[[Case, Any, Any], Optional[str]]] = None,
     forbid: Sequence[str] = (),
     time_limit: float = TIME_LIMIT,
+    verify: Optional[Callable[[Case, Any], Optional[str]]] = None,
 ) -> CheckResult:
     """Run ``student`` and ``reference`` on every case and report the first difference.
 
     Parameters
     ----------
-    student, reference : callable
+    student : callable
+    reference : callable or None
+        The reference solution; ``None`` when the answer is checked by its properties
+        alone (``verify``): no hidden solution at all.
     cases : sequence of Case
     name : str, optional
         The exercise's function name (defaults to ``student.__name__``).
@@ -324,6 +330,10 @@ def check_function(
         student's function may not call (every assignment function is refused anyway).
     time_limit : float
         Seconds per case before the student's function is stopped.
+    verify : callable, optional
+        ``verify(case, got) -> None or str``, used instead of ``compare`` when there is
+        no reference: checks what the answer must satisfy (it rebuilds the input, it is
+        unchanged by a rigid move, ...). ``hints`` then get ``expected=None``.
 
     Returns
     -------
@@ -338,7 +348,7 @@ def check_function(
     if refused is not None:
         return refused
     for n, case in enumerate(cases, 1):
-        expected = reference(*case.args, **case.kwargs)
+        expected = None if reference is None else reference(*case.args, **case.kwargs)
         where = f"case {n} of {len(cases)}" + (f" ({case.label})" if case.label else "")
         got, failed = call_student(student, case.args, case.kwargs, name=name,
                                    where=f"{where}: {case.describe(arg_names)}", forbid=forbid,
@@ -346,9 +356,11 @@ def check_function(
         if failed is not None:
             return failed
         why = None
-        if got is None and expected is not None:
+        if got is None and (expected is not None or verify is not None):
             why = not_numbers(None)
-        if why is None:
+        elif verify is not None:
+            why = _safe(verify, case, got, default=f"could not check the result: got {_show(got)}")
+        if why is None and reference is not None:
             why = _safe(compare, expected, got, default="could not compare the result: "
                         f"expected something like {_show(expected)}, got {_show(got)}")
         if why is not None:
@@ -372,7 +384,7 @@ def _copy(x):
 
 
 def make_checker(
-    reference: Callable,
+    reference: Optional[Callable] = None,
     *,
     cases: Sequence[Case] = (),
     random_cases: Optional[Callable[[np.random.Generator], Sequence[Case]]] = None,
@@ -384,13 +396,15 @@ def make_checker(
     doc: str = "",
     forbid: Sequence[str] = (),
     time_limit: float = TIME_LIMIT,
+    verify: Optional[Callable] = None,
 ) -> Callable[[Callable], CheckResult]:
     """Build a checker ``check(student_function) -> CheckResult`` for one exercise.
 
     Fixed ``cases`` run first (edge cases belong there), then ``random_cases(rng)`` with
-    a fixed seed, so the verdict is reproducible. ``forbid`` and ``time_limit`` as for
-    :func:`check_function`. The checker keeps ``reference`` as ``check.reference`` (the
-    tests use it; the notebooks never show it).
+    a fixed seed, so the verdict is reproducible. ``forbid``, ``time_limit`` and
+    ``verify`` (a property check instead of a ``reference``) as for :func:`check_function`.
+    The checker keeps ``reference`` as ``check.reference`` (the tests use it; the
+    notebooks never show it).
     """
 
     def check(student: Callable) -> CheckResult:
@@ -398,7 +412,7 @@ def make_checker(
         all_cases = list(cases) + (list(random_cases(rng)) if random_cases else [])
         return check_function(student, reference, all_cases, name=name or getattr(student, "__name__", None),
                               arg_names=arg_names, compare=compare, hint=hint, hints=hints, forbid=forbid,
-                              time_limit=time_limit)
+                              time_limit=time_limit, verify=verify)
 
     check.reference = reference
 

@@ -278,6 +278,35 @@ class FKResult(Mapping):
         """The ``(J, 3)`` joint positions of frame ordinal ``k`` (0-based)."""
         return self._P[:, k]
 
+    def moved(self, angle, offset=(0.0, 0.0)) -> "FKResult":
+        r"""The same motion moved rigidly on the floor: turned about +y, then shifted.
+
+        Every joint :math:`p \mapsto R_y(\text{angle})\,p + (\Delta x, 0, \Delta z)` and
+        every rotation :math:`G \mapsto R_y(\text{angle})\,G` (the turn is about the
+        world's vertical axis through the origin). What a distance between poses must not
+        notice.
+
+        Parameters
+        ----------
+        angle : float
+            Radians, about +y.
+        offset : array_like, shape (2,)
+            ``(dx, dz)`` on the floor, raw length units.
+
+        Returns
+        -------
+        FKResult
+        """
+        from ..transforms import rotation_y
+
+        d = np.asarray(offset, dtype=np.float64)
+        if d.shape != (2,):
+            raise ValueError(f"offset must be a floor shift (dx, dz), got shape {d.shape}")
+        Ry = rotation_y(float(angle))
+        P = np.einsum("ij,nfj->nfi", Ry, self._P) + np.array([d[0], 0.0, d[1]])
+        G = np.matmul(Ry, self._G)
+        return FKResult(self.skeleton, np.ascontiguousarray(P), G, self.frame_numbers, self.fps)
+
     def __repr__(self):
         return f"FKResult({len(self.names)} joints x {self.num_frames} frames)"
 

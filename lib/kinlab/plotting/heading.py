@@ -74,8 +74,8 @@ def plot_headings(ax, t, series, title="Heading", ylabel="angle [deg]"):
     return lines
 
 
-def wash_overview(motion, method="euler", start_yaw=None, start_xz=(0.0, 0.0), scale=None, units="m",
-                  size=(13.0, 4.8)):
+def wash_overview(motion, wash_fn=None, reanimate_fn=None, start_yaw=None, start_xz=(0.0, 0.0), scale=None,
+                  units="m", size=(13.0, 4.8)):
     """Wash a clip, play it back from its own and from a new start, and draw it: one call.
 
     Left: the root path seen from above, original and re-animated from the new start
@@ -85,7 +85,10 @@ def wash_overview(motion, method="euler", start_yaw=None, start_xz=(0.0, 0.0), s
     Parameters
     ----------
     motion : Motion
-    method, start_yaw, start_xz
+    wash_fn, reanimate_fn : callable, optional
+        The wash and the root re-animation to use (the student's own in notebook 10), as
+        for :func:`kinlab.heading.wash_report`.
+    start_yaw, start_xz
         As for :func:`kinlab.heading.wash_report` (``start_xz`` in raw file units).
     scale : float, optional
         Metres per file unit (default :data:`kinlab.mocap.CMU_METRES_PER_UNIT`).
@@ -104,18 +107,15 @@ def wash_overview(motion, method="euler", start_yaw=None, start_xz=(0.0, 0.0), s
 
     use_style()
     scale = CMU_METRES_PER_UNIT if scale is None else scale
-    rep = H.wash_report(motion, method, start_yaw, start_xz)
-    pos, G = H.root_transform(motion)
-    pos2, G2 = H.root_transform(rep.moved)
+    rep = H.wash_report(motion, wash_fn, reanimate_fn, start_yaw, start_xz)
+    pos, _ = H.root_transform(motion)
+    pos2, _ = rep.moved_root
+    heading = rep.washed.heading()
     fig, (a, b) = plt.subplots(1, 2, figsize=size)
-    plot_floor_path(a, pos, H.yaw_of(G, method), label="original", color=COLORS["blue"], scale=scale, units=units)
-    plot_floor_path(a, pos2, H.yaw_of(G2, method), label="re-animated from a new start", color=COLORS["orange"],
-                    scale=scale, units=units, ls="--")
+    plot_floor_path(a, pos, heading, label="original", color=COLORS["blue"], scale=scale, units=units)
+    plot_floor_path(a, pos2, rep.washed.heading(rep.start_yaw), label="re-animated from a new start",
+                    color=COLORS["orange"], scale=scale, units=units, ls="--")
     a.legend(loc="best")
     a.set_title("Root path from above (dots: start, arrows: heading)")
-    seq, cols, _ = H._root_layout(motion.skeleton)
-    ry = motion.channels["root"][:, cols[seq.index("y")]]
-    ry = np.deg2rad(ry) if motion.degrees else ry
-    plot_headings(b, motion.times, {f"heading ({method})": rep.washed.heading(),
-                                    "raw AMC RY": ry}, title="Heading is not the raw RY")
+    plot_headings(b, motion.times, {"heading": heading, "raw AMC RY": rep.raw_ry}, title="Heading is not the raw RY")
     return fig, rep

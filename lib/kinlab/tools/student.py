@@ -1,15 +1,30 @@
-"""Build the student edition of the notebooks (``make student``).
+"""Build the student edition (``make student``): notebooks and library without the answers.
 
-Every exercise solution in a code cell sits between the lines ``### BEGIN SOLUTION`` and
-``### END SOLUTION``. The student edition replaces those lines, markers included, by a
-stub at the same indentation::
+The edition is a folder a class can be handed (``build/student/``)::
+
+    README.md  Makefile  pyproject.toml  environment.yml
+    notebooks/   every notebook, solutions stubbed, outputs cleared
+    lib/kinlab/  the library, with the assignment functions stubbed
+
+*Notebooks.* Every exercise solution in a code cell sits between the lines
+``### BEGIN SOLUTION`` and ``### END SOLUTION``. The student edition replaces those lines,
+markers included, by a stub at the same indentation::
 
     # YOUR CODE HERE
     raise NotImplementedError("Exercise: write your code here")
 
-so the checker in the next cell answers "not implemented yet". In markdown cells the
-marked text becomes *Your answer here.* All outputs and execution counts are cleared:
-students run the notebooks themselves. Checkers, prose and everything else stay.
+so the checker in the next cell answers "not implemented yet". In markdown cells (the
+instructor's answers to "Think" questions) the marked text becomes *Your answer here.*
+All outputs and execution counts are cleared: students run the notebooks themselves.
+Checkers, prose and everything else stay.
+
+*Library.* The functions that a student writes in an exercise (the yaw wash of
+assignment 2) are marked in the source with ``@assignment(notebook, exercise, what)``
+(:mod:`kinlab._assignment`). Their bodies, after the docstring, are replaced by::
+
+    raise NotImplementedError("kinlab.heading.wash is yours to write: notebook 10, Exercise 3 (...)")
+
+so nothing in the student's copy computes the assignment.
 
 Usage::
 
@@ -19,13 +34,20 @@ Usage::
 from __future__ import annotations
 
 import argparse
+import ast
+import copy
+import shutil
 import sys
 from pathlib import Path
+
+import nbformat
 
 BEGIN = "### BEGIN SOLUTION"
 END = "### END SOLUTION"
 STUB = ['# YOUR CODE HERE', 'raise NotImplementedError("Exercise: write your code here")']
 MD_STUB = "*Your answer here.*"
+#: Files of the repository copied into the edition as they are.
+COPIED = ("pyproject.toml", "environment.yml")
 
 
 class SolutionMarkerError(ValueError):
@@ -63,8 +85,6 @@ def strip_solutions(source: str, markdown: bool = False, where: str = "") -> tup
 
 def student_notebook(nb, name=""):
     """A copy of notebook ``nb`` (nbformat node) with solutions stubbed and outputs cleared."""
-    import copy
-
     nb = copy.deepcopy(nb)
     n_solutions = 0
     for i, cell in enumerate(nb.cells):
@@ -90,18 +110,181 @@ def solution_lines(nb):
     return lines
 
 
-def build(paths, out_dir):
-    import nbformat
+# -- the library ------------------------------------------------------------------------------
 
+def _assignment_mark(node):
+    """``(notebook, exercise, what)`` of an ``@assignment(...)`` decorator on ``node``, else None."""
+    for dec in node.decorator_list:
+        if isinstance(dec, ast.Call):
+            f = dec.func
+            name = f.id if isinstance(f, ast.Name) else f.attr if isinstance(f, ast.Attribute) else None
+            if name == "assignment":
+                return tuple(ast.literal_eval(a) for a in dec.args)
+    return None
+
+
+def stub_assignments(source: str, module: str) -> tuple[str, list[str], list[str]]:
+    """Replace the body of every ``@assignment`` function of a module by a stub.
+
+    Parameters
+    ----------
+    source : str
+        The module's source.
+    module : str
+        Its dotted name (``"kinlab.heading"``), for the messages.
+
+    Returns
+    -------
+    source : str
+        The stubbed source (docstrings and signatures kept).
+    removed : list of str
+        The lines taken out.
+    names : list of str
+        The qualified names of the stubbed functions.
+    """
+    tree = ast.parse(source)
+    lines = source.split("\n")
+    edits, names = [], []
+    for node in ast.walk(tree):
+        if not isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
+            continue
+        mark = _assignment_mark(node)
+        if mark is None:
+            continue
+        notebook, exercise, what = mark
+        body = node.body
+        doc = isinstance(body[0], ast.Expr) and isinstance(body[0].value, ast.Constant) \
+            and isinstance(body[0].value.value, str)
+        first = body[1] if doc and len(body) > 1 else body[0]
+        indent = lines[first.lineno - 1][: len(lines[first.lineno - 1]) - len(lines[first.lineno - 1].lstrip())]
+        if doc:
+            start = body[0].end_lineno            # everything after the docstring, comments included
+        else:
+            start = first.lineno - 1
+            while start - 1 >= node.lineno and lines[start - 1].strip().startswith("#"):
+                start -= 1
+        end = node.end_lineno
+        qual = f"{module}.{node.name}"
+        msg = f"{qual} is yours to write: notebook {notebook:02d}, Exercise {exercise} ({what})"
+        edits.append((start, end, [f"{indent}raise NotImplementedError({msg!r})"]))
+        names.append(qual)
+    removed = []
+    for start, end, new in sorted(edits, reverse=True):
+        removed = lines[start:end] + removed
+        lines[start:end] = new
+    return "\n".join(lines), removed, sorted(names)
+
+
+def student_library(src_dir, out_dir):
+    """Copy the ``kinlab`` package from ``src_dir`` to ``out_dir`` with assignments stubbed.
+
+    Returns
+    -------
+    dict
+        ``{qualified name: removed lines}`` of every stubbed function's module.
+    """
+    src_dir, out_dir = Path(src_dir), Path(out_dir)
+    if out_dir.exists():
+        shutil.rmtree(out_dir)
+    shutil.copytree(src_dir, out_dir, ignore=shutil.ignore_patterns("__pycache__", "*.pyc", "*.egg-info"))
+    report = {}
+    for path in sorted(out_dir.rglob("*.py")):
+        text = path.read_text(encoding="utf-8")
+        if "@assignment(" not in text:
+            continue
+        module = ".".join(("kinlab",) + path.relative_to(out_dir).with_suffix("").parts).removesuffix(".__init__")
+        new, removed, names = stub_assignments(text, module)
+        if names:
+            path.write_text(new, encoding="utf-8")
+            report[module] = (names, removed)
+    return report
+
+
+STUDENT_README = """\
+# kinlab: Kinematics and Orientations, student edition
+
+An interactive Jupyter workbook for the unit *Kinematics and Orientations*, and the `kinlab`
+library behind it. Set up and open it with one command (Python 3.10 or newer and `make`):
+
+    make lab
+
+or, without `make`:
+
+    python -m venv .venv && .venv/bin/python -m pip install -e .
+    .venv/bin/jupyter lab notebooks/00_start_here.ipynb
+
+Work through `notebooks/` in order. Every exercise has a cell for your code (it starts as
+`raise NotImplementedError`) and a checker cell below it that says what is still wrong. In
+notebook 10 (assignment 2) you write the yaw wash yourself: the functions of `kinlab.heading`
+that the exercises ask for are stubs in this edition.
+
+The data used in this project was obtained from mocap.cs.cmu.edu.
+The database was created with funding from NSF EIA-0196217.
+"""
+
+STUDENT_MAKEFILE = """\
+# kinlab, student edition: `make lab` creates .venv when missing and opens JupyterLab.
+PYTHON ?= python3
+VENV   := .venv
+BIN    := $(VENV)/bin
+STAMP  := $(VENV)/.kinlab-installed
+LAB_FLAGS := $(if $(filter 0,$(shell id -u 2>/dev/null)),--allow-root,)
+
+.PHONY: lab
+lab: $(STAMP)
+\t$(BIN)/jupyter lab $(LAB_FLAGS) notebooks/00_start_here.ipynb
+
+$(STAMP): pyproject.toml
+\t@test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
+\t$(BIN)/python -m pip install --quiet --upgrade pip
+\t$(BIN)/python -m pip install --quiet -e .
+\t@touch $(STAMP)
+"""
+
+
+def build(paths, out_dir, repo=None):
+    """Write the student edition of the notebooks ``paths`` (and the library) to ``out_dir``.
+
+    Parameters
+    ----------
+    paths : sequence of path
+        The instructor's notebooks.
+    out_dir : path
+        The edition's folder (replaced when it exists).
+    repo : path, optional
+        The repository holding ``lib/kinlab`` and the files of :data:`COPIED` (default:
+        the one this module is installed from).
+
+    Returns
+    -------
+    dict
+        ``{notebook name: number of solutions stubbed}`` and ``"library"``:
+        ``{module: stubbed function names}``.
+    """
     out_dir = Path(out_dir)
-    out_dir.mkdir(parents=True, exist_ok=True)
+    if repo is None:
+        here = Path(__file__).resolve().parents[3]
+        repo = Path.cwd() if (Path.cwd() / "lib" / "kinlab").is_dir() else here
+    repo = Path(repo)
+    if not (repo / "lib" / "kinlab").is_dir():
+        raise FileNotFoundError(f"no lib/kinlab in {repo}: run this from the kinlab repository")
+    if out_dir.exists():
+        shutil.rmtree(out_dir)
+    (out_dir / "notebooks").mkdir(parents=True)
     report = {}
     for p in paths:
         p = Path(p)
         nb = nbformat.read(p, as_version=4)
         snb, n = student_notebook(nb, p.name)
-        nbformat.write(snb, out_dir / p.name)
+        nbformat.write(snb, out_dir / "notebooks" / p.name)
         report[p.name] = n
+    lib = student_library(repo / "lib" / "kinlab", out_dir / "lib" / "kinlab")
+    report["library"] = {m: names for m, (names, _) in lib.items()}
+    for name in COPIED:
+        if (repo / name).exists():
+            shutil.copy2(repo / name, out_dir / name)
+    (out_dir / "README.md").write_text(STUDENT_README, encoding="utf-8")
+    (out_dir / "Makefile").write_text(STUDENT_MAKEFILE, encoding="utf-8")
     return report
 
 
@@ -111,8 +294,12 @@ def main(argv=None):
     ap.add_argument("--out", default="build/student")
     args = ap.parse_args(argv)
     report = build(args.notebooks, args.out)
+    lib = report.pop("library")
     for name, n in report.items():
-        print(f"{name}: {n} solution(s) replaced by stubs")
+        print(f"notebooks/{name}: {n} solution(s) replaced by stubs")
+    for module, names in lib.items():
+        print(f"lib/{module.replace('.', '/')}.py: {len(names)} assignment function(s) stubbed: "
+              + ", ".join(n.rsplit(".", 1)[1] for n in names))
     print(f"student edition written to {args.out}/")
     return 0
 
