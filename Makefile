@@ -14,7 +14,7 @@ export PYTHONHASHSEED := 0
 export MPLBACKEND := Agg
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
 
-.PHONY: lab test unit nbval bench notebooks student slides html test-browser browser-deps git-filter clean help
+.PHONY: lab test unit nbval bench notebooks student slides html figures test-browser browser-deps git-filter clean help
 
 help:
 	@sed -n '2,5p' Makefile
@@ -69,6 +69,10 @@ slides: $(STAMP)
 # A static site of the rendered notebooks from their committed outputs (no re-execution).
 html: $(STAMP)
 	$(BIN)/python -m kinlab.tools.site html $(NOTEBOOKS) --out build/html
+
+# Every figure and animation frame of every notebook in one contact sheet (from committed outputs).
+figures: $(STAMP)
+	$(BIN)/python -m kinlab.tools.figures $(NOTEBOOKS) --out build/figures
 
 # JupyterLab in headless Chromium: every widget notebook run, every slider dragged, RISE opened.
 # Uses Debian's chromium (installed here with apt-get when missing), never `playwright install`.

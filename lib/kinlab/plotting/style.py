@@ -1,10 +1,27 @@
-"""Style, colours and figure helpers shared by every figure."""
+"""Style, colours and figure helpers shared by every figure.
+
+The rules every figure follows (projector first):
+
+* sizes in inches at 100 dpi: about 6-13 in wide, fonts of 12-15 pt (:func:`use_style`);
+* units in square brackets in axis labels: ``"time [s]"``, ``"angle [deg]"``, ``"x [m]"``;
+* math in titles and labels as mathtext (``r"$R_x(90°)$"``), never a literal underscore;
+* one colour per interpolation method in every notebook (:data:`METHOD_COLORS`, no two
+  methods share one), Okabe-Ito colours (:data:`COLORS`);
+* legends outside the data or where they cover nothing (``loc="best"`` is not enough
+  when curves fill the box: use :func:`legend_outside`);
+* animations at the figures' resolution (dpi >= 100, about 6 in wide), as a player that
+  works offline (:func:`animation_html`) or an animated PNG that plays anywhere, even on
+  a static page without JavaScript (:func:`animation_png`).
+"""
 
 from __future__ import annotations
 
+import re
+
 import matplotlib as mpl
 
-__all__ = ["COLORS", "AXIS_COLORS", "METHOD_COLORS", "use_style", "subplots", "widget_figure", "animation_html"]
+__all__ = ["COLORS", "AXIS_COLORS", "METHOD_COLORS", "use_style", "subplots", "widget_figure", "animation_html",
+           "animation_png", "legend_outside", "ANIMATION_DPI"]
 
 #: Okabe-Ito colours (distinguishable with colour-blindness and on a projector).
 COLORS = {
@@ -17,6 +34,7 @@ COLORS = {
     "yellow": "#F0E442",
     "black": "#000000",
     "grey": "#7f7f7f",
+    "brown": "#8C510A",
 }
 
 #: x, y, z axes of a frame: red-ish, green, blue (the usual RGB = XYZ).
@@ -30,9 +48,12 @@ METHOD_COLORS = {
     "euler": COLORS["purple"],
     "axis-angle": COLORS["green"],
     "polar": COLORS["sky"],
-    "squad": COLORS["blue"],
-    "piecewise": COLORS["orange"],
+    "squad": COLORS["black"],
+    "piecewise": COLORS["brown"],
 }
+
+#: Resolution of animation frames (the same as the static figures).
+ANIMATION_DPI = 100
 
 _RC = {
     "figure.figsize": (8.0, 4.5),
@@ -85,13 +106,91 @@ def widget_figure(size=(7.0, 4.5), dpi=100):
     return fig
 
 
+def legend_outside(ax, where="right", **kwargs):
+    """Put the legend of ``ax`` outside the axes (``"right"`` or ``"below"``), off the data."""
+    if where == "right":
+        return ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0, **kwargs)
+    return ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.18), ncol=kwargs.pop("ncol", 3),
+                     borderaxespad=0.0, **kwargs)
+
+
+#: Font Awesome icon of each button of matplotlib's player -> a character every font has,
+#: so that the player needs no web font (offline, static pages).
+_PLAYER_ICONS = {
+    "fa-minus": "&minus;", "fa-plus": "+", "fa-fast-backward": "&#x23EE;", "fa-step-backward": "&#x23F4;&#xFE0E;|",
+    "fa-play fa-flip-horizontal": "&#x25C0;&#xFE0E;", "fa-pause": "&#x23F8;&#xFE0E;", "fa-play": "&#x25B6;&#xFE0E;",
+    "fa-step-forward": "|&#x23F5;&#xFE0E;", "fa-fast-forward": "&#x23ED;",
+}
+
+
+def _offline_player(html):
+    """Drop the player's web-font stylesheet and draw its buttons with plain characters."""
+    html = re.sub(r"<link[^>]*font-awesome[^>]*>", "", html)
+
+    def icon(m):
+        cls = " ".join(c for c in m.group(1).split() if c != "fa")
+        return _PLAYER_ICONS.get(cls, cls)
+
+    html = re.sub(r'<i class="([^"]*)"></i>', icon, html)
+    style = ("<style>.animation .anim-buttons button{font-family:system-ui,'DejaVu Sans',sans-serif;"
+             "font-size:15px;min-width:2.4em;}</style>")
+    return style + html
+
+
 def animation_html(anim, frame_format="png", default_mode="once", embed_limit_mb=40.0):
     """A matplotlib animation as self-contained HTML (show it with ``IPython.display.HTML``).
 
-    Frames are embedded at the figure's own dpi (not ``savefig.dpi``); ``frame_format="jpeg"``
-    keeps long animations (mocap clips) small. ``default_mode`` is ``"once"``, ``"loop"``
-    or ``"reflect"``.
+    The player is matplotlib's ``to_jshtml``, made to work offline: its buttons are drawn
+    with plain characters instead of a web font. Frames are embedded at the figure's own
+    dpi (not ``savefig.dpi``); ``frame_format="jpeg"`` keeps long animations (mocap clips)
+    small. ``default_mode`` is ``"once"``, ``"loop"`` or ``"reflect"``.
+
+    Parameters
+    ----------
+    anim : matplotlib.animation.Animation
+    frame_format : {"png", "jpeg"}
+    default_mode : {"once", "loop", "reflect"}
+    embed_limit_mb : float
+
+    Returns
+    -------
+    str
+        HTML with the frames, the player and its script.
     """
     with mpl.rc_context({"animation.frame_format": frame_format, "savefig.dpi": "figure",
                          "animation.embed_limit": embed_limit_mb}):
-        return anim.to_jshtml(default_mode=default_mode)
+        return _offline_player(anim.to_jshtml(default_mode=default_mode))
+
+
+def animation_png(anim, fps=None):
+    """A matplotlib animation as an animated PNG (APNG): plays in any browser, no script needed.
+
+    Shown with ``IPython.display.Image(data=..., format="png")`` it plays in JupyterLab,
+    in an nbconvert page and in GitHub's notebook view alike (none of which runs the
+    player's JavaScript in every case). Frames are drawn at the figure's own dpi.
+
+    Parameters
+    ----------
+    anim : matplotlib.animation.FuncAnimation
+    fps : float, optional
+        Frames per second (default: from the animation's ``interval``). It loops forever.
+
+    Returns
+    -------
+    bytes
+        The APNG file.
+    """
+    import os
+    import tempfile
+
+    from matplotlib.animation import PillowWriter
+
+    fps = fps or 1000.0 / getattr(anim, "_interval", 200)
+    fd, path = tempfile.mkstemp(suffix=".png")          # PillowWriter picks APNG from the suffix
+    os.close(fd)
+    try:
+        anim.save(path, writer=PillowWriter(fps=fps), dpi=anim._fig.dpi)
+        with open(path, "rb") as f:
+            return f.read()
+    finally:
+        os.unlink(path)

@@ -13,8 +13,9 @@ markers included, by a stub at the same indentation::
     # YOUR CODE HERE
     raise NotImplementedError("Exercise: write your code here")
 
-so the checker in the next cell answers "not implemented yet". In markdown cells (the
-instructor's answers to "Think" questions) the marked text becomes *Your answer here.*
+so the checker in the next cell answers "not implemented yet". In markdown cells the
+instructor's answers to "Think" questions sit between ``<!-- BEGIN SOLUTION -->`` and
+``<!-- END SOLUTION -->`` (invisible when rendered) and become *Your answer here.*
 All outputs and execution counts are cleared: students run the notebooks themselves.
 Checkers, prose and everything else stay.
 
@@ -44,6 +45,10 @@ import nbformat
 
 BEGIN = "### BEGIN SOLUTION"
 END = "### END SOLUTION"
+#: In markdown cells (answers to "Think" questions) the markers are HTML comments, which
+#: do not show in the rendered instructor notebook.
+MD_BEGIN = "<!-- BEGIN SOLUTION -->"
+MD_END = "<!-- END SOLUTION -->"
 STUB = ['# YOUR CODE HERE', 'raise NotImplementedError("Exercise: write your code here")']
 MD_STUB = "*Your answer here.*"
 #: Files of the repository copied into the edition as they are.
@@ -58,9 +63,10 @@ def strip_solutions(source: str, markdown: bool = False, where: str = "") -> tup
     """Replace every marked solution in ``source``; return the new source and the removed lines."""
     out, removed = [], []
     inside = None
+    begins, ends = ((BEGIN, MD_BEGIN), (END, MD_END)) if markdown else ((BEGIN,), (END,))
     for line in source.split("\n"):
         stripped = line.strip()
-        if stripped == BEGIN:
+        if stripped in begins:
             if inside is not None:
                 raise SolutionMarkerError(f"{where}: nested {BEGIN}")
             inside = line[: len(line) - len(line.lstrip())]
@@ -69,7 +75,7 @@ def strip_solutions(source: str, markdown: bool = False, where: str = "") -> tup
             else:
                 out.extend(inside + s for s in STUB)
             continue
-        if stripped == END:
+        if stripped in ends:
             if inside is None:
                 raise SolutionMarkerError(f"{where}: {END} without {BEGIN}")
             inside = None
@@ -84,15 +90,20 @@ def strip_solutions(source: str, markdown: bool = False, where: str = "") -> tup
 
 
 def student_notebook(nb, name=""):
-    """A copy of notebook ``nb`` (nbformat node) with solutions stubbed and outputs cleared."""
+    """A copy of notebook ``nb`` (nbformat node) with solutions stubbed and outputs cleared.
+
+    Returns the copy and the number of code solutions stubbed (each checker then says
+    "not implemented yet"); markdown answers are stubbed too but not counted.
+    """
     nb = copy.deepcopy(nb)
     n_solutions = 0
     for i, cell in enumerate(nb.cells):
         src = cell.source
-        if BEGIN in src or END in src:
+        if any(m in src for m in (BEGIN, END, MD_BEGIN, MD_END)):
             cell.source, removed = strip_solutions(src, markdown=cell.cell_type == "markdown",
                                                    where=f"{name} cell {i}")
-            n_solutions += src.count(BEGIN)
+            if cell.cell_type == "code":
+                n_solutions += src.count(BEGIN)
         if cell.cell_type == "code":
             cell.outputs = []
             cell.execution_count = None
@@ -104,7 +115,7 @@ def solution_lines(nb):
     """The non-trivial lines of every marked solution in ``nb`` (for tests)."""
     lines = []
     for i, cell in enumerate(nb.cells):
-        if BEGIN in cell.source:
+        if BEGIN in cell.source or MD_BEGIN in cell.source:
             _, removed = strip_solutions(cell.source, markdown=cell.cell_type == "markdown", where=f"cell {i}")
             lines += [ln.strip() for ln in removed if len(ln.strip()) > 3 and not ln.strip().startswith("#")]
     return lines
