@@ -53,17 +53,31 @@ def test_every_notebook_with_exercises_has_a_solution_and_a_checker():
             assert checks >= n, f"{path.name}: {n} solutions but {checks} checker calls"
 
 
-@pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.name)
-def test_student_edition_runs_top_to_bottom(path, tmp_path):
-    from nbclient import NotebookClient
+@pytest.fixture(scope="module")
+def student_edition(tmp_path_factory):
+    """The whole student edition (notebooks and the stubbed library), built once."""
+    out = tmp_path_factory.mktemp("student") / "edition"
+    student.build(NOTEBOOKS, out, repo=REPO)
+    return out
 
-    nb = nbformat.read(path, as_version=4)
-    snb, n = student.student_notebook(nb, path.name)
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.name)
+def test_student_edition_runs_top_to_bottom(path, student_edition):
+    """Every student notebook runs with the student's library (assignment functions stubbed)."""
+    import os
+
+    from nbclient import NotebookClient
+    from nbformat.v4 import new_code_cell
+
+    snb = nbformat.read(student_edition / "notebooks" / path.name, as_version=4)
+    n = sum(c.source.count(student.STUB[1]) for c in snb.cells if c.cell_type == "code")
+    snb.cells.append(new_code_cell("import kinlab\nprint('kinlab from', kinlab.__file__)"))
     client = NotebookClient(snb, timeout=120, kernel_name="python3",
-                            resources={"metadata": {"path": str(path.parent)}})
-    client.execute()  # raises CellExecutionError if any cell fails
+                            resources={"metadata": {"path": str(student_edition / "notebooks")}})
+    client.execute(env=dict(os.environ, PYTHONPATH=str(student_edition / "lib")))   # raises if a cell fails
     outputs = json.dumps([c.outputs for c in snb.cells if c.cell_type == "code"])
     assert outputs.count("not implemented yet") >= n
+    assert f"kinlab from {student_edition / 'lib' / 'kinlab'}" in outputs, "the kernel used the instructor's kinlab"
 
 
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.name)

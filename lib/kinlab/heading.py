@@ -502,11 +502,16 @@ class WashedMotion:
         F = self.motion.num_frames
         if F < 1:
             raise ValueError("the motion has no frames")
-        self.start_yaw = float(np.asarray(self.start_yaw, dtype=float))
+        if np.asarray(self.start_yaw).dtype.kind not in "biuf" or np.ndim(self.start_yaw) != 0:
+            raise TypeError(f"WashedMotion.start_yaw must be one real angle, got {self.start_yaw!r}")
+        self.start_yaw = float(self.start_yaw)
         shapes = {"start_xz": (2,), "delta_yaw": (F - 1,), "delta_xz": (F - 1, 2), "height": (F,),
                   "rest": (F, 3, 3)}
         for name, shape in shapes.items():
-            value = np.asarray(getattr(self, name), dtype=float)
+            raw = np.asarray(getattr(self, name))
+            if raw.dtype.kind not in "biuf":
+                raise TypeError(f"WashedMotion.{name} must hold real numbers, got {raw.dtype} values")
+            value = raw.astype(float)
             if value.shape != shape:
                 raise ValueError(f"WashedMotion.{name} must have shape {shape} for this {F}-frame clip, "
                                  f"got {value.shape}")

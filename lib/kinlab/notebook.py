@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 __all__ = ["setup", "fmt", "deg", "roundoff", "matrix_latex", "show_matrix", "table", "versions",
-           "check_environment"]
+           "check_environment", "uses_your"]
 
 
 def setup(sympy=False):
@@ -94,6 +94,42 @@ def table(rows, headers):
     sep = "|" + "|".join("---" for _ in headers) + "|"
     body = ["| " + " | ".join(map(str, r)) + " |" for r in rows]
     display(Markdown("\n".join([head, sep] + body)))
+
+
+class uses_your:
+    """A cell that runs the student's own functions: ``with nb.uses_your("Exercise 3"): ...``.
+
+    Until the exercise is done its function raises ``NotImplementedError``; then the rest
+    of the block is skipped and the cell says which exercise to finish, instead of a
+    traceback. A later block that needs a variable such a skipped block would have made
+    (a ``NameError`` after a skip) says the same. Any other error shows as usual (it is a
+    bug to fix).
+
+    Parameters
+    ----------
+    exercise : str
+        The exercise(s) whose functions the block calls, e.g. ``"Exercises 3 and 4"``.
+    """
+
+    skipped = False   # a block was skipped in this kernel: later NameErrors come from that
+
+    def __init__(self, exercise: str):
+        self.exercise = exercise
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, kind, exc, tb):
+        if kind is not None and issubclass(kind, NotImplementedError):
+            uses_your.skipped = True
+            print(f"… this cell runs your code from {self.exercise}: not implemented yet. "
+                  "Finish the exercise, run its cell, then run this cell again.")
+            return True
+        if kind is not None and issubclass(kind, NameError) and uses_your.skipped:
+            print(f"… this cell needs your code from {self.exercise} and the results of an earlier cell that "
+                  "waited for it: not implemented yet. Finish the exercise, then run the cells again.")
+            return True
+        return False
 
 
 def versions():

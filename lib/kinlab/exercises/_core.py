@@ -249,16 +249,18 @@ def refuse_kinlab(student, name) -> Optional[CheckResult]:
                                     "function (write it in the cell above, then pass it here)", "failed")
 
 
-def call_student(student, args=(), kwargs=None, *, name, where="", forbid=(), time_limit=TIME_LIMIT):
+def call_student(student, args=(), kwargs=None, *, name, where="", forbid=(), time_limit=None):
     """Run the student's function once, safely: ``(value, None)`` or ``(None, CheckResult)``.
 
     The call is made on copies of array arguments, with :func:`~kinlab._assignment.forbidden`
     guarding the library functions that solve exercises (and those in ``forbid``), and
-    stopped after ``time_limit`` seconds. Every way it can go wrong becomes a one-line
+    stopped after ``time_limit`` seconds (default :data:`TIME_LIMIT`, read at each call).
+    Every way it can go wrong becomes a one-line
     :class:`CheckResult`: not implemented yet, calls kinlab's answer, runs too long,
     raised an exception.
     """
     kwargs = kwargs or {}
+    time_limit = TIME_LIMIT if time_limit is None else time_limit
     on = f"\n  on {where}" if where else ""
     try:
         with forbidden(forbid), _time_limit(time_limit):
@@ -302,7 +304,7 @@ def check_function(
     hint: str = "",
     hints: Optional[Callable[[Case, Any, Any], Optional[str]]] = None,
     forbid: Sequence[str] = (),
-    time_limit: float = TIME_LIMIT,
+    time_limit: Optional[float] = None,
     verify: Optional[Callable[[Case, Any], Optional[str]]] = None,
 ) -> CheckResult:
     """Run ``student`` and ``reference`` on every case and report the first difference.
@@ -328,8 +330,9 @@ def check_function(
     forbid : sequence of str
         Qualified names of :func:`~kinlab._assignment.refusable` library functions the
         student's function may not call (every assignment function is refused anyway).
-    time_limit : float
-        Seconds per case before the student's function is stopped.
+    time_limit : float, optional
+        Seconds per case before the student's function is stopped (default
+        :data:`TIME_LIMIT`).
     verify : callable, optional
         ``verify(case, got) -> None or str``, used instead of ``compare`` when there is
         no reference: checks what the answer must satisfy (it rebuilds the input, it is
@@ -395,7 +398,7 @@ def make_checker(
     hints: Optional[Callable] = None,
     doc: str = "",
     forbid: Sequence[str] = (),
-    time_limit: float = TIME_LIMIT,
+    time_limit: Optional[float] = None,
     verify: Optional[Callable] = None,
 ) -> Callable[[Callable], CheckResult]:
     """Build a checker ``check(student_function) -> CheckResult`` for one exercise.

@@ -1,21 +1,26 @@
 """Washing out yaw (notebook 10): root paths on the floor with heading arrows, headings over
-time, and the one-call overview of a clip (:func:`wash_overview`).
+time, the raw AMC angles against the heading, steps in the world and in the heading frame,
+headings through flips, the re-animation seen from above and animated, and the one-call
+overview of a clip (:func:`wash_overview`).
 
 Seen from above, as in :func:`kinlab.plotting.plot_top_view`: x to the right and z *down*
-the page (the z axis inverted), so the view is not a mirror image.
+the page (the z axis inverted), so the view is not a mirror image. Headings are angles
+about +y from +z towards +x; an arrow along ``(sin psi, cos psi)`` points where the body faces.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from .style import COLORS
+from .skeleton import draw_skeleton, draw_trajectory, setup_skeleton_axes
+from .style import COLORS, legend_outside, use_style
 
-__all__ = ["plot_floor_path", "plot_headings", "wash_overview"]
+__all__ = ["plot_floor_path", "plot_headings", "plot_ry_fold", "plot_step_frames", "plot_heading_sweeps",
+           "plot_reanimation_top_view", "animate_two_clips", "wash_overview"]
 
 
 def plot_floor_path(ax, xz, yaw=None, label=None, color=None, every=None, scale=1.0, units="ASF units",
-                    title=None, arrow=None, lw=2.2, ls="-"):
+                    title=None, arrow=None, lw=2.2, ls="-", start_size=12):
     """The root's path on the floor, seen from above, with the heading as arrows.
 
     Parameters
@@ -31,6 +36,8 @@ def plot_floor_path(ax, xz, yaw=None, label=None, color=None, every=None, scale=
         Multiplies the positions (e.g. metres per unit).
     arrow : float, optional
         Arrow length in plotted units (default 4 % of the path's extent).
+    start_size : float
+        Size of the dot at the start (smaller for paths drawn over a shared start).
 
     Returns
     -------
@@ -42,7 +49,7 @@ def plot_floor_path(ax, xz, yaw=None, label=None, color=None, every=None, scale=
     P = P * scale
     (ln,) = ax.plot(P[:, 0], P[:, 1], ls, color=color, lw=lw, label=label)
     c = ln.get_color()
-    ax.plot(P[:1, 0], P[:1, 1], "o", color=c, ms=8)
+    ax.plot(P[:1, 0], P[:1, 1], "o", color=c, ms=start_size, mec="white", mew=2.0, zorder=4)   # the start
     if yaw is not None:
         yaw = np.asarray(yaw, dtype=float)
         n = len(P)
@@ -61,17 +68,221 @@ def plot_floor_path(ax, xz, yaw=None, label=None, color=None, every=None, scale=
     return ln
 
 
-def plot_headings(ax, t, series, title="Heading", ylabel="angle [deg]"):
-    """Angles over time: ``series`` maps a label to radians ``(F,)``, drawn in degrees."""
+def plot_headings(ax, t, series, title="Heading", ylabel="angle [deg]", legend="best", styles=None):
+    """Angles over time: ``series`` maps a label to radians ``(F,)``, drawn in degrees.
+
+    Parameters
+    ----------
+    ax : matplotlib axes
+    t : array_like (F,)
+        Times [s].
+    series : dict label -> array_like (F,)
+        Angles in radians.
+    legend : str
+        ``"best"``, or ``"right"`` / ``"below"`` for a legend outside the axes.
+    styles : dict label -> dict, optional
+        Extra line properties per series.
+
+    Returns
+    -------
+    list of Line2D
+    """
     lines = []
     for label, a in series.items():
-        (ln,) = ax.plot(t, np.rad2deg(a), label=label)
+        (ln,) = ax.plot(t, np.rad2deg(a), label=label, **(styles or {}).get(label, {}))
         lines.append(ln)
     ax.set_xlabel("time [s]")
     ax.set_ylabel(ylabel)
     ax.set_title(title)
-    ax.legend(loc="best")
+    if legend in ("right", "below"):
+        legend_outside(ax, legend)
+    else:
+        ax.legend(loc=legend)
     return lines
+
+
+def plot_ry_fold(axes, t, heading, rx, ry, rz):
+    """The raw AMC root angles against the heading of a turning clip (two panels).
+
+    Top: the heading, the raw ``RY`` and ``180 deg - heading``: ``RY`` follows the heading
+    until the heading passes 90 deg, then folds back along ``180 - heading``. Bottom:
+    ``RX`` and ``RZ``, which swing from near 0 to near 180 deg at the fold (the same
+    rotation, the other Euler solution). A dotted line marks where ``RY`` peaks.
+
+    Parameters
+    ----------
+    axes : two matplotlib axes (top, bottom)
+    t : array_like (F,)
+        Times [s].
+    heading : array_like (F,)
+        Unwrapped heading [deg].
+    rx, ry, rz : array_like (F,)
+        The AMC root channels [deg].
+
+    Returns
+    -------
+    float
+        The time [s] where ``RY`` peaks.
+    """
+    top, bottom = axes
+    heading, ry = np.asarray(heading, dtype=float), np.asarray(ry, dtype=float)
+    k = int(np.argmax(ry))
+    top.plot(t, heading, color=COLORS["blue"], lw=4.0, alpha=0.8, label=r"heading $\psi$")
+    top.plot(t, ry, "--", color=COLORS["vermillion"], lw=2.2, label=r"raw AMC $RY$")
+    top.plot(t, 180.0 - heading, ":", color=COLORS["grey"], lw=1.8, label=r"$180° - \psi$")
+    top.set(ylabel="angle [deg]", title=r"A turn past 90°: $RY$ folds back, $RX$ and $RZ$ swing to 180°")
+    bottom.plot(t, rx, color=COLORS["green"], label=r"raw AMC $RX$")
+    bottom.plot(t, rz, color=COLORS["purple"], label=r"raw AMC $RZ$", ls="--")
+    bottom.set(xlabel="time [s]", ylabel="angle [deg]")
+    for ax in axes:
+        ax.axvline(t[k], color=COLORS["black"], lw=1.2, ls=":")
+        legend_outside(ax, "right")
+    top.annotate(f"RY peaks at {ry[k]:.0f}°", (t[k], ry[k]), xytext=(-150, -10), textcoords="offset points",
+                 arrowprops=dict(arrowstyle="->", color=COLORS["black"]), fontsize=12)
+    return float(t[k])
+
+
+def plot_step_frames(axes, t, world, local, units="m/s"):
+    """Root velocity on the floor in the world frame (left) and in the heading frame (right).
+
+    Parameters
+    ----------
+    axes : two matplotlib axes
+    t : array_like (F-1,)
+        Times [s] of the steps.
+    world : array_like (F-1, 2)
+        World ``(x, z)`` velocity.
+    local : array_like (F-1, 2)
+        The same steps in the previous frame's heading frame ``(left, forward)``.
+    """
+    a, b = axes
+    world, local = np.asarray(world), np.asarray(local)
+    a.plot(t, world[:, 0], label="x", color=COLORS["blue"])
+    a.plot(t, world[:, 1], label="z", color=COLORS["orange"])
+    a.set(xlabel="time [s]", ylabel=f"root velocity [{units}]", title="World frame: turns with the path")
+    b.plot(t, local[:, 0], label="sideways (left +)", color=COLORS["green"])
+    b.plot(t, local[:, 1], label="forward", color=COLORS["vermillion"])
+    b.set(xlabel="time [s]", title="Heading frame: the gait itself")
+    for ax in axes:
+        ax.axhline(0.0, color=COLORS["grey"], lw=1)
+        legend_outside(ax, "below", ncol=2)
+
+
+def plot_heading_sweeps(ax, x, series, singular=(), xlabel="angle [deg]", title=None, true=None):
+    """Headings extracted along a sweep (a somersault, a cartwheel), one line per method.
+
+    Parameters
+    ----------
+    ax : matplotlib axes
+    x : array_like (N,)
+        The sweep parameter [deg].
+    series : dict label -> array_like (N,)
+        Headings [rad], wrapped; drawn in degrees, with breaks where they jump.
+    singular : sequence of float
+        Sweep values where a decomposition is singular (vertical lines).
+    true : float, optional
+        The true heading [deg] of the motion (a thin horizontal line).
+    """
+    styles = ["-", "--", ":"]
+    colors = [COLORS["blue"], COLORS["orange"], COLORS["green"]]
+    for i, (label, a) in enumerate(series.items()):
+        y = np.rad2deg(np.asarray(a, dtype=float))
+        y = np.where(np.abs(np.diff(y, prepend=y[0])) > 90, np.nan, y)      # no vertical lines at wraps
+        ax.plot(x, y, styles[i % 3], color=colors[i % 3], lw=2.6, label=label)
+    for v in singular:
+        ax.axvline(v, color=COLORS["grey"], lw=1)
+    if true is not None:
+        ax.axhline(true, color=COLORS["black"], lw=1, alpha=0.6, label=f"true heading {true:g}°")
+    ax.set(xlabel=xlabel, ylabel="extracted heading [deg]", ylim=(-185, 185), yticks=range(-180, 181, 90))
+    if title:
+        ax.set_title(title)
+
+
+def plot_reanimation_top_view(ax, paths, scale=1.0, units="m", every=60):
+    """Root paths seen from above, each with its start dot and heading arrows.
+
+    Parameters
+    ----------
+    ax : matplotlib axes
+    paths : list of (label, xz (F, 2) or (F, 3), heading (F,) [rad], style dict)
+        Drawn in order; ``style`` goes to :func:`plot_floor_path` (``color``, ``ls``, ...).
+        Later start dots are drawn smaller, so that starts at one place stay visible as rings.
+    scale : float
+        Metres per file unit.
+    every : int
+        Arrow spacing in frames.
+    """
+    P = [np.asarray(xz, dtype=float)[:, [0, -1]] * scale for _, xz, _, _ in paths]
+    size = 0.05 * max(max(np.ptp(np.concatenate(P)[:, 0]), np.ptp(np.concatenate(P)[:, 1])), 1e-9)
+    sizes = []
+    for p, (label, xz, yaw, style) in zip(P, paths):
+        shared = [sz for q, sz in zip(P, sizes) if np.linalg.norm(q[0] - p[0]) < size / 2]
+        sizes.append(min(shared) - 5 if shared else 14)          # a ring inside the dot it shares
+        style = dict(dict(start_size=sizes[-1]), **style)
+        plot_floor_path(ax, xz, yaw, label=label, scale=scale, units=units, every=every, arrow=size, **style)
+    ax.plot([], [], "o", color=COLORS["grey"], ms=12, mec="white", mew=2.0, label="start")
+    legend_outside(ax, "right")
+
+
+def animate_two_clips(fk_a, fk_b, frames, labels=("before", "after"), scale=1.0, units="m", size=(6.4, 5.2),
+                      dpi=100, title=None, view=(28, -50)):
+    """Two clips playing at once in one 3-D scene: the original as a grey ghost, the other in colour.
+
+    Parameters
+    ----------
+    fk_a, fk_b : FKResult
+        The two clips (same number of frames), e.g. the original and its re-animation.
+    frames : sequence of int
+        Frame ordinals to show.
+    labels : (str, str)
+    scale : float
+        Metres per file unit.
+
+    Returns
+    -------
+    matplotlib.animation.FuncAnimation
+        Its figure is closed (show it with :func:`kinlab.plotting.animation_png`).
+    """
+    import matplotlib.pyplot as plt
+    from matplotlib.animation import FuncAnimation
+
+    use_style()
+    frames = list(frames)
+    A, B = fk_a.positions * scale, fk_b.positions * scale
+    fig = plt.figure(figsize=size, dpi=dpi)
+    ax = fig.add_subplot(projection="3d")
+    both = np.concatenate([A[frames], B[frames]])
+    setup_skeleton_axes(ax, both, margin=0.02, units=units, title=title, view=view)
+    # a flat box: the floor extent across, only the body's height up (equal scale on all axes)
+    lo, hi = both.reshape(-1, 3).min(axis=0), both.reshape(-1, 3).max(axis=0)
+    side = max(hi[0] - lo[0], hi[2] - lo[2]) * 1.04
+    top = hi[1] * 1.05
+    mid = (lo + hi) / 2
+    ax.set_xlim(mid[2] - side / 2, mid[2] + side / 2)        # matplotlib x = world z
+    ax.set_ylim(mid[0] - side / 2, mid[0] + side / 2)        # matplotlib y = world x
+    ax.set_zlim(0.0, top)
+    ax.set_box_aspect((side, side, top), zoom=0.95)
+    grey = {k: COLORS["grey"] for k in ("left", "right", "centre")}
+    ghost = draw_skeleton(ax, fk_a, frames[0], scale=scale, lw=2.4, joints=False, colors=grey, alpha=0.8)
+    live = draw_skeleton(ax, fk_b, frames[0], scale=scale, lw=2.8, joints=False)
+    for P, c, lab in ((A, COLORS["grey"], labels[0]), (B, COLORS["orange"], labels[1])):
+        draw_trajectory(ax, P[frames, 0], color=c, lw=2.0, label=f"{lab}: root path", head=False)
+        ax.plot(*P[frames[0], 0][[2, 0, 1]], "o", color=c, ms=11, mec="white", mew=1.5)
+    ax.plot([], [], "o", color=COLORS["grey"], ms=11, mec="white", mew=1.5, label="starts")
+    ax.legend(loc="upper left", fontsize=11)
+    clock = ax.text2D(0.98, 0.97, "", transform=ax.transAxes, ha="right", va="top", fontsize=13)
+
+    def step(i):
+        k = frames[i]
+        ghost.update(A[k])
+        live.update(B[k])
+        clock.set_text(f"t = {k / fk_a.fps:.2f} s")
+        return []
+
+    step_s = (frames[1] - frames[0]) / fk_a.fps if len(frames) > 1 else 0.1
+    anim = FuncAnimation(fig, step, frames=len(frames), interval=1000.0 * step_s)
+    plt.close(fig)
+    return anim
 
 
 def wash_overview(motion, wash_fn=None, reanimate_fn=None, start_yaw=None, start_xz=(0.0, 0.0), scale=None,
@@ -103,7 +314,6 @@ def wash_overview(motion, wash_fn=None, reanimate_fn=None, start_yaw=None, start
 
     from .. import heading as H
     from ..mocap import CMU_METRES_PER_UNIT
-    from .style import use_style
 
     use_style()
     scale = CMU_METRES_PER_UNIT if scale is None else scale
@@ -117,5 +327,7 @@ def wash_overview(motion, wash_fn=None, reanimate_fn=None, start_yaw=None, start
                     color=COLORS["orange"], scale=scale, units=units, ls="--")
     a.legend(loc="best")
     a.set_title("Root path from above (dots: start, arrows: heading)")
-    plot_headings(b, motion.times, {"heading": heading, "raw AMC RY": rep.raw_ry}, title="Heading is not the raw RY")
+    plot_headings(b, motion.times, {r"heading $\psi$": heading, r"raw AMC $RY$": rep.raw_ry},
+                  title=r"Heading and the raw $RY$", ylabel="angle [deg]",
+                  styles={r"raw AMC $RY$": dict(ls="--")})
     return fig, rep

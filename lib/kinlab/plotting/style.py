@@ -123,6 +123,18 @@ _PLAYER_ICONS = {
 }
 
 
+def _freeze_layout(anim):
+    """Lay the figure out once, for its first frame, and keep that layout for every frame.
+
+    Constrained layout would otherwise run again for each saved frame (most of the cost
+    of a 3-D animation), and it could shift the axes from frame to frame.
+    """
+    fig = anim._fig
+    if fig.get_layout_engine() is not None:
+        fig.canvas.draw()
+        fig.set_layout_engine("none")
+
+
 def _offline_player(html):
     """Drop the player's web-font stylesheet and draw its buttons with plain characters."""
     html = re.sub(r"<link[^>]*font-awesome[^>]*>", "", html)
@@ -157,6 +169,7 @@ def animation_html(anim, frame_format="png", default_mode="once", embed_limit_mb
     str
         HTML with the frames, the player and its script.
     """
+    _freeze_layout(anim)
     with mpl.rc_context({"animation.frame_format": frame_format, "savefig.dpi": "figure",
                          "animation.embed_limit": embed_limit_mb}):
         return _offline_player(anim.to_jshtml(default_mode=default_mode))
@@ -172,6 +185,7 @@ def animation_png(anim, fps=None):
     Parameters
     ----------
     anim : matplotlib.animation.FuncAnimation
+        Drawn frame by frame with its own function (its figure may already be closed).
     fps : float, optional
         Frames per second (default: from the animation's ``interval``). It loops forever.
 
@@ -180,17 +194,21 @@ def animation_png(anim, fps=None):
     bytes
         The APNG file.
     """
-    import os
-    import tempfile
+    import io
 
-    from matplotlib.animation import PillowWriter
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from PIL import Image
 
+    fig = anim._fig
     fps = fps or 1000.0 / getattr(anim, "_interval", 200)
-    fd, path = tempfile.mkstemp(suffix=".png")          # PillowWriter picks APNG from the suffix
-    os.close(fd)
-    try:
-        anim.save(path, writer=PillowWriter(fps=fps), dpi=anim._fig.dpi)
-        with open(path, "rb") as f:
-            return f.read()
-    finally:
-        os.unlink(path)
+    canvas = FigureCanvasAgg(fig)         # the figure may be closed (not shown as a still image)
+    _freeze_layout(anim)
+    frames = []
+    for i, frame in enumerate(anim.new_frame_seq()):
+        anim._func(frame, *anim._args)    # what FuncAnimation does to draw a frame
+        canvas.draw()
+        frames.append(Image.frombuffer("RGBA", canvas.get_width_height(), canvas.buffer_rgba()).convert("RGB"))
+    out = io.BytesIO()
+    frames[0].save(out, format="PNG", save_all=True, append_images=frames[1:], duration=int(round(1000 / fps)),
+                   loop=0)
+    return out.getvalue()
