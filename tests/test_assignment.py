@@ -23,16 +23,88 @@ REPO = Path(__file__).resolve().parents[1]
 NB10 = REPO / "notebooks" / "10_yaw_wash.ipynb"
 
 
+def _bound_and_used(src):
+    """Names a cell binds at top level, and every name it reads (functions' bodies included)."""
+    import ast
+
+    tree = ast.parse(src)
+    bound, used = set(), set()
+    for node in tree.body:
+        if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef, ast.ClassDef)):
+            bound.add(node.name)
+        elif isinstance(node, (ast.Import, ast.ImportFrom)):
+            bound.update((a.asname or a.name).split(".")[0] for a in node.names)
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Name):
+            (bound if isinstance(node.ctx, ast.Store) and node in _top_level_targets(tree) else used).add(node.id)
+    return bound, used
+
+
+def _top_level_targets(tree):
+    import ast
+
+    out = set()
+    for node in tree.body:
+        for sub in ast.walk(node):
+            if isinstance(sub, ast.Name) and isinstance(sub.ctx, ast.Store):
+                if not any(isinstance(f, (ast.FunctionDef, ast.AsyncFunctionDef, ast.Lambda)) for f in _parents(node, sub)):
+                    out.add(sub)
+    return out
+
+
+def _parents(root, target):
+    """The chain of nodes from ``root`` down to ``target`` (exclusive)."""
+    import ast
+
+    path = []
+
+    def visit(node):
+        if node is target:
+            return True
+        for child in ast.iter_child_nodes(node):
+            path.append(node)
+            if visit(child):
+                return True
+            path.pop()
+        return False
+
+    visit(root)
+    return path
+
+
 def notebook_solutions(path=NB10):
-    """The namespace after the setup cell and every exercise cell of a notebook (its solutions)."""
+    """The namespace holding a notebook's exercise solutions, and what they need.
+
+    Runs, in order and in this process, the setup cell, every exercise cell, and the earlier
+    cells that bind a name those cells read (transitively): not the figures and widgets.
+    """
+    import contextlib
+    import io
+
     nb = nbformat.read(path, as_version=4)
-    code = [c.source for c in nb.cells if c.cell_type == "code"]
-    ns: dict = {}
-    setup = "\n".join(line for line in code[0].splitlines() if not line.startswith("%"))
-    exec(compile(setup, f"{path.name} setup", "exec"), ns)
-    for src in code:
-        if student.BEGIN in src:
-            exec(compile(src, f"{path.name} exercise", "exec"), ns)
+    cells = [(i, "\n".join(ln for ln in c.source.splitlines() if not ln.lstrip().startswith(("%", "!"))))
+             for i, c in enumerate(nb.cells) if c.cell_type == "code"]
+    info = [_bound_and_used(src) for _, src in cells]
+    need = {k for k, (_, src) in enumerate(cells) if student.BEGIN in src} | {0}
+    for k, (_, src) in enumerate(cells):               # and the functions handed to a checker
+        for arg in re.findall(r"check_\w+\(((?:\w+(?:, )?)+)\)", src):
+            for name in arg.split(", "):
+                need |= {max((m for m in range(k) if name in info[m][0]), default=0)}
+    todo = list(need)
+    while todo:
+        k = todo.pop()
+        for name in info[k][1]:
+            for m in range(k - 1, -1, -1):               # the latest earlier cell that binds it
+                if name in info[m][0]:
+                    if m not in need:
+                        need.add(m)
+                        todo.append(m)
+                    break
+    ns: dict = {"display": lambda *a, **k: None}
+    for k in sorted(need):
+        i, src = cells[k]
+        with contextlib.redirect_stdout(io.StringIO()):
+            exec(compile(src, f"{path.name} cell {i}", "exec"), ns)
     return ns
 
 
@@ -159,7 +231,8 @@ def test_wash_mistakes(sol):
                               mocap.root_transform(m.skeleton, m)[1])
 
     _fails(Y.check_wash_clip(rest_is_root), "rest")
-    _fails(Y.check_wash_clip(lambda m: None), "return a kinlab.heading.WashedMotion")
+    _fails(Y.check_wash_clip(lambda m: None), "did you forget `return`")
+    _fails(Y.check_wash_clip(lambda m: m), "return a kinlab.heading.WashedMotion")
 
 
 def test_reanimate_mistakes(sol):

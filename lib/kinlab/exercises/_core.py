@@ -150,6 +150,24 @@ def not_numbers(got) -> Optional[str]:
     return None
 
 
+def parts_not_numbers(got) -> Optional[str]:
+    """:func:`not_numbers` for a result that may be a tuple or list of arrays (a pair, a triple).
+
+    Every part must be real numbers: a complex or text part is a wrong answer even when the
+    comparison further on would have converted it (and dropped the imaginary part).
+    """
+    if got is None or not isinstance(got, (tuple, list)):
+        return not_numbers(got)
+    for i, part in enumerate(got):
+        if isinstance(part, (tuple, list)):
+            why = parts_not_numbers(part)
+        else:
+            why = not_numbers(part)
+        if why is not None:
+            return why if len(got) == 1 else f"part {i + 1} of the result: {why}"
+    return None
+
+
 def compare_allclose(expected, got, atol=1e-9, rtol=1e-9) -> Optional[str]:
     """None when ``got`` matches ``expected`` numerically (shape included), else why not."""
     why = not_numbers(got)
@@ -361,6 +379,11 @@ def check_function(
         why = None
         if got is None and (expected is not None or verify is not None):
             why = not_numbers(None)
+        elif isinstance(got, (tuple, list)) and any(isinstance(p, (str, bytes, dict, complex)) or p is None
+                                                    or np.iscomplexobj(p) for p in got):
+            why = parts_not_numbers(got)
+        elif not isinstance(got, (tuple, list)) and np.iscomplexobj(got):
+            why = not_numbers(got)
         elif verify is not None:
             why = _safe(verify, case, got, default=f"could not check the result: got {_show(got)}")
         if why is None and reference is not None:

@@ -187,6 +187,8 @@ def check_heading_of(heading_of):
 # -- 2. yaw, roll, pitch (Y-Z-X) ----------------------------------------------------------------
 
 def _triple(got, shape):
+    if got is None:
+        return None, not_numbers(None)
     if not isinstance(got, (tuple, list)) or len(got) != 3:
         return None, f"return three things (yaw, roll, pitch), got {_show(got)}"
     arrays = []
@@ -264,7 +266,9 @@ def check_yaw_roll_pitch(yaw_roll_pitch):
 # -- shared: what a washed clip must satisfy ----------------------------------------------------------
 
 def _frames_of(W):
-    """The heading frames ``H = G rest^T`` need G: given by the caller. Field checks here."""
+    """Why ``W`` is not a WashedMotion (None when it is one)."""
+    if W is None:
+        return not_numbers(None)
     if not isinstance(W, WashedMotion):
         return (f"return a kinlab.heading.WashedMotion(motion, start_yaw, start_xz, delta_yaw, delta_xz, height, "
                 f"rest), got {_show(W)}")
@@ -400,6 +404,8 @@ def check_wash_clip(wash_clip):
 # -- 4. re-animation -------------------------------------------------------------------------------------
 
 def _root_pair(got, F):
+    if got is None:
+        return None, not_numbers(None)
     if not isinstance(got, (tuple, list)) or len(got) != 2:
         return None, f"return a pair (position (F, 3), rotation (F, 3, 3)), got {_show(got)}"
     out = []
@@ -632,7 +638,9 @@ def check_write_reanimated(write_reanimated):
             if failed is not None:
                 return failed
             why = None
-            if not isinstance(got, (tuple, list)) or len(got) != 2:
+            if got is None:
+                why = not_numbers(None)
+            elif not isinstance(got, (tuple, list)) or len(got) != 2:
                 why = f"return a pair (the motion read back, the largest FK error), got {_show(got)}"
             elif not path.is_file():
                 why = "no file was written at the path given"
@@ -710,7 +718,9 @@ def check_splice_clips(splice_clips, wash_clip=None):
             return failed
         why, hint = None, None
         Fa, Fb = a.num_frames, b.num_frames
-        if not isinstance(got, mocap.Motion):
+        if got is None:
+            why = not_numbers(None)
+        elif not isinstance(got, mocap.Motion):
             why = f"return a kinlab.mocap.Motion, got {_show(got)}"
         elif got.num_frames != Fa + Fb:
             why = f"expected {Fa} + {Fb} = {Fa + Fb} frames, got {got.num_frames}"

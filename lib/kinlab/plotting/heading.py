@@ -142,7 +142,8 @@ def plot_ry_fold(axes, t, heading, rx, ry, rz):
     return float(t[k])
 
 
-def plot_step_frames(axes, t, world, local, units="m/s"):
+def plot_step_frames(axes, t, world, local, units="m/s",
+                     titles=("World frame: turns with the path", "Heading frame: the gait itself")):
     """Root velocity on the floor in the world frame (left) and in the heading frame (right).
 
     Parameters
@@ -154,15 +155,16 @@ def plot_step_frames(axes, t, world, local, units="m/s"):
         World ``(x, z)`` velocity.
     local : array_like (F-1, 2)
         The same steps in the previous frame's heading frame ``(left, forward)``.
+    titles : (str, str)
     """
     a, b = axes
     world, local = np.asarray(world), np.asarray(local)
     a.plot(t, world[:, 0], label="x", color=COLORS["blue"])
     a.plot(t, world[:, 1], label="z", color=COLORS["orange"])
-    a.set(xlabel="time [s]", ylabel=f"root velocity [{units}]", title="World frame: turns with the path")
+    a.set(xlabel="time [s]", ylabel=f"root velocity [{units}]", title=titles[0])
     b.plot(t, local[:, 0], label="sideways (left +)", color=COLORS["green"])
     b.plot(t, local[:, 1], label="forward", color=COLORS["vermillion"])
-    b.set(xlabel="time [s]", title="Heading frame: the gait itself")
+    b.set(xlabel="time [s]", title=titles[1])
     for ax in axes:
         ax.axhline(0.0, color=COLORS["grey"], lw=1)
         legend_outside(ax, "below", ncol=2)
