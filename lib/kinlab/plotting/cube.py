@@ -13,7 +13,8 @@ import numpy as np
 from .spatial import FrameArtist, MeshArtist
 from .style import COLORS
 
-__all__ = ["cube_mesh", "cube_edges", "LinearMapArtist", "draw_linear_map"]
+__all__ = ["cube_mesh", "cube_edges", "LinearMapArtist", "draw_linear_map", "lerp_timeline", "LerpCollapseAnimation",
+           "lerp_collapse_animation"]
 
 _CORNERS = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)], dtype=float)
 _FACES = [(0, 1, 3, 2), (4, 5, 7, 6), (0, 1, 5, 4), (2, 3, 7, 6), (0, 2, 6, 4), (1, 3, 7, 5)]
@@ -65,6 +66,7 @@ class LinearMapArtist:
         if columns:
             self.columns = FrameArtist(ax, np.asarray(M, float), length=1.0 * size,
                                        labels=("Mx", "My", "Mz"), lw=2.5)
+        self.update(M)
 
     def update(self, M):
         M = np.asarray(M, dtype=float)
@@ -73,6 +75,8 @@ class LinearMapArtist:
         self.cube.update(M)
         if self.columns is not None:
             self.columns.update(M)
+            for k, txt in enumerate(self.columns.texts):   # a column squashed to nothing has no label
+                txt.set_visible(bool(np.linalg.norm(M[:, k]) > 0.05))
         return self
 
 
@@ -83,3 +87,115 @@ def draw_linear_map(ax, M=np.eye(3), size=1.0, title=None, lim=0.8, view=(18, 30
     setup_3d(ax, lim=lim * size, title=title, view=view)
     ax.set_box_aspect((1, 1, 1), zoom=zoom)
     return LinearMapArtist(ax, M, size, **kwargs)
+
+
+def lerp_timeline(hold=4, n=12):
+    """Parameter values for a lerp animation: ``0 -> 1/2``, a pause at ``1/2``, ``1/2 -> 1``, a pause at 1.
+
+    Returns ``(2 n + 2 hold + 1,)`` values in ``[0, 1]`` (``n`` steps per half, ``hold``
+    repeated frames at the midpoint and at the end), so the moment of collapse is held.
+    """
+    first = np.linspace(0.0, 0.5, n + 1)
+    second = np.linspace(0.5, 1.0, n + 1)[1:]
+    return np.concatenate([first, np.full(hold, 0.5), second, np.full(hold, 1.0)])
+
+
+class LerpCollapseAnimation:
+    """The entry-wise lerp of two matrices acting on a cube, beside its determinant and singular values.
+
+    Left: the cube mapped by ``M(t) = (1 - t) R1 + t R2`` (a :class:`LinearMapArtist`, the
+    unit cube dotted). Right: ``det M(t)`` and the singular values of ``M(t)`` against
+    ``t``, with the current ``t`` marked. The title gives ``t``, the determinant and the
+    rank, so a frame where the cube is squashed flat says "rank 1" or "rank 2".
+
+    Parameters
+    ----------
+    R1, R2 : (3, 3) array_like
+        The keys (usually rotations).
+    t : (F,) array_like, optional
+        Parameter value of each frame (default :func:`lerp_timeline`).
+    size : (w, h) inches
+        Figure size (drawn at ``dpi``; about 6 in wide for the notebooks).
+    dpi : int
+    interval : float
+        Milliseconds per frame.
+    view : (elev, azim)
+        Camera of the cube panel.
+    labels : (str, str), optional
+        Names of the keys for the figure's title.
+
+    Attributes
+    ----------
+    figure : matplotlib.figure.Figure (Agg, outside pyplot: never shown twice)
+    t : ndarray (F,)
+    det, singular_values, rank : ndarray (F,), (F, 3), (F,)
+        Of ``M(t)`` at each frame (rank with tolerance ``1e-9``).
+    """
+
+    def __init__(self, R1, R2, t=None, size=(6.4, 3.5), dpi=100, interval=150, view=(18, 30), labels=None):
+        from .style import METHOD_COLORS, widget_figure
+
+        self.R1 = np.asarray(R1, dtype=float)
+        self.R2 = np.asarray(R2, dtype=float)
+        if self.R1.shape != (3, 3) or self.R2.shape != (3, 3):
+            raise ValueError(f"R1 and R2 must be 3x3 matrices, got shapes {self.R1.shape} and {self.R2.shape}")
+        self.t = lerp_timeline() if t is None else np.asarray(t, dtype=float)
+        M = (1 - self.t)[:, None, None] * self.R1 + self.t[:, None, None] * self.R2
+        self.matrices = M
+        self.det = np.linalg.det(M)
+        self.singular_values = np.linalg.svd(M, compute_uv=False)
+        self.rank = (self.singular_values > 1e-9).sum(axis=-1)
+        fig = widget_figure(size=size, dpi=dpi)
+        self.figure = fig
+        gs = fig.add_gridspec(1, 2, width_ratios=(1.2, 1.0))
+        ax3 = fig.add_subplot(gs[0, 0], projection="3d")
+        from .spatial import setup_3d
+
+        setup_3d(ax3, lim=0.8, view=view)
+        ax3.set_box_aspect((1, 1, 1), zoom=1.1)
+        self.cube = LinearMapArtist(ax3, M[0])
+        ax = fig.add_subplot(gs[0, 1])
+        dense = np.linspace(0.0, 1.0, 201)
+        Md = (1 - dense)[:, None, None] * self.R1 + dense[:, None, None] * self.R2
+        sv = np.linalg.svd(Md, compute_uv=False)
+        color = METHOD_COLORS["lerp"]
+        ax.plot(dense, np.linalg.det(Md), color=color, lw=2.6, label="det")
+        ax.plot(dense, sv[:, -1], "--", color=COLORS["black"], lw=1.8, label="smallest σ")
+        ax.plot(dense, sv[:, 0], ":", color=COLORS["grey"], lw=1.8, label="largest σ")
+        ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.25), ncol=3, fontsize=10, handlelength=1.5,
+                  columnspacing=0.8, borderaxespad=0.0)
+        ax.set(xlabel="t", ylabel="value", xlim=(0, 1), ylim=(-0.05, 1.1))
+        ax.set_title("det and singular values σ", fontsize=12)
+        (self._vline,) = ax.plot([0, 0], [-0.05, 1.1], color=COLORS["grey"], lw=1.0)
+        (self._det_dot,) = ax.plot([], [], "o", color=color, ms=8)
+        (self._sv_dot,) = ax.plot([], [], "o", color=COLORS["black"], ms=6)
+        self._title = fig.suptitle("", fontsize=13)
+        self._prefix = "" if labels is None else f"lerp from {labels[0]} to {labels[1]}:  "
+        self.interval = float(interval)
+        self._frame(0)
+
+    def _frame(self, f):
+        t = self.t[f]
+        self.cube.update(self.matrices[f])
+        self._vline.set_xdata([t, t])
+        self._det_dot.set_data([t], [self.det[f]])
+        self._sv_dot.set_data([t], [self.singular_values[f, -1]])
+        self._title.set_text(f"{self._prefix}t = {t:.2f}, det = {self.det[f] + 0.0:.2f}, rank {self.rank[f]}")
+        return []
+
+    def _moving(self):
+        cube = self.cube
+        out = [cube.cube.coll] + list(cube.columns.lines) + list(cube.columns.texts)
+        return out + [self._vline, self._det_dot, self._sv_dot, self._title]
+
+    def png(self):
+        """The animation as an animated PNG (bytes; it loops). Show it with
+        ``IPython.display.Image(data=anim.png(), format="png")``."""
+        from ._frames import render_apng
+
+        return render_apng(self.figure, self._frame, len(self.t), self._moving(), interval=self.interval)
+
+
+def lerp_collapse_animation(R1, R2, **kwargs):
+    """A :class:`LerpCollapseAnimation` of the matrix lerp from ``R1`` to ``R2`` (see there)."""
+    return LerpCollapseAnimation(R1, R2, **kwargs)
