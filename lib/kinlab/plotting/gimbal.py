@@ -38,6 +38,11 @@ __all__ = [
     "gimbal_geometry",
     "GimbalArtist",
     "draw_gimbal",
+    "wing_tip",
+    "sweep_paths",
+    "GimbalSweepAnimation",
+    "gimbal_sweep_animation",
+    "plot_lock_nudges",
 ]
 
 #: Colours of the outer, middle and inner ring.
@@ -245,3 +250,254 @@ def draw_gimbal(ax, angles=(0.0, 0.0, 0.0), seq="XYZ", lim=1.15, title=None, **k
     if title:
         ax.set_title(title)
     return GimbalArtist(ax, angles, seq, **kwargs)
+
+
+# --------------------------------------------------------------------------------------
+# Gimbal lock shown: the first and the third angle doing the same thing (notebook 05)
+# --------------------------------------------------------------------------------------
+
+def wing_tip(scale=0.8 * 0.64):
+    """The left wing tip of :func:`kinlab.plotting.airplane_mesh` of size ``scale`` (body coordinates).
+
+    The default is the airplane a :class:`GimbalArtist` with the default radii carries.
+    """
+    return scale * np.array([-0.325, 0.95, 0.0])
+
+
+def sweep_paths(seq, middle, sweep, marker, base=(0.0, 0.0), n=61):
+    """Where ``marker`` goes while the first angle sweeps, and while the third one does.
+
+    Parameters
+    ----------
+    seq : str
+    middle : float
+        The middle angle (rad), held fixed.
+    sweep : float
+        Half-range (rad): each outer angle runs over ``base +- sweep`` while the other
+        stays at its base value.
+    marker : (3,) array_like
+        A point on the object, in body coordinates.
+    base : (2,) floats
+        Base values (rad) of the first and third written angle.
+    n : int
+
+    Returns
+    -------
+    first, third : ndarray (n, 3)
+        World positions of the marker along each sweep.
+    """
+    s = np.linspace(-sweep, sweep, n)
+    a0, c0 = base
+    ang_first = np.stack([a0 + s, np.full(n, middle), np.full(n, c0)], axis=-1)
+    ang_third = np.stack([np.full(n, a0), np.full(n, middle), c0 + s], axis=-1)
+    m = np.asarray(marker, float)
+    return matrix_from_euler(ang_first, seq) @ m, matrix_from_euler(ang_third, seq) @ m
+
+
+class GimbalSweepAnimation:
+    """Two gimbals side by side, one at the lock and one away from it, sweeping the first
+    written angle and then the third.
+
+    At the lock both sweeps move the object in the same way (its wing tip runs along
+    the same arc, only the rings differ); away from it they do not. Each panel shows the
+    two arcs of the wing tip for the whole animation: the first angle's solid, the third
+    angle's dashed, in the colours of the rings that carry them.
+
+    Parameters
+    ----------
+    seq : str
+        Convention (default fixed x-y-z, the handout's).
+    middles : sequence of float
+        Middle angle (rad) of each panel, e.g. ``(pi/2, pi/4)``.
+    sweep : float
+        Half-range of each sweep (rad).
+    base : (2,) floats
+        Base values (rad) of the first and third angle.
+    n : int
+        Frames per sweep (one sine period: out, back, the other way, back).
+    size : (w, h) inches
+    dpi : int
+    interval : float
+        Milliseconds per frame.
+
+    Attributes
+    ----------
+    figure : matplotlib.figure.Figure (Agg, outside pyplot)
+    angles : ndarray (P, F, 3)
+        The angles of every panel at every frame (rad).
+    paths : list of (first, third)
+        :func:`sweep_paths` of each panel.
+    phase : ndarray (F,) of int
+        0 while the first angle sweeps, 1 while the third one does.
+    """
+
+    def __init__(self, seq="xyz", middles=(np.pi / 2, np.pi / 4), sweep=np.deg2rad(80.0), base=(0.0, 0.0),
+                 n=16, size=(6.6, 3.9), dpi=100, interval=140, angle_names=("α", "β", "γ")):
+        from .style import widget_figure
+
+        parse_euler_sequence(seq)
+        self.seq = seq
+        self.names = tuple(angle_names)
+        self.interval = float(interval)
+        wave = sweep * np.sin(2 * np.pi * np.arange(n) / n)
+        self.phase = np.repeat([0, 1], n)
+        F = 2 * n
+        self.angles = np.zeros((len(middles), F, 3))
+        for p, b in enumerate(middles):
+            self.angles[p, :, 0] = base[0] + np.concatenate([wave, np.zeros(n)])
+            self.angles[p, :, 1] = b
+            self.angles[p, :, 2] = base[1] + np.concatenate([np.zeros(n), wave])
+        fig = widget_figure(size=size, dpi=dpi)
+        fig.set_layout_engine("none")
+        self.figure = fig
+        fac = gimbal_factors(seq)
+        ring_of = {idx: k for k, (_, idx) in enumerate(fac)}       # written angle -> ring (0 outer)
+        self._colors = (RING_COLORS[ring_of[0]], RING_COLORS[ring_of[2]])
+        plane_scale = 0.66
+        marker = wing_tip(plane_scale)
+        self.paths, self.artists, self._heads, self._traces = [], [], [], []
+        width = 1.0 / len(middles)
+        for p, b in enumerate(middles):
+            ax = fig.add_axes((p * width, 0.13, width, 0.74), projection="3d")
+            art = draw_gimbal(ax, self.angles[p, 0], seq, ring_width=3.0, mesh=airplane_mesh(plane_scale))
+            art.status.set_visible(False)
+            for line in art.rings + art.axles:        # the rings behind, the object and its paths in front
+                line.set_alpha(0.45)
+            d = np.rad2deg(float(gimbal_lock_distance(b, seq)))
+            state = "locked" if d < 1e-9 else f"{d:.0f}° from the lock"
+            ax.set_title(f"{self.names[1]} = {np.rad2deg(b):.0f}°: {state}", fontsize=13,
+                         color=LOCK_COLOR if d < 1e-9 else COLORS["black"], pad=0)
+            first, third = sweep_paths(seq, b, sweep, marker, base)
+            (l1,) = ax.plot(*first.T, color=self._colors[0], lw=4.0, label=f"while {self.names[0]} sweeps")
+            (l2,) = ax.plot(*third.T, color=self._colors[1], lw=4.0, ls=(0, (2, 1.5)),
+                            label=f"while {self.names[2]} sweeps")
+            (head,) = ax.plot([], [], [], "o", color="k", ms=9)
+            self.paths.append((first, third))
+            self.artists.append(art)
+            self._heads.append(head)
+            self._traces += [l1, l2]
+        self._marker = marker
+        self._title = fig.text(0.5, 0.985, "", ha="center", va="top", fontsize=14, fontweight="bold")
+        fig.legend(handles=self._traces[:2], loc="lower center", ncol=2, fontsize=11, frameon=False,
+                   title="path of the left wing tip", title_fontsize=11, bbox_to_anchor=(0.5, 0.0))
+        self._set_frame(0)
+
+    @property
+    def n_frames(self):
+        return self.angles.shape[1]
+
+    def _set_frame(self, f):
+        for p, art in enumerate(self.artists):
+            art.update(self.angles[p, f])
+            tip = matrix_from_euler(self.angles[p, f], self.seq) @ self._marker
+            self._heads[p].set_data_3d([tip[0]], [tip[1]], [tip[2]])
+        k = 0 if self.phase[f] == 0 else 2
+        other = 2 - k
+        self._title.set_text(f"sweeping {self.names[k]} ({self.names[other]} fixed)")
+        self._title.set_color(self._colors[0 if k == 0 else 1])
+
+    def _moving(self):
+        out = []
+        for art, head in zip(self.artists, self._heads):
+            out += list(art.rings) + list(art.axles) + [art.mesh.coll] + list(art.labels) + [head]
+        return out + self._traces + [self._title]
+
+    def png(self):
+        """The animation as an animated PNG (bytes; it loops). Show it with
+        ``IPython.display.Image(data=anim.png(), format="png")``."""
+        from ._frames import render_apng
+
+        return render_apng(self.figure, self._set_frame, self.n_frames, self._moving(), interval=self.interval)
+
+
+def gimbal_sweep_animation(seq="xyz", middles=(np.pi / 2, np.pi / 4), **kwargs):
+    """A :class:`GimbalSweepAnimation`: at the lock the first and third angle move the object alike."""
+    return GimbalSweepAnimation(seq, middles, **kwargs)
+
+
+def _turn_arrow(ax, axis, angle, radius=0.55, height=0.75, color="k", lw=2.5):
+    """A curved arrow turning by ``angle`` (rad) about the world ``axis`` through the origin."""
+    n = np.asarray(axis, float) / np.linalg.norm(axis)
+    helper = np.array([1.0, 0, 0]) if abs(n[0]) < 0.9 else np.array([0, 1.0, 0])
+    u = np.cross(n, helper)
+    u /= np.linalg.norm(u)
+    v = np.cross(n, u)
+    phi = np.linspace(0.0, angle, 40)
+    arc = height * n + radius * (np.cos(phi)[:, None] * u + np.sin(phi)[:, None] * v)
+    ax.plot(*arc.T, color=color, lw=lw)
+    tangent = np.sign(angle) * (-np.sin(phi[-1]) * u + np.cos(phi[-1]) * v)
+    ax.quiver(*arc[-1], *(0.22 * tangent), color=color, lw=lw, arrow_length_ratio=0.9, normalize=False)
+
+
+def plot_lock_nudges(seq="xyz", base=(0.0, 90.0, 0.0), nudge=30.0, size=(13.0, 4.6), view=(28, -55),
+                     angle_names=("α", "β", "γ")):
+    """The same axis, opposite effects: nudge the first angle, the third, and both, at a lock.
+
+    Three panels: the object at ``base`` (a grey ghost) and after adding ``nudge`` to
+    the first written angle, to the third, and to both. Each panel draws the world
+    rotation that the nudge amounts to, ``M_new M_base^T`` (its axis through the object
+    and a curved arrow of its angle), and the path of the left wing tip.
+
+    Parameters
+    ----------
+    seq : str
+    base : (3,) floats
+        Angles in **degrees** (a lock: the middle angle at +-90 deg or 0/180 deg).
+    nudge : float
+        Degrees added.
+    size : (w, h) inches
+    view : (elev, azim)
+
+    Returns
+    -------
+    fig : matplotlib.figure.Figure
+    turns : list of (axis (3,), angle) pairs
+        The world rotation of each panel (angle in rad, ``>= 0``; axis ``None`` when the
+        object does not move).
+    """
+    from ..rotations import axis_angle_from_matrix
+    from .spatial import draw_frame, setup_3d
+    from .style import COLORS as C
+    from .style import use_style
+
+    base_r = np.deg2rad(np.asarray(base, float))
+    d = np.deg2rad(nudge)
+    M0 = matrix_from_euler(base_r, seq)
+    plane = airplane_mesh(0.9)
+    ghost = (list(plane[0]), ["#c8c8c8"] * len(plane[0]))
+    a, _, c = angle_names
+    cases = [(f"{a} + {nudge:g}°", [d, 0, 0]), (f"{c} + {nudge:g}°", [0, 0, d]),
+             (f"{a} and {c} + {nudge:g}°", [d, 0, d])]
+    import matplotlib.pyplot as plt
+
+    use_style()
+    fig = plt.figure(figsize=size, layout="none")     # constrained layout cuts the titles of 3-D axes
+    fig.subplots_adjust(left=0.0, right=1.0, bottom=0.0, top=0.9, wspace=0.0)
+    axes = [fig.add_subplot(1, 3, k + 1, projection="3d") for k in range(3)]
+    turns = []
+    reference = None
+    for ax, (name, dd) in zip(axes, cases):
+        setup_3d(ax, lim=0.95, view=view)
+        ax.set_box_aspect((1, 1, 1), zoom=1.25)
+        ax.set_axis_off()                  # the world frame drawn below labels the axes
+        draw_frame(ax, np.eye(3), length=1.0, lw=1.5, alpha=0.6)
+        draw_mesh(ax, ghost, M0, alpha=0.35, lw=0.3)
+        M1 = matrix_from_euler(base_r + np.asarray(dd), seq)
+        draw_mesh(ax, plane, M1)
+        axis, angle = axis_angle_from_matrix(M1 @ M0.T)
+        angle = float(angle)
+        if angle < 1e-9:
+            turns.append((None, 0.0))
+            ax.set_title(f"{name}: no motion at all", fontsize=14, color=LOCK_COLOR)
+            continue
+        turns.append((axis, angle))
+        if reference is None:          # the first turn's axis, pointing along the positive world axis
+            reference = axis * np.sign(axis[np.argmax(np.abs(axis))])
+        signed = angle if axis @ reference > 0 else -angle
+        k = int(np.argmax(np.abs(reference)))
+        where = f"world {'xyz'[k]}" if abs(abs(reference[k]) - 1) < 1e-9 else "the same world axis"
+        ax.plot(*np.array([-1.15 * reference, 1.15 * reference]).T, color=C["black"], lw=2.0, ls="--")
+        _turn_arrow(ax, reference, signed, radius=0.7, height=0.55, color=C["black"], lw=3.0)
+        turn = f"{np.rad2deg(signed):+.0f}°".replace("-", "−")
+        ax.set_title(f"{name}: {turn} about {where}", fontsize=14)
+    return fig, turns

@@ -19,10 +19,15 @@ __all__ = [
     "f_mesh",
     "MeshArtist",
     "draw_mesh",
+    "ghost_mesh",
     "draw_sphere",
     "sphere_path",
     "PathArtist",
     "draw_path",
+    "view_basis",
+    "project_view",
+    "draw_sphere_view",
+    "plot_sphere_paths_view",
 ]
 
 
@@ -176,6 +181,12 @@ def draw_mesh(ax, mesh, R=np.eye(3), origin=(0, 0, 0), **kwargs):
     return MeshArtist(ax, faces, colors, R, origin, **kwargs)
 
 
+def ghost_mesh(mesh, color="#b0b0b0"):
+    """The same faces in one flat colour: draw it with a low ``alpha`` as a ghost of another pose."""
+    faces, _ = mesh
+    return list(faces), [color] * len(faces)
+
+
 def draw_sphere(ax, radius=1.0, n=13, color=COLORS["grey"], alpha=0.25, lw=0.6):
     """A wireframe sphere (meridians and parallels) as a backdrop for paths."""
     u = np.linspace(0, 2 * np.pi, 2 * n + 1)
@@ -218,3 +229,124 @@ class PathArtist:
 def draw_path(ax, points, **kwargs):
     """Draw a path of points ``(T, 3)`` (e.g. from :func:`sphere_path`); see :class:`PathArtist`."""
     return PathArtist(ax, points, **kwargs)
+
+
+# --------------------------------------------------------------------------------------
+# The sphere seen straight along one direction (2-D, orthographic): a great circle about
+# that direction is the outline, so a path along it shows as an arc, not as a line.
+# --------------------------------------------------------------------------------------
+
+def view_basis(normal, up=(0.0, 0.0, 1.0)):
+    """Screen axes of an orthographic camera on the ``normal`` side looking at the origin.
+
+    Parameters
+    ----------
+    normal : (3,) array_like
+        Direction from the origin towards the viewer (any length).
+    up : (3,) array_like
+        World direction that should point up on the screen (its part perpendicular to
+        ``normal``; another axis is used when it is parallel to ``normal``).
+
+    Returns
+    -------
+    right, screen_up, toward : ndarray (3,)
+        A right-handed orthonormal basis: ``right x screen_up = toward``.
+    """
+    toward = np.asarray(normal, float)
+    toward = toward / np.linalg.norm(toward)
+    u = np.asarray(up, float)
+    u = u - (u @ toward) * toward
+    if np.linalg.norm(u) < 1e-9:
+        alt = np.eye(3)[int(np.argmin(np.abs(toward)))]
+        u = alt - (alt @ toward) * toward
+    screen_up = u / np.linalg.norm(u)
+    right = np.cross(screen_up, toward)
+    return right, screen_up, toward
+
+
+def project_view(points, normal, up=(0.0, 0.0, 1.0)):
+    """Orthographic projection of points ``(..., 3)`` for the camera of :func:`view_basis`.
+
+    Returns ``xy (..., 2)`` screen coordinates and ``depth (...)`` (positive towards the viewer).
+    """
+    right, screen_up, toward = view_basis(normal, up)
+    P = np.asarray(points, float)
+    return np.stack([P @ right, P @ screen_up], axis=-1), P @ toward
+
+
+def draw_sphere_view(ax, normal, up=(0.0, 0.0, 1.0), radius=1.0, n=13, color=COLORS["grey"], alpha=0.35, lw=0.8):
+    """The sphere of :func:`draw_sphere` seen along ``-normal`` on 2-D axes: its outline and the
+    front halves of its meridians and parallels. Returns the list of lines."""
+    u = np.linspace(0, 2 * np.pi, 2 * n + 1)
+    v = np.linspace(0, np.pi, n + 1)
+    fine = np.linspace(0, 2 * np.pi, 181)
+    half = np.linspace(0, np.pi, 91)
+    curves = [np.stack([np.cos(a) * np.sin(half), np.sin(a) * np.sin(half), np.cos(half)], -1) for a in u]
+    curves += [np.stack([np.cos(fine) * np.sin(b), np.sin(fine) * np.sin(b), np.full_like(fine, np.cos(b))], -1)
+               for b in v[1:-1]]
+    lines = []
+    for c in curves:
+        xy, depth = project_view(radius * c, normal, up)
+        xy = np.where((depth >= 0)[:, None], xy, np.nan)
+        lines += ax.plot(xy[:, 0], xy[:, 1], color=color, alpha=alpha, lw=lw)
+    lines += ax.plot(radius * np.cos(fine), radius * np.sin(fine), color=color, lw=1.6 * lw, alpha=min(1, 2 * alpha))
+    return lines
+
+
+def plot_sphere_paths_view(ax, paths, normal, up=(0.0, 0.0, 1.0), points=(), margin=0.1, title=None,
+                           axis_names=None, crop=True):
+    """Paths on the unit sphere seen straight along ``-normal`` (2-D), cropped to where they are.
+
+    Use it to look at a path on a great circle about ``normal`` from the front: the great
+    circle is the sphere's outline, so the path along it shows as an arc and any other
+    path as a curve inside it.
+
+    Parameters
+    ----------
+    ax : matplotlib Axes (2-D)
+    paths : mapping label -> ((T, 3) points, style dict)
+        Style keywords for ``ax.plot`` (``color``, ``ls``, ``lw``...).
+    normal, up : (3,)
+        See :func:`view_basis`.
+    points : sequence of ((3,) point, marker, label)
+        Single points (start, end, midpoints...), drawn in black.
+    margin : float
+        Added around the bounding box of the paths and points (sphere radii).
+    axis_names : (str, str), optional
+        Labels of the screen axes (e.g. ``("world y", "world z")``).
+    crop : bool
+        Limit the axes to the paths (``False``: the whole sphere).
+
+    Returns
+    -------
+    dict
+        ``xy`` and ``depth`` of each path (by label), for reading values off.
+    """
+    ax.grid(False)
+    draw_sphere_view(ax, normal, up)
+    out = {}
+    boxes = []
+    for label, (pts, style) in paths.items():
+        xy, depth = project_view(pts, normal, up)
+        ax.plot(xy[:, 0], xy[:, 1], label=label, **{"lw": 2.8, **style})
+        out[label] = {"xy": xy, "depth": depth}
+        boxes.append(xy)
+    for p, marker, label in points:
+        xy, _ = project_view(np.asarray(p, float)[None], normal, up)
+        ax.plot(xy[:, 0], xy[:, 1], marker, color="k", ms=11, linestyle="none", label=label)
+        boxes.append(xy)
+    ax.set_aspect("equal")
+    if crop and boxes:
+        allxy = np.concatenate(boxes)
+        lo, hi = allxy.min(axis=0) - margin, allxy.max(axis=0) + margin
+        ax.set_xlim(lo[0], hi[0])
+        ax.set_ylim(lo[1], hi[1])
+    else:
+        ax.set_xlim(-1.05, 1.05)
+        ax.set_ylim(-1.05, 1.05)
+    if axis_names:
+        ax.set_xlabel(axis_names[0])
+        ax.set_ylabel(axis_names[1])
+    if title:
+        ax.set_title(title)
+    return out
