@@ -75,13 +75,68 @@ def test_nearest_rotation_checker():
     assert res.status == "error" and "KeyError" in res.message and "Traceback" not in res.message
 
 
-def test_lerp_determinant_checker():
-    _passes(XM.check_lerp_determinant(lambda d, t: 1 - 2 * t * (1 - t) * (1 - np.cos(d))))
-    _passes(XM.check_lerp_determinant(lambda d, t: ((1 - t) + t * np.cos(d)) ** 2 + (t * np.sin(d)) ** 2))
-    _stubbed(XM.check_lerp_determinant)
-    _fails(XM.check_lerp_determinant(lambda d, t: (1 - t) + t * np.cos(d)), "diagonal entry")
-    _fails(XM.check_lerp_determinant(lambda d, t: 1 - t * (1 - t) * (1 - np.cos(d))), "factor 2")
-    _fails(XM.check_lerp_determinant(lambda d, t: 1 - 2 * t * (1 - t) * (1 - np.cos(np.deg2rad(d)))), "radians")
+def polar_time_ok(delta, s):
+    if delta == 0:
+        return s                                   # equal keys: the limit of the formula
+    return np.sin(s * delta) / (np.sin(s * delta) + np.sin((1 - s) * delta))
+
+
+def _turned(delta, t):
+    from kinlab import interpolation as I
+
+    return float(R.angle_between(np.eye(3), I.polar_lerp(np.eye(3), rotation_y(delta), t)))
+
+
+def test_polar_time_checker_accepts_any_correct_method():
+    _passes(XM.check_polar_time(polar_time_ok))
+    _stubbed(XM.check_polar_time)
+    assert XM.check_polar_time.reference is None       # checked by its property: no hidden solution
+
+    def tan_form(delta, s):                           # the same inverse before simplifying
+        if delta == 0:
+            return s
+        ts = np.tan(s * delta)
+        return ts / (np.sin(delta) + ts * (1 - np.cos(delta)))
+
+    _passes(XM.check_polar_time(tan_form))
+
+    def bisection(delta, s):                          # solving phi(t) = s delta numerically is fine too
+        lo, hi = 0.0, 1.0
+        for _ in range(80):
+            mid = (lo + hi) / 2
+            lo, hi = (mid, hi) if _turned(delta, mid) < s * delta else (lo, mid)
+        return (lo + hi) / 2
+
+    _passes(XM.check_polar_time(bisection))
+
+
+def test_polar_time_checker_catches_typical_mistakes():
+    _fails(XM.check_polar_time(lambda d, s: s), "case 1", "constant speed")
+    _fails(XM.check_polar_time(lambda d, s: _turned(d, s) / d if d else s), "case 1", "forward map")
+    _fails(XM.check_polar_time(lambda d, s: 1 - polar_time_ok(d, s)), "case 1", "wrong key")
+    _fails(XM.check_polar_time(lambda d, s: polar_time_ok(np.deg2rad(d), s) if d else s), "case 1", "radians")
+    with np.errstate(invalid="ignore", divide="ignore"):
+        res = XM.check_polar_time(lambda d, s: np.sin(s * d) / (np.sin(s * d) + np.sin((1 - s) * d)))
+    _fails(res, "equal keys", "nan", "limit")
+    _fails(XM.check_polar_time(lambda d, s: 2.0), "outside [0, 1]")
+    _fails(XM.check_polar_time(lambda d, s: [s, s]), "shape (2,)")
+    _fails(XM.check_polar_time(lambda d, s: None), "return")
+    _fails(XM.check_polar_time(lambda d, s: "0.5"), "text")
+
+
+def test_polar_time_property_against_slerp():
+    """The re-timed polar lerp is slerp (the reason the exercise matters): seeded pairs about any axis."""
+    from kinlab import interpolation as I
+
+    rng = np.random.default_rng(4)
+    for _ in range(20):
+        R1 = R.random_matrices((), rng)
+        R2 = R1 @ R.matrix_from_axis_angle(rng.normal(size=3), rng.uniform(0.1, 3.0))
+        delta = float(R.angle_between(R1, R2))
+        s = float(rng.uniform(0, 1))
+        q = I.slerp(R.quaternion_from_matrix(R1), R.quaternion_from_matrix(R2), s)
+        got = I.polar_lerp(R1, R2, polar_time_ok(delta, s))
+        assert R.angle_between(got, R.matrix_from_quaternion(q)) < 1e-9
 
 
 # ---- 05: Euler angles to matrix ------------------------------------------------------

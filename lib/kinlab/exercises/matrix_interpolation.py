@@ -1,19 +1,19 @@
 """Checkers for notebook 04 (interpolating rotation matrices).
 
 * :func:`check_nearest_rotation` -- the rotation closest to a matrix (polar factor, SVD)
-* :func:`check_lerp_determinant` -- the determinant of the lerp of two rotations about y
+* :func:`check_polar_time` -- re-time the polar lerp: the t at which it has turned a given fraction
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from ..interpolation import lerp_matrices
-from ..rotations import matrix_from_axis_angle, nearest_rotation, random_matrices
+from ..interpolation import lerp_matrices, polar_lerp
+from ..rotations import angle_between, matrix_from_axis_angle, nearest_rotation, random_matrices
 from ..transforms import rotation_y
-from ._core import Case, compare_allclose, make_checker
+from ._core import Case, compare_allclose, make_checker, not_numbers
 
-__all__ = ["check_nearest_rotation", "check_lerp_determinant"]
+__all__ = ["check_nearest_rotation", "check_polar_time"]
 
 
 def _nearest_reference(M):
@@ -72,39 +72,86 @@ check_nearest_rotation = make_checker(
 )
 
 
-def _det_reference(delta, t):
-    return float(np.linalg.det(lerp_matrices(np.eye(3), rotation_y(delta), t)))
+# ---- Exercise 2: re-time the polar lerp ------------------------------------------------
+# No reference solution: the answer t is checked by what it must do (the polar lerp at t
+# has turned s * delta), so nothing here prints or encodes the formula.
+
+def _turned(delta, t):
+    """Angle (rad) the polar lerp from R_y(0) to R_y(delta) has turned at parameter t."""
+    return float(angle_between(np.eye(3), polar_lerp(np.eye(3), rotation_y(delta), t)))
 
 
-def _det_hints(case, expected, got):
-    delta, t = case.args
-    try:
-        g = float(got)
-    except (TypeError, ValueError):
-        return None
-    if np.isclose(g, _det_reference(np.deg2rad(delta), t), atol=1e-9) and not np.isclose(g, expected):
-        return "delta is in radians (np.cos takes radians); don't convert it from degrees"
-    if np.isclose(g, (1 - t) + t * np.cos(delta), atol=1e-9):
-        return ("that is only a diagonal entry; the xz-block is [[a, b], [-b, a]] with"
-                " a = (1-t) + t cos(delta), b = t sin(delta): its determinant is a^2 + b^2")
-    if np.isclose(g, 1 - t * (1 - t) * (1 - np.cos(delta)), atol=1e-9):
-        return "close: expand a^2 + b^2 again, the t(1-t) term has a factor 2"
+def _forward_fraction(delta, s):
+    """How far (fraction of delta) the polar lerp has turned at t = s: a typical mix-up."""
+    return _turned(delta, s) / delta
+
+
+def _polar_time_verify(case, got):
+    delta, s = case.args
+    why = not_numbers(got)
+    if why is not None:
+        return why
+    g = np.asarray(got, dtype=float)
+    if g.shape != ():
+        return f"expected one number t, got an array of shape {g.shape}"
+    t = float(g)
+    if not np.isfinite(t):
+        return f"the result is {t}: a division by zero?"
+    if not -1e-12 <= t <= 1 + 1e-12:
+        return f"t = {t:.6g} is outside [0, 1], where the lerp runs from one key to the other"
+    turned, want = _turned(delta, t), s * delta
+    if abs(turned - want) > 1e-7:
+        return (f"at t = {t:.6g} the polar lerp has turned {np.rad2deg(turned):.4f} deg,"
+                f" but s * delta = {np.rad2deg(want):.4f} deg")
     return None
 
 
-check_lerp_determinant = make_checker(
-    _det_reference,
+def _polar_time_hints(case, expected, got):
+    delta, s = case.args
+    try:
+        t = float(np.asarray(got, dtype=float))
+    except (TypeError, ValueError):
+        return None
+    if not np.isfinite(t):
+        if delta == 0:
+            return ("the keys are equal here (delta = 0), so your formula divides 0 by 0; every t gives"
+                    " the same rotation: return the limit of your formula as delta -> 0")
+        return "look for a division that can be 0 inside [0, 1] or a tan of 90 deg"
+    if np.isclose(t, s, atol=1e-9):
+        return ("you returned s itself: right only if the polar lerp turned at constant speed; it is slow"
+                " near the keys and fast in the middle (section 5), so t and s differ")
+    if delta > 0 and np.isclose(t, _forward_fraction(delta, s), atol=1e-7):
+        return ("you computed how far the polar lerp has turned at t = s (phi(s) / delta): that is the"
+                " forward map. The exercise asks for its inverse: the t at which phi(t) = s * delta")
+    if delta > 0 and abs(_turned(delta, 1.0 - t) - s * delta) < 1e-7:
+        return "you measured from the wrong key: t = 0 is R_y(0), t = 1 is R_y(delta)"
+    if delta > 0 and abs(_turned(np.deg2rad(delta), t) - s * np.deg2rad(delta)) < 1e-7:
+        return "delta is already in radians (np.sin and np.cos take radians): don't convert it"
+    return None
+
+
+def _polar_time_random(rng):
+    return [Case(float(rng.uniform(0.1, 3.0)), float(rng.uniform(0.05, 0.95))) for _ in range(6)]
+
+
+check_polar_time = make_checker(
+    None,
     cases=[
-        Case(np.pi, 0.5, label="the handout's example: 180 deg apart, halfway"),
+        Case(np.deg2rad(150.0), 0.25, label="the 150 deg pair of section 5, a quarter of the way"),
         Case(np.pi / 2, 0.5, label="90 deg apart, halfway"),
-        Case(0.0, 0.3, label="equal keys"),
-        Case(2.0, 0.0, label="t = 0"),
-        Case(2.0, 1.0, label="t = 1"),
+        Case(np.deg2rad(120.0), 0.0, label="s = 0: at the first key"),
+        Case(np.deg2rad(120.0), 1.0, label="s = 1: at the second key"),
+        Case(np.deg2rad(150.0), 0.8, label="s * delta = 120 deg"),
+        Case(np.deg2rad(179.0), 0.25, label="keys 179 deg apart"),
+        Case(0.0, 0.3, label="equal keys (delta = 0)"),
     ],
-    random_cases=lambda rng: [Case(float(rng.uniform(-np.pi, np.pi)), float(rng.uniform(0, 1))) for _ in range(8)],
-    name="lerp_determinant",
-    arg_names=["delta", "t"],
-    hint="write the lerp's xz-block [[a, b], [-b, a]] and take its determinant; the y row is (0, 1, 0)",
-    hints=_det_hints,
-    doc="Check lerp_determinant(delta, t) = det((1-t) R_y(0) + t R_y(delta)), delta in radians.",
+    random_cases=_polar_time_random,
+    name="polar_time",
+    arg_names=["delta", "s"],
+    verify=_polar_time_verify,
+    hint=("set phi(t) = s * delta in the formula for phi(t) of section 5 and solve for t"
+          " (tan of both sides, then collect the terms in t)"),
+    hints=_polar_time_hints,
+    doc=("Check polar_time(delta, s): the t at which the polar lerp from R_y(0) to R_y(delta) has turned"
+         " s * delta (delta in radians, 0 <= delta < pi, 0 <= s <= 1). Checked by its property, no reference."),
 )
