@@ -53,7 +53,8 @@ def test_gimbal_sweep_animation():
     assert anim.n_frames == 8 and list(anim.phase) == [0] * 4 + [1] * 4
     assert np.all(anim.angles[:, :4, 2] == 0) and np.all(anim.angles[:, 4:, 0] == 0)
     np.testing.assert_allclose(anim.angles[:, :, 1], [[np.pi / 2] * 8, [np.pi / 4] * 8])
-    assert "locked" in anim.figure.axes[0].get_title()
+    assert "locked" in anim.figure.axes[0].get_title() and "from the lock" in anim.figure.axes[1].get_title()
+    np.testing.assert_allclose(anim.marker, P.wing_tip(0.66))
     png = anim.png()
     assert apng_frame_count(png) >= 6
 
@@ -68,6 +69,9 @@ def test_lock_nudges_same_axis_opposite_sign():
     titles = [ax.get_title() for ax in fig.axes]
     assert "−30° about world z" in titles[0] and "+30° about world z" in titles[1]
     assert "no motion" in titles[2]
+    matplotlib.pyplot.close(fig)
+    fig, _ = P.plot_lock_nudges("XYZ", base=(0, 90, 0), title="moving X-Y-Z")
+    assert fig._suptitle.get_text() == "moving X-Y-Z"
     matplotlib.pyplot.close(fig)
 
 

@@ -119,7 +119,7 @@ def _polar_time_hints(case, expected, got):
         return "look for a division that can be 0 inside [0, 1] or a tan of 90 deg"
     if np.isclose(t, s, atol=1e-9):
         return ("you returned s itself: right only if the polar lerp turned at constant speed; it is slow"
-                " near the keys and fast in the middle (section 5), so t and s differ")
+                " near the keys and fast in the middle (notebook 04, section 7), so t and s differ")
     if delta > 0 and np.isclose(t, _forward_fraction(delta, s), atol=1e-7):
         return ("you computed how far the polar lerp has turned at t = s (phi(s) / delta): that is the"
                 " forward map. The exercise asks for its inverse: the t at which phi(t) = s * delta")
@@ -137,7 +137,7 @@ def _polar_time_random(rng):
 check_polar_time = make_checker(
     None,
     cases=[
-        Case(np.deg2rad(150.0), 0.25, label="the 150 deg pair of section 5, a quarter of the way"),
+        Case(np.deg2rad(150.0), 0.25, label="the 150 deg pair of section 7, a quarter of the way"),
         Case(np.pi / 2, 0.5, label="90 deg apart, halfway"),
         Case(np.deg2rad(120.0), 0.0, label="s = 0: at the first key"),
         Case(np.deg2rad(120.0), 1.0, label="s = 1: at the second key"),
@@ -149,7 +149,7 @@ check_polar_time = make_checker(
     name="polar_time",
     arg_names=["delta", "s"],
     verify=_polar_time_verify,
-    hint=("set phi(t) = s * delta in the formula for phi(t) of section 5 and solve for t"
+    hint=("set phi(t) = s * delta in the formula for phi(t) of section 7 and solve for t"
           " (tan of both sides, then collect the terms in t)"),
     hints=_polar_time_hints,
     doc=("Check polar_time(delta, s): the t at which the polar lerp from R_y(0) to R_y(delta) has turned"

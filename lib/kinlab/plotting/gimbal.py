@@ -162,7 +162,7 @@ class GimbalArtist:
     ----------
     rings, axles : lists of 3 Line3D (outer, middle, inner)
     labels : list of 3 Text3D, the angle driving each ring at the tip of its axle
-    status : Text (2-D, top of the axes): distance from the lock
+    status : Text (2-D, bottom of the axes): distance from the lock (short: it fits a small panel)
     mesh : MeshArtist
     lock_distance : float
         Radians from the middle angle to the nearest lock, after the last update.
@@ -230,10 +230,10 @@ class GimbalArtist:
         self.mesh.update(g["matrix"])
         d = np.rad2deg(self.lock_distance)
         if self.locked:
-            self.status.set_text(f"GIMBAL LOCK: inner and outer axes {d:.1f}° apart")
+            self.status.set_text(f"GIMBAL LOCK: axes {d:.1f}° apart")
             self.status.set_color(LOCK_COLOR)
         else:
-            self.status.set_text(f"middle angle {d:.1f}° from gimbal lock")
+            self.status.set_text(f"{d:.1f}° from gimbal lock")
             self.status.set_color(COLORS["black"])
         return self
 
@@ -327,12 +327,14 @@ class GimbalSweepAnimation:
         The angles of every panel at every frame (rad).
     paths : list of (first, third)
         :func:`sweep_paths` of each panel.
+    marker : ndarray (3,)
+        The traced point (the left wing tip), body coordinates.
     phase : ndarray (F,) of int
         0 while the first angle sweeps, 1 while the third one does.
     """
 
     def __init__(self, seq="xyz", middles=(np.pi / 2, np.pi / 4), sweep=np.deg2rad(80.0), base=(0.0, 0.0),
-                 n=16, size=(6.6, 3.9), dpi=100, interval=140, angle_names=("α", "β", "γ")):
+                 n=12, size=(6.6, 3.9), dpi=100, interval=170, angle_names=("α", "β", "γ")):
         from .style import widget_figure
 
         parse_euler_sequence(seq)
@@ -376,7 +378,7 @@ class GimbalSweepAnimation:
             self.artists.append(art)
             self._heads.append(head)
             self._traces += [l1, l2]
-        self._marker = marker
+        self.marker = marker
         self._title = fig.text(0.5, 0.985, "", ha="center", va="top", fontsize=14, fontweight="bold")
         fig.legend(handles=self._traces[:2], loc="lower center", ncol=2, fontsize=11, frameon=False,
                    title="path of the left wing tip", title_fontsize=11, bbox_to_anchor=(0.5, 0.0))
@@ -389,7 +391,7 @@ class GimbalSweepAnimation:
     def _set_frame(self, f):
         for p, art in enumerate(self.artists):
             art.update(self.angles[p, f])
-            tip = matrix_from_euler(self.angles[p, f], self.seq) @ self._marker
+            tip = matrix_from_euler(self.angles[p, f], self.seq) @ self.marker
             self._heads[p].set_data_3d([tip[0]], [tip[1]], [tip[2]])
         k = 0 if self.phase[f] == 0 else 2
         other = 2 - k
@@ -429,8 +431,8 @@ def _turn_arrow(ax, axis, angle, radius=0.55, height=0.75, color="k", lw=2.5):
     ax.quiver(*arc[-1], *(0.22 * tangent), color=color, lw=lw, arrow_length_ratio=0.9, normalize=False)
 
 
-def plot_lock_nudges(seq="xyz", base=(0.0, 90.0, 0.0), nudge=30.0, size=(13.0, 4.6), view=(28, -55),
-                     angle_names=("α", "β", "γ")):
+def plot_lock_nudges(seq="xyz", base=(0.0, 90.0, 0.0), nudge=30.0, size=(13.0, 4.8), view=(28, -55),
+                     angle_names=("α", "β", "γ"), title=None):
     """The same axis, opposite effects: nudge the first angle, the third, and both, at a lock.
 
     Three panels: the object at ``base`` (a grey ghost) and after adding ``nudge`` to
@@ -447,6 +449,8 @@ def plot_lock_nudges(seq="xyz", base=(0.0, 90.0, 0.0), nudge=30.0, size=(13.0, 4
         Degrees added.
     size : (w, h) inches
     view : (elev, azim)
+    title : str, optional
+        A title over the three panels.
 
     Returns
     -------
@@ -472,7 +476,9 @@ def plot_lock_nudges(seq="xyz", base=(0.0, 90.0, 0.0), nudge=30.0, size=(13.0, 4
 
     use_style()
     fig = plt.figure(figsize=size, layout="none")     # constrained layout cuts the titles of 3-D axes
-    fig.subplots_adjust(left=0.0, right=1.0, bottom=0.0, top=0.9, wspace=0.0)
+    fig.subplots_adjust(left=0.0, right=1.0, bottom=0.0, top=0.84 if title else 0.9, wspace=0.0)
+    if title:
+        fig.suptitle(title, y=0.985)
     axes = [fig.add_subplot(1, 3, k + 1, projection="3d") for k in range(3)]
     turns = []
     reference = None
