@@ -128,9 +128,17 @@ def test_notebook_committed_with_outputs_and_counts(path):
     assert md and "".join(md[0]["source"]).lstrip().startswith("# "), "first cell is the title"
 
 
-def test_no_shared_mocap_file_is_committed(mocap_dir):
-    shared = {hashlib.sha256(p.read_bytes()).hexdigest()
-              for p in list(mocap_dir.glob("*.a[sm][fc]")) + list(mocap_dir.glob("more/*.a[sm][fc]"))}
+def test_only_the_three_top_level_cmu_clips_are_committed(mocap_dir):
+    """The harder clips of ../shared/mocap/more stay out; the top-level ones only in kinlab/data/cmu."""
+    def digest(p):
+        return hashlib.sha256(p.read_bytes()).hexdigest()
+
+    more = {digest(p) for p in mocap_dir.glob("more/*.a[sm][fc]")}
+    top = {digest(p) for p in mocap_dir.glob("*.a[sm][fc]")}
     files = subprocess.run(["git", "ls-files", "-z"], cwd=REPO, capture_output=True, text=True).stdout.split("\0")
-    ours = {hashlib.sha256((REPO / f).read_bytes()).hexdigest() for f in files if f and (REPO / f).is_file()}
-    assert not shared & ours, "a file from ../shared/mocap is committed: tests must read ../shared instead"
+    ours = {f: digest(REPO / f) for f in files if f and (REPO / f).is_file()}
+    assert not more & set(ours.values()), "a file from ../shared/mocap/more is committed: tests read ../shared"
+    for f, h in ours.items():
+        if h in top:
+            assert f.startswith("lib/kinlab/data/cmu/"), f"{f} copies a CMU clip outside the bundled data folder"
+    assert top <= set(ours.values()), "the three top-level CMU clips are bundled in lib/kinlab/data/cmu"
