@@ -82,7 +82,7 @@ def test_arm_steps_figure_panels_and_labels():
     boxes = [t.get_text() for t in axes[6].texts if t.get_text().startswith("A:")]
     assert boxes == [r"A: $T(\mathbf{T}) R(u) T(-\mathbf{p}) T(\mathbf{q}) R(v) T(-\mathbf{r})$" "\n"
                      r"B: $T(\mathbf{T}) R(u) T(-\mathbf{p})$"]
-    assert axes[4].get_xlabel() == "x (units)" and axes[4].get_ylabel() == "y (units)"
+    assert axes[4].get_xlabel() == "x [units]" and axes[4].get_ylabel() == "y [units]"
     assert axes[7].get_legend() is not None
 
 
@@ -92,7 +92,7 @@ def test_arm_steps_animation_frames_end_at_the_finished_arm():
     n = len(list(anim.new_frame_seq()))
     assert n == 1 + 6 * 4
     anim._func(n - 1)
-    A_patch = anim._fig.axes[0].patches[1]
+    A_patch = anim.scene.arm.A.patch
     M_A = arm.forearm_matrix(T, u, v)
     np.testing.assert_allclose(A_patch.get_xy()[:-1], transform_points(M_A, arm.FOREARM), atol=1e-12)
     html = P.animation_html(anim)

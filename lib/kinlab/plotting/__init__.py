@@ -17,6 +17,10 @@ Submodules, all re-exported here:
 * :mod:`.chains`  planar chains, reachable regions and targets for the IK figures
 * :mod:`.heading` root paths with heading arrows, headings over time, the wash overview (notebook 10)
 * :mod:`.metrics` distance matrices with transition candidates, foot contacts (notebook 11)
+* :mod:`.conventions` the conventions card's figures (notebook 00)
+* :mod:`.quaternion_figures` figures of notebooks 07-09: the double cover, Jacobians,
+  speed profiles, the slerp sphere views
+* :mod:`.blit` fast animated PNGs: the static part drawn once, only what moves redrawn
 
 Functions return the artists they create so that widgets can move them in place
 (``set_data``, ``set_verts``) instead of re-plotting.
@@ -33,3 +37,6 @@ from .skeleton import *  # noqa: F401,F403
 from .chains import *  # noqa: F401,F403
 from .heading import *  # noqa: F401,F403
 from .metrics import *  # noqa: F401,F403
+from .conventions import *  # noqa: F401,F403
+from .quaternion_figures import *  # noqa: F401,F403
+from .blit import *  # noqa: F401,F403

@@ -28,6 +28,7 @@ __all__ = [
     "SpherePictureArtist",
     "draw_sphere_interpolation",
     "view_facing",
+    "view_of_path",
     "lerp_marker_points",
     "InterpolationPathsArtist",
     "draw_interpolation_paths",
@@ -218,7 +219,8 @@ class InterpolationPathsArtist:
         self.marker = np.asarray(marker, float)
         self.methods = tuple(methods)
         self.samples = np.linspace(0.0, 1.0, samples)
-        self.ticks = np.linspace(0.0, 1.0, ticks)
+        # evenly spaced t strictly between the keys (the keys have their own stars)
+        self.ticks = np.linspace(0.0, 1.0, ticks)[1:-1]
         draw_sphere(ax, radius=float(np.linalg.norm(self.marker)), n=wire, alpha=0.15)
         self.lines, self.tick_pts, self.heads = {}, {}, {}
         line_style = {"lerp": dict(ls="--", lw=2.4), "nlerp": dict(ls="-", lw=5.0, alpha=0.45),
@@ -230,11 +232,28 @@ class InterpolationPathsArtist:
             (self.lines[m],) = ax.plot([], [], [], color=c, label=_LABELS[m], **line_style[m])
             (self.tick_pts[m],) = ax.plot([], [], [], ls="none", color=c, **tick_style[m])
             (self.heads[m],) = ax.plot([], [], [], "o", color=c, ms=12, mec="k", mew=1.0)
-        (self.key_pts,) = ax.plot([], [], [], "k*", ms=15, label="keys")
-        self.key_text = [ax.text(0, 0, 0, s, fontsize=14, ha="left", va="bottom") for s in ("$q_1$", "$q_2$")]
+        (self.key_pts,) = ax.plot([], [], [], "k*", ms=15, label="keys", zorder=10)
+        self.key_text = [ax.text(0, 0, 0, s, fontsize=14, ha="center", va="center") for s in ("$q_1$", "$q_2$")]
+        self.legend = None
         if legend:
-            ax.legend(loc="upper left", fontsize=11)
+            self.legend = ax.legend(handles=self.legend_handles(), loc="upper left", fontsize=11)
         self.update(q1, q2, t, shortest)
+
+    def legend_handles(self, t=None):
+        """Legend entries: each method (line and its evenly spaced dots), the keys, and the
+        big dots of the current ``t``."""
+        from matplotlib.lines import Line2D
+
+        out = []
+        for m in self.methods:
+            ln, tk = self.lines[m], self.tick_pts[m]
+            out.append(Line2D([], [], color=ln.get_color(), ls=ln.get_linestyle(), lw=min(ln.get_linewidth(), 3.0),
+                              alpha=ln.get_alpha(), marker=tk.get_marker(), ms=tk.get_markersize(),
+                              mfc=tk.get_markerfacecolor(), mec=tk.get_markeredgecolor(), label=_LABELS[m]))
+        out.append(Line2D([], [], ls="none", marker="*", color="k", ms=15, label="keys $q_1$, $q_2$"))
+        at = "the current t" if t is None else f"t = {t:g}"
+        out.append(Line2D([], [], ls="none", marker="o", ms=12, mfc=COLORS["grey"], mec="k", label=f"position at {at}"))
+        return out
 
     def _paths(self, q1, q2, t, shortest):
         out = {}
@@ -268,13 +287,36 @@ class InterpolationPathsArtist:
             self.points[m] = P[-1]
         ends = _Q.rotate(np.stack([q1, q2]), self.marker, normalize=True)
         self.key_pts.set_data_3d(*ends.T)
-        for txt, p in zip(self.key_text, ends):
-            txt.set_position((1.2 * p[0], 1.2 * p[1]))
-            txt.set_3d_properties(1.2 * p[2] + 0.05, None)
+        # labels outside the sphere, pushed away from the other key so that they never overlap
+        for k, (txt, p) in enumerate(zip(self.key_text, ends)):
+            away = p - ends[1 - k]
+            away = away / np.linalg.norm(away) if np.linalg.norm(away) > 1e-9 else np.zeros(3)
+            lab = 1.22 * p + 0.16 * away
+            txt.set_position((lab[0], lab[1]))
+            txt.set_3d_properties(lab[2], None)
         qq2 = -q2 if self.flipped else q2
         # slerp travels 2 * Omega of rotation, Omega the S^3 angle between q1 and the q2 used
         self.travel = float(4.0 * np.arctan2(np.linalg.norm(q1 - qq2), np.linalg.norm(q1 + qq2)))
         return self
+
+
+def view_of_path(points, elevation_bias=10.0):
+    """``(elev, azim)`` in degrees of a camera that sees a path on a sphere from the front.
+
+    The camera looks from the direction of the path's mean point (so a short arc sits in
+    the middle of the sphere's disc, not on its outline; a whole circle is seen face on,
+    along its axis), raised by ``elevation_bias`` degrees so that the sphere's equator
+    does not show edge-on.
+    """
+    P = np.asarray(points, float).reshape(-1, 3)
+    P = P[np.all(np.isfinite(P), axis=-1)]
+    d = P.mean(axis=0) if len(P) else np.array([1.0, 1.0, 0.5])
+    if np.linalg.norm(d) < 1e-6:                   # a great circle through both poles: its axis
+        d = np.cross(P[0], P[len(P) // 3])
+    d = d / np.linalg.norm(d)
+    elev = float(np.degrees(np.arcsin(np.clip(d[2], -1, 1))))
+    azim = float(np.degrees(np.arctan2(d[1], d[0])))
+    return float(np.clip(elev + elevation_bias, -80, 80)), azim
 
 
 def draw_interpolation_paths(ax, q1, q2, t=0.5, shortest=True, marker=(1.0, 0.0, 0.0), title=None,
@@ -283,10 +325,14 @@ def draw_interpolation_paths(ax, q1, q2, t=0.5, shortest=True, marker=(1.0, 0.0,
 
     ``shortest=False`` skips the shortest-path flip, so keys with ``q1 . q2 < 0`` are
     joined the long way round. The lerp path uses :func:`lerp_marker_points` (it leaves the
-    sphere). Small dots mark evenly spaced values of ``t``; big dots the current ``t``.
-    Returns an :class:`InterpolationPathsArtist`.
+    sphere). Small dots mark evenly spaced values of ``t`` between the keys; big dots the
+    current ``t`` (in the legend too). ``view="path"`` turns the camera to face the slerp
+    path (:func:`view_of_path`). Returns an :class:`InterpolationPathsArtist`.
     """
     r = float(np.linalg.norm(marker))
+    if isinstance(view, str) and view == "path":
+        qs = _I.slerp(np.asarray(q1, float), np.asarray(q2, float), np.linspace(0, 1, 25), shortest=shortest)
+        view = view_of_path(_Q.rotate(qs, np.asarray(marker, float), normalize=True))
     setup_3d(ax, lim=1.1 * r, title=title, view=view)
     return InterpolationPathsArtist(ax, q1, q2, t, shortest, marker, **kwargs)
 
@@ -382,12 +428,13 @@ def pose_grid(paths: Mapping[str, np.ndarray], mesh, column_titles: Optional[Seq
 class PoseAnimation:
     """An animation of an object posed along one or more paths, rendered as an animated PNG.
 
-    One 3-D panel per path, side by side; each shows the marker's sphere, the keys
-    (optional), the object and the marker's trail so far. The static parts are drawn
-    once and every frame only redraws what moves, so even a few dozen frames render in
-    well under a second. Displaying the object in a notebook shows the animation (an
-    APNG: it plays in JupyterLab, in exported HTML and on GitHub, with no JavaScript);
-    :meth:`png` returns its bytes and :meth:`frame` one frame as a PIL image.
+    One 3-D panel per path, side by side; each shows the marker's sphere, the world axes
+    (faint, labelled inside the panel, so no label is clipped), the keys (optional), the
+    object and the marker's trail so far. The static parts are drawn once and every frame
+    only redraws what moves (:class:`~kinlab.plotting.blit.BlitRecorder`), so a few dozen
+    frames render in about a second. Displaying the object in a notebook shows the
+    animation (an APNG: it plays in JupyterLab, in exported HTML and on GitHub, with no
+    JavaScript); :meth:`png` returns its bytes and :meth:`frame` one frame as a PIL image.
 
     Parameters
     ----------
@@ -398,7 +445,10 @@ class PoseAnimation:
     marker : array_like (3,)
         The point on the object whose trail is drawn.
     t : array_like (F,), optional
-        Parameter values, shown under the panels.
+        Parameter values, shown above the panels ("t = 0.50", in the titles' font).
+    size : (w, h) inches, optional
+        Default about 3.2 in per panel; frames are drawn at ``dpi`` (default
+        :data:`~kinlab.plotting.ANIMATION_DPI`, the figures' resolution).
     key_R : ndarray (K, 3, 3), optional
         Keys, drawn as numbered points in every panel.
     titles, colors : mapping name -> str, optional
@@ -408,12 +458,14 @@ class PoseAnimation:
     """
 
     def __init__(self, paths: Mapping[str, np.ndarray], mesh, marker=(1.0, 0.0, 0.0), t=None, size=None,
-                 dpi=60, interval=100, lim=1.05, view=(22, 35), key_R=None, titles=None, colors=None,
+                 dpi=None, interval=100, lim=1.05, view=(22, 35), key_R=None, titles=None, colors=None,
                  zoom=1.0):
         from matplotlib.backends.backend_agg import FigureCanvasAgg
         from matplotlib.figure import Figure
 
-        from .style import use_style
+        from .blit import BlitRecorder
+        from .spatial import draw_frame
+        from .style import ANIMATION_DPI, use_style
 
         use_style()
         self.names = list(paths)
@@ -424,29 +476,37 @@ class PoseAnimation:
         self.t = None if t is None else np.asarray(t, float)
         self.interval = float(interval)
         self.marker = np.asarray(marker, float)
-        size = size or (3.6 * len(self.names), 4.0)
-        fig = Figure(figsize=size, dpi=dpi, layout="none")
+        n = len(self.names)
+        size = size or (3.2 * n + 0.2, 3.7 if self.t is not None else 3.4)
+        fig = Figure(figsize=size, dpi=dpi or ANIMATION_DPI, layout="none")
         FigureCanvasAgg(fig)
-        top = 0.84 if self.t is not None else 0.9
-        fig.subplots_adjust(left=0.04, right=0.97, bottom=0.03, top=top, wspace=0.1)
+        top = 1.0 - (0.75 if self.t is not None else 0.42) / size[1]
+        fig.subplots_adjust(left=0.01, right=0.99, bottom=0.01, top=top, wspace=0.02)
         self.figure = fig
         self._panels = []
-        for n, name in enumerate(self.names):
-            ax = fig.add_subplot(1, len(self.names), n + 1, projection="3d")
-            setup_3d(ax, lim=lim, view=view, title=(titles or {}).get(name, name))
-            ax.set_box_aspect((1, 1, 1), zoom=zoom)
+        title_size = 14
+        for k, name in enumerate(self.names):
+            ax = fig.add_subplot(1, n, k + 1, projection="3d")
+            setup_3d(ax, lim=lim, view=view, labels=("", "", ""))
+            ax.set_title((titles or {}).get(name, name), fontsize=title_size, pad=0)
+            ax.set_box_aspect((1, 1, 1), zoom=zoom * 1.15)
+            ax.grid(False)
+            fr = draw_frame(ax, np.eye(3), length=0.95 * lim, lw=1.0, alpha=0.45)
+            for txt in fr.texts:
+                txt.set_fontsize(12)
             color = (colors or {}).get(name, METHOD_COLORS.get(name, COLORS["blue"]))
             draw_sphere(ax, radius=float(np.linalg.norm(self.marker)), n=8, alpha=0.12)
             if key_R is not None:
-                draw_key_sequence(ax, key_R, self.marker, size=11)
+                draw_key_sequence(ax, key_R, self.marker, size=12, color=COLORS["grey"])  # not black: squad is
             trail = np.einsum("fij,j->fi", self.paths[name], self.marker)
-            (line,) = ax.plot([], [], [], color=color, lw=2.4)
-            (head,) = ax.plot([], [], [], "o", color=color, ms=7, mec="k")
+            (line,) = ax.plot([], [], [], color=color, lw=2.6)
+            (head,) = ax.plot([], [], [], "o", color=color, ms=8, mec="k")
             mesh_art = draw_mesh(ax, mesh, self.paths[name][0])
             self._panels.append((ax, name, trail, line, head, mesh_art))
-        self._label = (fig.text(0.5, 0.985, "", ha="center", va="top", fontsize=14, fontweight="bold")
+        # the frame counter in the titles' font, centred above them
+        self._label = (fig.text(0.5, 1.0 - 0.06 / size[1], "", ha="center", va="top", fontsize=title_size)
                        if self.t is not None else None)
-        self._background = None
+        self._recorder = BlitRecorder(fig, self._dynamic())
 
     def _dynamic(self):
         out = []
@@ -466,51 +526,14 @@ class PoseAnimation:
 
     def frame(self, f):
         """Frame ``f`` as a PIL RGB image."""
-        from PIL import Image
-
-        canvas = self.figure.canvas
-        if self._background is None:
-            dyn = self._dynamic()
-            for a in dyn:
-                a.set_visible(False)
-            canvas.draw()
-            self._background = canvas.copy_from_bbox(self.figure.bbox)
-            for a in dyn:
-                a.set_visible(True)
         self._set_frame(f)
-        canvas.restore_region(self._background)
-        for a in self._dynamic():
-            if hasattr(a, "do_3d_projection"):
-                a.do_3d_projection()  # Axes3D.draw would do this before drawing a 3-D collection
-            if a is self._label:
-                self.figure.draw_artist(a)
-            else:
-                a.axes.draw_artist(a)
-        w, h = canvas.get_width_height(physical=True)
-        return Image.frombuffer("RGBA", (w, h), bytes(canvas.buffer_rgba()), "raw", "RGBA", 0, 1).convert("RGB")
+        return self._recorder.frame()
 
-    def png(self, colors=128) -> bytes:
-        """The whole animation as an animated PNG (loops forever).
+    def png(self, colors=256) -> bytes:
+        """The whole animation as an animated PNG (loops forever), frames sharing one palette."""
+        from .blit import apng_bytes
 
-        Frames share one palette of ``colors`` colours (taken from the first, middle and
-        last frames), which keeps the file about three times smaller than full colour.
-        """
-        import io
-
-        from PIL import Image
-
-        frames = [self.frame(f) for f in range(self.n_frames)]
-        picks = [frames[0], frames[len(frames) // 2], frames[-1]]
-        w, h = picks[0].size
-        mosaic = Image.new("RGB", (w * len(picks), h))
-        for n, im in enumerate(picks):
-            mosaic.paste(im, (n * w, 0))
-        palette = mosaic.quantize(colors=colors, method=Image.Quantize.MEDIANCUT)
-        frames = [f.quantize(palette=palette, dither=Image.Dither.NONE) for f in frames]
-        buf = io.BytesIO()
-        frames[0].save(buf, format="PNG", save_all=True, append_images=frames[1:], duration=int(self.interval),
-                       loop=0)
-        return buf.getvalue()
+        return apng_bytes([self.frame(f) for f in range(self.n_frames)], self.interval, colors=colors)
 
     def _repr_png_(self):
         return self.png()

@@ -34,7 +34,9 @@ __all__ = [
     "draw_arm",
     "arm_limits",
     "arm_steps_figure",
+    "ArmStepsScene",
     "arm_steps_animation",
+    "arm_steps_png",
     "arm_poses_figure",
     "arm_overlay_figure",
     "workspace_figure",
@@ -60,7 +62,7 @@ F_SHAPE.setflags(write=False)
 UNITS = "units"
 
 
-def setup_2d(ax, xlim=None, ylim=None, title=None, xlabel=f"x ({UNITS})", ylabel=f"y ({UNITS})",
+def setup_2d(ax, xlim=None, ylim=None, title=None, xlabel=f"x [{UNITS}]", ylabel=f"y [{UNITS}]",
              origin=True):
     """Equal-aspect, labelled 2-D axes; thin lines through the origin when ``origin``."""
     if xlim is not None:
@@ -339,8 +341,8 @@ def arm_steps_figure(T, u, v, ncols=4, size=(15.0, 8.4)):
         ArmArtist(ax, MA[k], MB[k], legend_labels=False, fontsize=12, gap=False)
         head = "start" if s.kind == "start" else f"${s.label}$ on {' and '.join(s.moves)}"
         setup_2d(ax, xlim, ylim, title=f"{s.number}. {head}",
-                 xlabel=f"x ({UNITS})" if k >= (nrows - 1) * ncols else "",
-                 ylabel=f"y ({UNITS})" if k % ncols == 0 else "")
+                 xlabel=f"x [{UNITS}]" if k >= (nrows - 1) * ncols else "",
+                 ylabel=f"y [{UNITS}]" if k % ncols == 0 else "")
         ax.text(0.03, 0.97, f"A: {_product_label(labA)}\nB: {_product_label(labB)}", transform=ax.transAxes,
                 ha="left", va="top", fontsize=11, bbox=dict(fc="white", ec=COLORS["grey"], alpha=0.9))
     key = axes[len(steps)]
@@ -361,47 +363,150 @@ def arm_steps_figure(T, u, v, ncols=4, size=(15.0, 8.4)):
     return fig, axes, steps
 
 
-def arm_steps_animation(T, u, v, frames_per_step=3, hold=1, size=(7.0, 4.8), dpi=60, interval=220):
-    """An animation of the construction: each step played from 0 to its full amount.
+class ArmStepsScene:
+    """The arm part way through its construction: the picture shared by the step slider
+    (:class:`kinlab.widgets.ArmStepsExplorer`) and the animations of this module.
 
-    Frame ``f`` of step ``k`` poses A by ``step_k.matrix(s) @ (A after step k-1)``
-    (B likewise). Drawn on an Agg figure outside pyplot; use ``anim.to_jshtml()``.
-    Returns the ``matplotlib.animation.FuncAnimation``.
+    :meth:`show` ``(x)`` with ``x`` in ``[1, 7]`` poses the arm after ``floor(x)`` steps and
+    the fraction ``x - floor(x)`` of the next one, the pose before the step on screen
+    dashed, the step's caption as the title and the accumulated matrices of A and B in a
+    box. Only the artists in :attr:`dynamic` change.
+
+    Parameters
+    ----------
+    ax : matplotlib Axes
+    T : (2,) float
+    u, v : float
+        Knobs of the finished arm, **radians**.
+
+    Attributes
+    ----------
+    steps, MA, MB
+        The construction steps and the world matrices of A and B after each
+        (:func:`kinlab.arm.cumulative_matrices`).
+    title, box : matplotlib Text
+    arm, ghost : ArmArtist
+    dynamic : list of artists
     """
-    from matplotlib.animation import FuncAnimation
 
+    def __init__(self, ax, T, u, v, fontsize=13):
+        self.ax = ax
+        self.steps = _arm.construction_steps(np.asarray(T, float), u, v)
+        self.MA, self.MB = _arm.cumulative_matrices(self.steps)
+        setup_2d(ax, *arm_limits(self.MA, self.MB))
+        # ax.title, so that the layout leaves room for it; y given, so that drawing never moves it
+        self.title = ax.set_title(" ", fontsize=fontsize, y=1.0, pad=8)
+        self.ghost = ArmArtist(ax, self.MA[0], self.MB[0], ghost=True)
+        self.arm = ArmArtist(ax, self.MA[0], self.MB[0], gap=False, fontsize=fontsize)
+        self.box = ax.text(0.02, 0.98, "", transform=ax.transAxes, ha="left", va="top", fontsize=fontsize - 1,
+                           zorder=9, bbox=dict(fc="white", ec=COLORS["grey"], alpha=0.9))
+        ax.legend(loc="lower right", fontsize=fontsize - 2)
+        self.dynamic = sorted([self.ghost.B.patch, self.ghost.A.patch] + self.arm.artists() + [self.box, self.title],
+                              key=lambda a: a.get_zorder())     # stable: the ghost under the arm
+
+    def pose(self, x):
+        """``(M_A, M_B, k, f)`` at ``x``: ``k`` steps done, the fraction ``f`` of step ``k + 1``."""
+        n = len(self.steps)
+        x = float(np.clip(x, 1.0, n))
+        k = int(np.floor(x + 1e-9))
+        f = x - k
+        if k >= n or f < 1e-9:
+            return self.MA[k - 1], self.MB[k - 1], k, 0.0
+        a, b = self.steps[k].partial(f)
+        return a @ self.MA[k - 1], b @ self.MB[k - 1], k, f
+
+    def show(self, x):
+        """Pose every artist for the value ``x``; returns :meth:`pose`'s ``(M_A, M_B, k, f)``."""
+        M_A, M_B, k, f = self.pose(x)
+        self.arm.update_matrices(M_A, M_B)
+        before = k - 1 if f else max(k - 2, 0)          # the pose before the step on screen
+        self.ghost.update_matrices(self.MA[before], self.MB[before])
+        shown = self.steps[k] if f else self.steps[k - 1]
+        self.title.set_text(f"step {shown.number}: {shown.caption}" + (f" ({100 * f:.0f}%)" if f else ""))
+        labA = [s.label for s in self.steps[:k] if "A" in s.moves][::-1]
+        labB = [s.label for s in self.steps[:k] if "B" in s.moves][::-1]
+        self.box.set_text(f"after step {k}:\nA: $" + (" ".join(labA) or "I") + "$\nB: $"
+                          + (" ".join(labB) or "I") + "$")
+        return M_A, M_B, k, f
+
+
+def _arm_steps_schedule(n_steps, frames_per_step, hold):
+    """Values of x for an animation: each step from 0 to 1 in ``frames_per_step`` frames,
+    the finished step held ``hold`` extra frames."""
+    xs = [1.0] * (1 + hold)
+    for k in range(1, n_steps):
+        xs += [k + s for s in np.linspace(0, 1, frames_per_step + 1)[1:-1]] + [k + 1.0] * (1 + hold)
+    return xs
+
+
+def _arm_steps_figure(T, u, v, size, dpi):
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
 
     use_style()
-    steps = _arm.construction_steps(T, u, v)
-    MA, MB = _arm.cumulative_matrices(steps)
-    # a fixed layout (no layout engine): savefig then draws each frame once, not twice
-    fig = Figure(figsize=size, dpi=dpi, layout="none")
+    fig = Figure(figsize=size, dpi=dpi, layout="constrained")
     FigureCanvasAgg(fig)
-    fig.subplots_adjust(left=0.1, right=0.7, bottom=0.13, top=0.9)
-    ax = fig.add_subplot()
-    xlim, ylim = arm_limits(MA, MB)
-    setup_2d(ax, xlim, ylim, title=" ")
-    artist = ArmArtist(ax, MA[0], MB[0], fontsize=12, gap=False)
-    ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), fontsize=11)
-    schedule = [(0, 1.0)] * hold
-    for k in range(1, len(steps)):
-        schedule += [(k, s) for s in np.linspace(0, 1, frames_per_step + 1)[1:]] + [(k, 1.0)] * hold
+    return fig, ArmStepsScene(fig.add_subplot(), T, u, v)
+
+
+def arm_steps_animation(T, u, v, frames_per_step=3, hold=1, size=(7.0, 5.2), dpi=100, interval=220):
+    """The construction as a ``matplotlib.animation.FuncAnimation`` (for slides and
+    :func:`kinlab.plotting.animation_html`); the same picture as :func:`arm_steps_png`.
+
+    Each step plays from 0 to its full amount in ``frames_per_step`` frames and is then
+    held for ``hold`` frames; the animation keeps its :class:`ArmStepsScene` as
+    ``anim.scene``. For a notebook, :func:`arm_steps_png` is much faster (it redraws only
+    the arm).
+    """
+    from matplotlib.animation import FuncAnimation
+
+    fig, scene = _arm_steps_figure(T, u, v, size, dpi)
+    xs = [1.0] * hold
+    for k in range(1, len(scene.steps)):
+        xs += [k + s for s in np.linspace(0, 1, frames_per_step + 1)[1:]] + [k + 1.0] * hold
+    scene.show(1.0)
+    fig.canvas.draw()
+    fig.set_layout_engine("none")      # a fixed layout: saving then draws each frame once, not twice
 
     def frame(i):
-        k, s = schedule[i]
-        a, b = steps[k].partial(s)
-        if k == 0:
-            artist.update_matrices(MA[0], MB[0])
-        else:
-            artist.update_matrices(a @ MA[k - 1], b @ MB[k - 1])
-        st = steps[k]
-        head = st.caption if st.kind == "start" else f"step {st.number}: ${st.label}$ on {' and '.join(st.moves)}"
-        ax.set_title(head, fontsize=13)
-        return artist.artists()
+        scene.show(xs[i])
+        return scene.dynamic
 
-    return FuncAnimation(fig, frame, frames=len(schedule), interval=interval, blit=False)
+    anim = FuncAnimation(fig, frame, frames=len(xs), interval=interval, blit=False)
+    anim.scene = scene
+    return anim
+
+
+def arm_steps_png(T, u, v, frames_per_step=4, step_ms=180, hold_ms=1200, size=(7.0, 5.2), dpi=100):
+    """The seven construction steps as an animated PNG (plays anywhere, no JavaScript).
+
+    The same picture as the step slider of :class:`kinlab.widgets.ArmStepsExplorer`:
+    each step moves in ``frames_per_step`` frames of ``step_ms`` milliseconds and the
+    finished step is held for ``hold_ms``. Only the arm, its ghost, the title and the
+    matrix box are redrawn per frame (:class:`~kinlab.plotting.blit.BlitRecorder`).
+
+    Parameters
+    ----------
+    T : (2,) float
+    u, v : float
+        Knobs of the finished arm, radians.
+
+    Returns
+    -------
+    bytes
+        The APNG; show it with ``IPython.display.Image(data=png, format="png")``.
+    """
+    from .blit import BlitRecorder, apng_bytes
+
+    fig, scene = _arm_steps_figure(T, u, v, size, dpi)
+    scene.show(7.0)                     # lay out with the longest texts in place
+    rec = BlitRecorder(fig, scene.dynamic)
+    frames, durations = [], []
+    for x in _arm_steps_schedule(len(scene.steps), frames_per_step, 0):
+        scene.show(x)
+        frames.append(rec.frame())
+        durations.append(hold_ms if abs(x - round(x)) < 1e-9 else step_ms)
+    return apng_bytes(frames, durations)
 
 
 def arm_poses_figure(poses, titles, ncols=3, size=None, limits=None, ghost=None, frames=False, suptitle=None,
@@ -438,8 +543,8 @@ def arm_poses_figure(poses, titles, ncols=3, size=None, limits=None, ghost=None,
         if ghost is not None:
             ArmArtist(ax, *ghost, ghost=True)
         artists.append(ArmArtist(ax, M_A, M_B, frames=frames, legend_labels=(k == 0)))
-        setup_2d(ax, *limits, title=title, xlabel=f"x ({UNITS})" if k >= (nrows - 1) * ncols else "",
-                 ylabel=f"y ({UNITS})" if k % ncols == 0 else "")
+        setup_2d(ax, *limits, title=title, xlabel=f"x [{UNITS}]" if k >= (nrows - 1) * ncols else "",
+                 ylabel=f"y [{UNITS}]" if k % ncols == 0 else "")
     for ax in axes[n:]:
         ax.set_axis_off()
     if legend:
@@ -521,19 +626,36 @@ def workspace_figure(T=(0.0, 0.0), n=41, example=None, size=(11.0, 6.6)):
     return fig, ax
 
 
-def _draw_shape_sequence(ax, shape, matrices, marks, color):
-    """Draw ``shape`` and its images after M_k, M_{k-1} M_k, ... (right-most first)."""
+def _draw_shape_sequence(ax, shape, matrices, marks, color, names=None, numbers=True):
+    """Draw ``shape`` and its images after M_k, M_{k-1} M_k, ... (right-most first).
+
+    The intermediate shapes get darker in the order the matrices act and carry that
+    order as a number (with the matrix just applied when ``names`` are given); the
+    result is drawn solid. Returns the product.
+    """
+    from matplotlib.colors import to_rgba
+
     shape = np.asarray(shape, float)
     n = len(matrices)
     PolygonArtist(ax, shape, color=COLORS["grey"], alpha=0.15, ls="--", lw=1.5, zorder=2, label="start")
     M = np.eye(3)
     tracks = [] if marks is None else [[np.asarray(m, float)] for m in marks]
+    order = list(range(n))[::-1]                     # index of the matrix applied at each step
     for j, Mj in enumerate(reversed(matrices)):
         M = np.asarray(Mj, float) @ M
         last = j == n - 1
-        PolygonArtist(ax, transform_points(M, shape), color=color, alpha=0.55 if last else 0.12,
+        pts = transform_points(M, shape)
+        shade = 0.06 + 0.16 * (j + 1) / n            # later steps darker
+        PolygonArtist(ax, pts, color=color, alpha=0.55 if last else shade,
                       ls="-" if last else ":", lw=2.2 if last else 1.4, zorder=3 if last else 2,
-                      label="result" if last else ("after each matrix" if j == 0 else None))
+                      label="result" if last else ("after each matrix (numbered in order)" if j == 0 else None))
+        if numbers and n > 1:
+            name = names[order[j]] if names is not None else None
+            text = f"{j + 1}" if name is None else rf"{j + 1}: ${name}$"
+            ax.text(*pts.mean(axis=0), text, ha="center", va="center", fontsize=12, zorder=8,
+                    color="k" if not last else "white", fontweight="bold",
+                    bbox=dict(boxstyle="round,pad=0.15", fc=to_rgba("white" if not last else color, 0.85),
+                              ec=color, lw=1.0))
         for t, m in zip(tracks, marks or []):
             t.append(transform_points(M, np.asarray(m, float)))
     for t in tracks:
@@ -544,7 +666,7 @@ def _draw_shape_sequence(ax, shape, matrices, marks, color):
 
 
 def shape_steps_figure(shape, sequences, titles, marks=None, ncols=3, size=None, limits=None, colors=None,
-                       suptitle=None):
+                       suptitle=None, names=None, numbers=True):
     """Small multiples of a 2-D shape under products of matrices.
 
     Parameters
@@ -557,6 +679,12 @@ def shape_steps_figure(shape, sequences, titles, marks=None, ncols=3, size=None,
         which a column-vector product acts is visible.
     marks : list of (2,) points, optional
         Points whose path (after each factor) is drawn, e.g. the origin or a pivot.
+    names : list of lists of str, optional
+        Mathtext names of the factors of each sequence (``["M_1", ..., "M_6"]``, without
+        dollars): each intermediate shape is then labelled "k: M_j", the k-th matrix to act.
+    numbers : bool
+        Number the intermediate shapes in the order the matrices act (they also get
+        darker in that order).
 
     Returns ``(fig, axes, finals)`` with ``finals[k]`` the product of panel ``k``.
     """
@@ -577,17 +705,18 @@ def shape_steps_figure(shape, sequences, titles, marks=None, ncols=3, size=None,
         P = np.concatenate(pts + ([np.asarray(marks, float)] if marks else []) + [np.zeros((1, 2))])
         lo, hi = P.min(0) - 0.4, P.max(0) + 0.4
         limits = ((lo[0], hi[0]), (lo[1], hi[1]))
-    size = size or _panel_size(limits, nrows, ncols, panel_w=4.4, extra_h=0.2 + 0.35 * bool(suptitle))
+    size = size or _panel_size(limits, nrows, ncols, panel_w=4.4, extra_h=0.6 + 0.35 * bool(suptitle))
     fig, axes = plt.subplots(nrows, ncols, figsize=size, sharex=True, sharey=True, squeeze=False)
     axes = axes.ravel()
     colors = colors or [COLORS["blue"], COLORS["vermillion"], COLORS["green"], COLORS["purple"]]
     finals = []
     for k, seq in enumerate(sequences):
-        finals.append(_draw_shape_sequence(axes[k], shape, seq, marks, colors[k % len(colors)]))
+        finals.append(_draw_shape_sequence(axes[k], shape, seq, marks, colors[k % len(colors)],
+                                           names=None if names is None else names[k], numbers=numbers))
     for k, title in enumerate(titles):
-        setup_2d(axes[k], *limits, title=title, xlabel=f"x ({UNITS})" if k >= (nrows - 1) * ncols else "",
-                 ylabel=f"y ({UNITS})" if k % ncols == 0 else "")
-    axes[0].legend(loc="lower left", fontsize=10)
+        setup_2d(axes[k], *limits, title=title, xlabel=f"x [{UNITS}]" if k >= (nrows - 1) * ncols else "",
+                 ylabel=f"y [{UNITS}]" if k % ncols == 0 else "")
+    fig.legend(*axes[0].get_legend_handles_labels(), loc="outside lower center", ncols=3, fontsize=11)
     for ax in axes[n:]:
         ax.set_axis_off()
     if suptitle:

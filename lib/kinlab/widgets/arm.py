@@ -20,7 +20,7 @@ import io
 import numpy as np
 
 from .. import arm as _arm
-from ..plotting.planar import ArmArtist, setup_2d
+from ..plotting.planar import ArmArtist, ArmStepsScene, setup_2d
 from ..plotting.style import COLORS, widget_figure
 from .base import Explorer, angle_slider, float_slider
 
@@ -152,46 +152,23 @@ class ArmStepsExplorer(_Blitted):
 
     def __init__(self, T=(1.0, 0.5), u=40.0, v=60.0, size=(7.4, 5.6), dpi=100):
         fig = widget_figure(size=size, dpi=dpi)
-        ax = fig.add_subplot()
-        self.steps = _arm.construction_steps(np.asarray(T, float), np.deg2rad(u), np.deg2rad(v))
-        self.MA, self.MB = _arm.cumulative_matrices(self.steps)
-        from ..plotting.planar import arm_limits
-
-        setup_2d(ax, *arm_limits(self.MA, self.MB))
-        self.ax = ax
-        self.title = ax.text(0.5, 1.02, "step 7: " + self.steps[-1].caption, transform=ax.transAxes,
-                             ha="center", va="bottom", fontsize=13)
-        self.ghost = ArmArtist(ax, self.MA[0], self.MB[0], ghost=True)
-        self.arm = ArmArtist(ax, self.MA[0], self.MB[0], gap=False)
-        self.box = ax.text(0.02, 0.98, "", transform=ax.transAxes, ha="left", va="top", fontsize=12, zorder=9,
-                           bbox=dict(fc="white", ec=COLORS["grey"], alpha=0.9))
-        ax.legend(loc="lower right", fontsize=10)
+        # the picture is plotting.ArmStepsScene, the same as plotting.arm_steps_png's frames
+        self.scene = ArmStepsScene(fig.add_subplot(), np.asarray(T, float), np.deg2rad(u), np.deg2rad(v))
+        self.ax = self.scene.ax
+        self.steps, self.MA, self.MB = self.scene.steps, self.scene.MA, self.scene.MB
+        self.title, self.box = self.scene.title, self.scene.box
+        self.arm, self.ghost = self.scene.arm, self.scene.ghost
+        self.scene.show(float(len(self.steps)))      # lay out with the longest texts in place
         controls = {"step": float_slider("step", 1.0, 1.0, float(len(self.steps)), 0.05, fmt=".2f")}
-        self._init_blit(self.arm.artists() + [self.ghost.A.patch, self.ghost.B.patch, self.box, self.title])
+        self._init_blit(self.scene.dynamic)
         super().__init__(fig, controls, readout=True, columns=1)
 
     def pose(self, x):
         """``(M_A, M_B, k, f)`` at slider value ``x``: k steps done, fraction f of step k+1."""
-        n = len(self.steps)
-        x = float(np.clip(x, 1.0, n))
-        k = int(np.floor(x + 1e-9))
-        f = x - k
-        if k >= n or f < 1e-9:
-            return self.MA[k - 1], self.MB[k - 1], k, 0.0
-        a, b = self.steps[k].partial(f)
-        return a @ self.MA[k - 1], b @ self.MB[k - 1], k, f
+        return self.scene.pose(x)
 
     def update(self, step):
-        M_A, M_B, k, f = self.pose(step)
-        self.arm.update_matrices(M_A, M_B)
-        before = k - 1 if f else max(k - 2, 0)          # the pose before the step on screen
-        self.ghost.update_matrices(self.MA[before], self.MB[before])
-        shown = self.steps[k] if f else self.steps[k - 1]
-        self.title.set_text(f"step {shown.number}: {shown.caption}" + (f" ({100 * f:.0f}%)" if f else ""))
-        labA = [s.label for s in self.steps[:k] if "A" in s.moves][::-1]
-        labB = [s.label for s in self.steps[:k] if "B" in s.moves][::-1]
-        self.box.set_text(f"after step {k}:\nA: $" + (" ".join(labA) or "I") + "$\nB: $"
-                          + (" ".join(labB) or "I") + "$")
+        self.scene.show(step)
         w = self.arm.world
         self.readout_text = (f"r at ({w['r'][0]:.2f}, {w['r'][1]:.2f}), q at ({w['q'][0]:.2f}, {w['q'][1]:.2f}), "
                              f"|r - q| = {np.linalg.norm(w['r'] - w['q']):.2f}")

@@ -1,0 +1,117 @@
+"""Fast animated PNGs: draw what stays once, redraw only what moves (notebooks 01 and 08).
+
+``matplotlib.animation`` saves every frame with two full redraws of the figure (axes,
+ticks, grid, legend and all), which costs a few tenths of a second per frame. An
+animation here usually moves a handful of artists over a fixed background, so
+:class:`BlitRecorder` draws the figure once with the moving artists hidden, keeps that
+background, and for each frame restores it and draws only the moving artists (what
+matplotlib calls blitting). :func:`apng_bytes` then writes the frames as an animated
+PNG with one shared palette: it plays in JupyterLab, in nbconvert HTML and on GitHub,
+without JavaScript.
+
+Show the result with ``IPython.display.Image(data=png, format="png")``.
+"""
+
+from __future__ import annotations
+
+from typing import Sequence, Union
+
+__all__ = ["BlitRecorder", "apng_bytes"]
+
+
+class BlitRecorder:
+    """Grab frames of a figure whose only changing parts are ``dynamic`` artists.
+
+    Parameters
+    ----------
+    figure : matplotlib.figure.Figure
+        Drawn with Agg (e.g. :func:`kinlab.plotting.widget_figure`, or ``Figure`` with a
+        ``FigureCanvasAgg``). Its layout is computed once, on the first frame, and then
+        frozen so that the saved background stays valid.
+    dynamic : sequence of matplotlib artists
+        Everything that moves or changes between frames (lines, patches, texts, 3-D
+        collections, titles). Everything else is background.
+
+    Usage: change the dynamic artists, call :meth:`frame`, repeat.
+    """
+
+    def __init__(self, figure, dynamic: Sequence):
+        self.figure = figure
+        self.dynamic = list(dynamic)
+        self._background = None
+
+    def _capture(self):
+        canvas = self.figure.canvas
+        if self.figure.get_layout_engine() is not None:
+            canvas.draw()                            # lay out with everything visible,
+            self.figure.set_layout_engine("none")    # then keep that layout fixed
+        hidden = [a for a in self.dynamic if a.get_visible()]
+        for a in hidden:
+            a.set_visible(False)
+        canvas.draw()
+        self._background = canvas.copy_from_bbox(self.figure.bbox)
+        for a in hidden:
+            a.set_visible(True)
+
+    def frame(self):
+        """The figure as it is now, as a PIL RGB image (background restored, dynamic artists drawn)."""
+        from PIL import Image
+
+        if self._background is None:
+            self._capture()
+        canvas = self.figure.canvas
+        canvas.restore_region(self._background)
+        for a in self.dynamic:
+            if not a.get_visible():
+                continue
+            if hasattr(a, "do_3d_projection"):
+                a.do_3d_projection()  # Axes3D.draw does this before drawing a 3-D collection
+            if getattr(a, "axes", None) is not None:
+                a.axes.draw_artist(a)
+            else:
+                self.figure.draw_artist(a)
+        w, h = canvas.get_width_height(physical=True)
+        return Image.frombuffer("RGBA", (w, h), bytes(canvas.buffer_rgba()), "raw", "RGBA", 0, 1).convert("RGB")
+
+
+def apng_bytes(frames: Sequence, duration: Union[float, Sequence[float]] = 100, colors: int = 256,
+               loop: int = 0) -> bytes:
+    """Frames (PIL images of one size) as an animated PNG.
+
+    Parameters
+    ----------
+    frames : sequence of PIL.Image.Image
+    duration : float or sequence of float
+        Milliseconds per frame, one number or one per frame (hold a frame longer by
+        giving it a longer duration rather than repeating it).
+    colors : int
+        Size of the palette shared by every frame (taken from the first, middle and last
+        frames with a fast octree, which keeps small areas of a colour, such as a marker,
+        in their own colour). A palette keeps the file about three times smaller than full
+        colour and is plenty for flat-shaded figures.
+    loop : int
+        0 loops forever.
+
+    Returns
+    -------
+    bytes
+        The APNG file.
+    """
+    import io
+
+    from PIL import Image
+
+    frames = list(frames)
+    if not frames:
+        raise ValueError("apng_bytes needs at least one frame")
+    picks = [frames[0], frames[len(frames) // 2], frames[-1]]
+    w, h = picks[0].size
+    mosaic = Image.new("RGB", (w * len(picks), h))
+    for n, im in enumerate(picks):
+        mosaic.paste(im, (n * w, 0))
+    palette = mosaic.quantize(colors=colors, method=Image.Quantize.FASTOCTREE)
+    indexed = [f.quantize(palette=palette, dither=Image.Dither.NONE) for f in frames]
+    dur = [int(round(d)) for d in duration] if hasattr(duration, "__len__") else int(round(duration))
+    buf = io.BytesIO()
+    indexed[0].save(buf, format="PNG", save_all=True, append_images=indexed[1:], duration=dur, loop=loop)
+    return buf.getvalue()
