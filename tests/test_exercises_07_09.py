@@ -57,12 +57,19 @@ def test_product_stub_and_error():
 # -- 07: rotate -------------------------------------------------------------------------
 
 def _rotate_by_products(q, v):
+    q = np.asarray(q, float)
+    return _product_formula(_product_formula(q, np.concatenate([[0.0], v])), Q.conjugate(q) / (q @ q))[1:]
+
+
+def _rotate_with_conjugate(q, v):        # right for unit q only
     return _product_formula(_product_formula(q, np.concatenate([[0.0], v])), Q.conjugate(q))[1:]
 
 
 def test_rotate_reference_passes():
     assert EQ.check_rotate_vector(_rotate_by_products)
-    assert EQ.check_rotate_vector(lambda q, v: R.matrix_from_quaternion(q) @ v)
+    assert EQ.check_rotate_vector(lambda q, v: Q.rotate(q, v, normalize=True))
+    r = EQ.check_rotate_vector(lambda q, v: R.matrix_from_quaternion(Q.normalize(q)) @ v)
+    assert r and "13 cases" in r.message
 
 
 @pytest.mark.parametrize("wrong, hint", [
@@ -70,9 +77,16 @@ def test_rotate_reference_passes():
     (lambda q, v: _product_formula(_product_formula(q, np.concatenate([[0.0], v])), Q.conjugate(q)),
      "vector part only"),
     (lambda q, v: np.asarray(v, float), "did not move"),
+    (_rotate_with_conjugate, "|q|^2 = 4 times too long"),
+    (lambda q, v: _rotate_by_products(q, v) / (np.asarray(q) @ np.asarray(q)), "twice"),
 ])
 def test_rotate_typical_mistakes(wrong, hint):
     _fails_with(EQ.check_rotate_vector(wrong), "hint:", hint)
+
+
+def test_rotate_non_unit_quaternions_are_rotations():
+    q = 2.0 * R.quaternion_from_axis_angle([0, 0, 1.0], np.pi / 2)
+    np.testing.assert_allclose(EQ.check_rotate_vector.reference(q, np.array([1.0, 0, 0])), [0, 1, 0], atol=1e-12)
 
 
 def test_rotate_stub():

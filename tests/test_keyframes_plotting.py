@@ -140,7 +140,7 @@ def test_profiles_and_angular_speed():
     t = np.linspace(0, 1, 11)
     art = kp.plot_angular_speed(ax, t, {"slerp": np.full(11, np.pi), "nlerp": np.ones(11)}, keys=[0, 1])
     np.testing.assert_allclose(art.lines["slerp"].get_ydata(), 180.0)
-    assert "°" in ax.get_ylabel() and len(art.key_lines) == 2
+    assert ax.get_ylabel() == "angular speed [deg per unit t]" and len(art.key_lines) == 2
     art.update(t, {"slerp": np.zeros(11)})
     np.testing.assert_allclose(art.lines["slerp"].get_ydata(), 0.0)
     fig, ax = plt.subplots()

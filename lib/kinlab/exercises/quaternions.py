@@ -1,4 +1,4 @@
-"""Checkers for notebook 07 (quaternions): the product, and rotating a vector.
+"""Checkers for notebook 07 (quaternions): the product, and rotating a vector by any non-zero quaternion.
 
 >>> from kinlab.exercises.quaternions import check_quaternion_product
 >>> from kinlab.quaternions import multiply
@@ -12,7 +12,7 @@ import numpy as np
 
 from .. import quaternions as _Q
 from .. import rotations as _R
-from ._core import Case, close, compare_allclose, make_checker
+from ._core import Case, close, compare_allclose, make_checker, not_numbers
 
 __all__ = ["check_quaternion_product", "check_rotate_vector"]
 
@@ -58,13 +58,25 @@ check_quaternion_product = make_checker(
 )
 
 
+def _rotate_reference(q, v):
+    return _Q.rotate(q, v, normalize=True)        # q v q^-1 is a rotation for every non-zero q
+
+
 def _rotate_hints(case, expected, got):
     q, v = (np.asarray(a, float) for a in case.args)
-    g = np.asarray(got, float) if not isinstance(got, (tuple, list)) or len(got) else np.array([])
+    if not_numbers(got) is not None:
+        return None                               # the core has already said what came back
+    g = np.asarray(got, dtype=float)
     if g.shape == (4,):
         return ("return the vector part only: q [0, v] q^-1 has scalar part 0, and the rotated vector is"
                 " its last three components.")
-    if close(got, _Q.rotate(_Q.conjugate(q), v)):
+    n2 = float(q @ q)
+    if abs(n2 - 1.0) > 1e-9 and close(got, n2 * np.asarray(expected, float)):
+        return (f"your vector is |q|^2 = {n2:g} times too long: the conjugate q-bar is the inverse only for a"
+                " unit q. In general q^-1 = q-bar / |q|^2 (section 4).")
+    if abs(n2 - 1.0) > 1e-9 and close(got, np.asarray(expected, float) / n2):
+        return "you divided by |q|^2 twice (or by |q|^4): q^-1 = q-bar / |q|^2, once."
+    if close(got, _Q.rotate(_Q.conjugate(q), v, normalize=True)):
         return ("you computed q^-1 [0, v] q, the rotation by -theta (the transposed matrix). The rotation"
                 " q applies as q [0, v] q^-1: q on the left.")
     if close(got, v):
@@ -75,7 +87,9 @@ def _rotate_hints(case, expected, got):
 def _rotate_cases(rng):
     qs = _Q.random_unit(6, rng)
     vs = rng.normal(size=(6, 3))
-    return [Case(q, v, label="random") for q, v in zip(qs, vs)]
+    scale = rng.uniform(0.3, 3.0, 6)
+    return [Case(k * q, v, label="random" if abs(k - 1) < 1e-12 else "random, not unit")
+            for q, v, k in zip(qs, vs, np.where(np.arange(6) % 2 == 0, 1.0, scale))]
 
 
 _qx90 = _R.quaternion_from_axis_angle([1.0, 0, 0], np.pi / 2)
@@ -83,19 +97,22 @@ _qz90 = _R.quaternion_from_axis_angle([0, 0, 1.0], np.pi / 2)
 _qy = _R.quaternion_from_axis_angle([0, 1.0, 0], 2.5)
 
 check_rotate_vector = make_checker(
-    lambda q, v: _Q.rotate(q, v),
+    _rotate_reference,
     cases=[
         Case(_qx90, np.array([0.0, 1.0, 0.0]), label="90 deg about x takes y to z"),
         Case(_qz90, np.array([1.0, 0.0, 0.0]), label="90 deg about z takes x to y"),
         Case(np.array([1.0, 0, 0, 0]), np.array([0.3, -2.0, 1.0]), label="identity"),
         Case(np.array([0.0, 0, 0, 1.0]), np.array([1.0, 2.0, 3.0]), label="half turn about z"),
         Case(-_qy, np.array([1.0, 0.0, 1.0]), label="s < 0: -q is the same rotation as q"),
+        Case(2.0 * _qz90, np.array([1.0, 0.0, 0.0]), label="|q| = 2: still 90 deg about z, lengths kept"),
+        Case(0.5 * _qy, np.array([0.0, 0.0, 2.0]), label="|q| = 0.5"),
     ],
     random_cases=_rotate_cases,
     name="rotate_vector",
     arg_names=("q", "v"),
     compare=compare_allclose,
-    hint="write v as the pure quaternion [0, v], compute q [0, v] q^-1 with your product, return its vector part.",
+    hint="write v as the pure quaternion [0, v], compute q [0, v] q^-1 with your product (q^-1 = q-bar / |q|^2),"
+         " return its vector part.",
     hints=_rotate_hints,
-    doc="Check rotate_vector(q, v) -> q [0, v] q^-1 (vector part, shape (3,)) for a unit quaternion q.",
+    doc="Check rotate_vector(q, v) -> q [0, v] q^-1 (vector part, shape (3,)) for any non-zero quaternion q.",
 )

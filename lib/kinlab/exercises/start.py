@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..transforms import rotation_2d, rotation_z
-from ._core import Case, make_checker
+from ._core import Case, close, make_checker
 
 __all__ = ["check_rotation_z_degrees", "check_rotate_point_2d"]
 
@@ -15,11 +15,11 @@ def _ref_rotation_z_degrees(angle_deg):
 
 
 def _transposed(case, expected, got):
-    g = np.asarray(got, dtype=float)
-    if g.shape == (3, 3) and np.allclose(g, expected.T) and not np.allclose(g, expected):
+    # close() is False for anything that is not an array of numbers (None, text, a
+    # ragged list ...), so this hint never raises whatever the student returned
+    if close(got, np.asarray(expected).T) and not close(got, expected):
         return "your matrix is the transpose of R_z: that rotates the other way (-angle)"
-    a = case.args[0]
-    if g.shape == (3, 3) and np.allclose(g, rotation_z(a)):
+    if close(got, rotation_z(case.args[0])):
         return "the angle is in degrees: convert with np.deg2rad before calling cos and sin"
     return None
 
@@ -41,10 +41,11 @@ def _ref_rotate_point_2d(point, angle):
 
 
 def _rotate_hints(case, expected, got):
-    g = np.asarray(got, dtype=float)
     p, a = case.args
-    if g.shape == (2,) and np.allclose(g, rotation_2d(-a) @ np.asarray(p, float)):
+    if close(got, rotation_2d(-a) @ np.asarray(p, float)):
         return "you turned clockwise: counter-clockwise is x' = x cos a - y sin a, y' = x sin a + y cos a"
+    if close(got, rotation_2d(np.rad2deg(a)) @ np.asarray(p, float)):
+        return "the angle is already in radians: do not convert it"
     return None
 
 

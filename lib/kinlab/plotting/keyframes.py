@@ -595,8 +595,8 @@ def plot_angular_speed(ax, t, speeds: Mapping[str, np.ndarray], keys=None, degre
                        per="unit t", **kwargs):
     """Angular speed (rad per unit t, shown in degrees by default) against ``t`` for each method."""
     curves = {k: (np.rad2deg(v) if degrees else np.asarray(v)) for k, v in speeds.items()}
-    unit = "°" if degrees else "rad"
-    return plot_profiles(ax, t, curves, ylabel=f"angular speed ({unit} per {per})",
+    unit = "deg" if degrees else "rad"
+    return plot_profiles(ax, t, curves, ylabel=f"angular speed [{unit} per {per}]",
                          title=title or "angular speed along the path", keys=keys, **kwargs)
 
 

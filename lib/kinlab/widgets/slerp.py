@@ -17,7 +17,7 @@ import numpy as np
 from .. import interpolation as _I
 from .. import quaternions as _Q
 from .. import rotations as _R
-from ..plotting.keyframes import InterpolationPathsArtist, lerp_marker_points
+from ..plotting.keyframes import InterpolationPathsArtist, lerp_marker_points, view_of_path
 from ..plotting.spatial import setup_3d
 from ..plotting.style import COLORS, METHOD_COLORS, widget_figure
 from .base import Explorer, angle_slider, float_slider
@@ -56,9 +56,12 @@ class SlerpExplorer(Explorer):
         fig = widget_figure(size=size, dpi=dpi)
         gs = fig.add_gridspec(2, 2, width_ratios=[1.25, 1.0], height_ratios=[1.6, 1.0])
         ax3 = fig.add_subplot(gs[:, 0], projection="3d")
-        setup_3d(ax3, lim=1.1, title="marker (the nose, +x) on the sphere", view=(22, 35))
         q1 = key_quaternion(angle1, azimuth1, elevation1)
         q2 = key_quaternion(angle2, azimuth2, elevation2)
+        # the camera faces the first path (the same view as plotting.slerp_paths_figure)
+        first = _I.slerp(q1, q2, np.linspace(0, 1, 25), shortest=not no_flip)
+        setup_3d(ax3, lim=1.1, title="marker (the nose, +x) on the sphere",
+                 view=view_of_path(_Q.rotate(first, np.array([1.0, 0.0, 0.0]), normalize=True)))
         self.paths = InterpolationPathsArtist(ax3, q1, q2, t, not no_flip, marker=(1.0, 0.0, 0.0),
                                               samples=samples, ticks=9, wire=8)
         axs = fig.add_subplot(gs[0, 1])
