@@ -43,6 +43,7 @@ __all__ = [
     "draw_chain_strobe",
     "draw_floor",
     "draw_wall",
+    "keyed_chain_figure",
 ]
 
 _LABELS = {"lerp": "lerp", "nlerp": "nlerp", "slerp": "slerp"}
@@ -660,3 +661,73 @@ def draw_wall(ax, x=1.0, ylim=(-1.0, 1.0), depth=0.15, label="wall"):
     ax.add_patch(r)
     ax.axvline(x, color="#6a6a8a", lw=1.5, zorder=1)
     return r
+
+
+def _legend_below(fig, axes, ncols=4, fontsize=12):
+    """One legend under the figure for the labelled artists of ``axes`` (no duplicates)."""
+    seen, handles = {}, []
+    for ax in axes:
+        for h, lab in zip(*ax.get_legend_handles_labels()):
+            if lab not in seen:
+                seen[lab] = h
+                handles.append(h)
+    return fig.legend(handles, list(seen), loc="outside lower center", ncols=ncols, fontsize=fontsize)
+
+
+def keyed_chain_figure(points, t, curves, kind="floor", at=0.0, keys=None, limits=((-0.75, 0.75), (-0.15, 1.0)),
+                       ylabel="foot height [cm]", title_left="two keys, joint angles lerped",
+                       title_right="the foot between the keys", fill=None, chain_color=COLORS["blue"],
+                       curve_colors=None, size=(13.0, 5.6)):
+    """A keyframed planar chain against a floor or a wall (left) and the penetration along t
+    (right), with one legend below both panels, off the data (notebook 09).
+
+    Parameters
+    ----------
+    points : ndarray (F, n + 1, 2)
+        The chain's points at every frame (metres), e.g. from
+        :func:`kinlab.keyframing.planar_chain_points`.
+    t : (F,)
+    curves : mapping label -> (F,)
+        What to plot on the right (e.g. the foot height in cm for each variant).
+    kind : {"floor", "wall"}
+        A floor at height ``at`` or a wall at ``x = at`` (metres).
+    keys : mapping frame index -> label, optional
+        Frames drawn bold (default the first and the last).
+    fill : str, optional
+        The label of a curve to shade where it is beyond the constraint (below 0 for a
+        floor, above 0 for a wall), labelled "inside the floor/wall".
+
+    Returns
+    -------
+    fig, (ax_chain, ax_curves)
+    """
+    import matplotlib.pyplot as plt
+
+    from .style import use_style
+
+    use_style()
+    points = np.asarray(points, float)
+    F = len(points)
+    keys = keys or {0: "key 1", F - 1: "key 2"}
+    fig, (ax_l, ax_r) = plt.subplots(1, 2, figsize=size, gridspec_kw={"width_ratios": [1.05, 1]})
+    if kind == "floor":
+        draw_floor(ax_l, at, limits[0])
+        end = "foot"
+    else:
+        draw_wall(ax_l, at, limits[1])
+        ax_l.plot([0], [0], "ks", ms=9, label="shoulder")
+        end = "hand"
+    draw_chain_strobe(ax_l, points, every=max(F // 8, 1), keys=keys, color=chain_color, label="key poses",
+                      trail_label=f"{end} path", label_point=0 if kind == "floor" else -1)
+    ax_l.set(xlim=limits[0], ylim=limits[1], aspect="equal", xlabel="x [m]",
+             ylabel="height [m]" if kind == "floor" else "y [m]", title=title_left)
+    colors = curve_colors or {}
+    plot_profiles(ax_r, t, curves, ylabel=ylabel, keys=[t[0], t[-1]], colors=colors, title=title_right, legend=False)
+    ax_r.axhline(0, color="#8a7a5a" if kind == "floor" else "#6a6a8a", lw=1.5)
+    if fill is not None:
+        y = np.asarray(curves[fill], float)
+        beyond = y < 0 if kind == "floor" else y > 0
+        ax_r.fill_between(t, y, 0, where=beyond, color=colors.get(fill, COLORS["vermillion"]), alpha=0.2,
+                          label=f"inside the {kind}")
+    _legend_below(fig, (ax_l, ax_r), ncols=4)
+    return fig, (ax_l, ax_r)

@@ -716,7 +716,13 @@ def shape_steps_figure(shape, sequences, titles, marks=None, ncols=3, size=None,
     for k, title in enumerate(titles):
         setup_2d(axes[k], *limits, title=title, xlabel=f"x [{UNITS}]" if k >= (nrows - 1) * ncols else "",
                  ylabel=f"y [{UNITS}]" if k % ncols == 0 else "")
-    fig.legend(*axes[0].get_legend_handles_labels(), loc="outside lower center", ncols=3, fontsize=11)
+    seen = {}
+    for ax in axes[:n]:                          # one legend for every panel, each label once
+        for h, lab in zip(*ax.get_legend_handles_labels()):
+            seen.setdefault(lab, h)
+    order = sorted(seen, key=lambda lab: ("start", "after", "result").index(lab.split()[0]) if lab.split()[0] in
+                   ("start", "after", "result") else 3)
+    fig.legend([seen[lab] for lab in order], order, loc="outside lower center", ncols=3, fontsize=11)
     for ax in axes[n:]:
         ax.set_axis_off()
     if suptitle:
