@@ -141,3 +141,47 @@ def test_points_directions_figure_values():
     np.testing.assert_allclose(vals["Md (w=0)"], [0.0, 1.0], atol=1e-12)
     np.testing.assert_allclose(vals["Md (w=1)"], [3.0, 1.0], atol=1e-12)
     assert all(ax.get_legend() is not None for ax in axes)
+
+
+def test_arm_steps_scene_shows_any_point_of_the_construction():
+    fig, ax = plt.subplots()
+    T, u, v = np.array([1.0, 0.5]), np.deg2rad(40), np.deg2rad(60)
+    scene = P.ArmStepsScene(ax, T, u, v)
+    M_A, M_B, k, f = scene.show(3.5)          # step 3 done, half of step 4 (translate A by q)
+    assert (k, f) == (3, pytest.approx(0.5))
+    np.testing.assert_allclose(M_A, translation(0.5 * arm.q) @ scene.MA[2])
+    assert scene.title.get_text() == "step 4: Translate A by q: r meets q, the elbow (50%)"
+    assert scene.box.get_text().startswith("after step 3:\nA: $R(v) T(-\\mathbf{r})$")
+    np.testing.assert_allclose(scene.ghost.A.patch.get_xy()[:-1], transform_points(scene.MA[2], arm.FOREARM), atol=1e-12)
+    scene.show(7.0)
+    np.testing.assert_allclose(scene.arm.world["e"], arm.end_effector(T, u, v), atol=1e-12)
+
+
+def test_arm_steps_png_plays_every_step_and_holds_each():
+    import io
+
+    from PIL import Image
+
+    T, u, v = np.array([1.0, 0.5]), 0.7, 1.0
+    data = P.arm_steps_png(T, u, v, frames_per_step=2, step_ms=150, hold_ms=900)
+    im = Image.open(io.BytesIO(data))
+    assert im.n_frames == 1 + 6 * 2
+    durations = []
+    for k in range(im.n_frames):
+        im.seek(k)
+        durations.append(im.info["duration"])
+    assert durations == [900] + [150, 900] * 6
+    assert im.size == (700, 520)                                  # 7 x 5.2 in at 100 dpi
+
+
+def test_shape_steps_are_numbered_in_the_order_they_act():
+    R = homogeneous(rotation_2d(np.pi / 2))
+    T = translation([2.0, 0.0])
+    S = homogeneous(np.diag([2.0, 1.0]))
+    fig, axes, _ = P.shape_steps_figure(P.F_SHAPE, [[T, R, S]], ["TRS"], names=[["T", "R", "S"]])
+    labels = [t.get_text() for t in axes[0].texts]
+    assert labels == ["1: $S$", "2: $R$", "3: $T$"]                # the right-most acts first
+    legend = [t.get_text() for t in fig.legends[0].get_texts()]
+    assert legend == ["start", "after each matrix (numbered in order)", "result"]
+    fig, axes, _ = P.shape_steps_figure(P.F_SHAPE, [[T, R]], ["TR"], numbers=False)
+    assert not axes[0].texts

@@ -12,7 +12,8 @@ import numpy as np
 
 from .. import quaternions as _Q
 from .. import rotations as _R
-from ._core import Case, close, compare_allclose, make_checker, not_numbers
+from ._core import Case, close, compare_allclose, make_checker
+from ._numeric import numbers
 
 __all__ = ["check_quaternion_product", "check_rotate_vector"]
 
@@ -21,6 +22,8 @@ _I, _J, _K = np.eye(4)[1], np.eye(4)[2], np.eye(4)[3]
 
 def _product_hints(case, expected, got):
     p, q = (np.asarray(a, float) for a in case.args)
+    if numbers(got) is None:
+        return None
     if close(got, _Q.multiply(q, p)):
         return ("you computed q p instead of p q: the product is not commutative. The cross-product"
                 " term is v1 x v2 (first factor's vector first); yours has v2 x v1.")
@@ -64,9 +67,9 @@ def _rotate_reference(q, v):
 
 def _rotate_hints(case, expected, got):
     q, v = (np.asarray(a, float) for a in case.args)
-    if not_numbers(got) is not None:
+    g = numbers(got)
+    if g is None:
         return None                               # the core has already said what came back
-    g = np.asarray(got, dtype=float)
     if g.shape == (4,):
         return ("return the vector part only: q [0, v] q^-1 has scalar part 0, and the rotated vector is"
                 " its last three components.")

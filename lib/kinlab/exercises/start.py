@@ -6,6 +6,7 @@ import numpy as np
 
 from ..transforms import rotation_2d, rotation_z
 from ._core import Case, close, make_checker
+from ._numeric import numbers
 
 __all__ = ["check_rotation_z_degrees", "check_rotate_point_2d"]
 
@@ -15,8 +16,8 @@ def _ref_rotation_z_degrees(angle_deg):
 
 
 def _transposed(case, expected, got):
-    # close() is False for anything that is not an array of numbers (None, text, a
-    # ragged list ...), so this hint never raises whatever the student returned
+    if numbers(got) is None:          # not numbers: the checker has said so; no hint needed
+        return None
     if close(got, np.asarray(expected).T) and not close(got, expected):
         return "your matrix is the transpose of R_z: that rotates the other way (-angle)"
     if close(got, rotation_z(case.args[0])):
@@ -42,6 +43,8 @@ def _ref_rotate_point_2d(point, angle):
 
 def _rotate_hints(case, expected, got):
     p, a = case.args
+    if numbers(got) is None:
+        return None
     if close(got, rotation_2d(-a) @ np.asarray(p, float)):
         return "you turned clockwise: counter-clockwise is x' = x cos a - y sin a, y' = x sin a + y cos a"
     if close(got, rotation_2d(np.rad2deg(a)) @ np.asarray(p, float)):

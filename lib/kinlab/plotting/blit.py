@@ -85,8 +85,8 @@ def apng_bytes(frames: Sequence, duration: Union[float, Sequence[float]] = 100, 
         Milliseconds per frame, one number or one per frame (hold a frame longer by
         giving it a longer duration rather than repeating it).
     colors : int
-        Size of the palette shared by every frame (taken from the first, middle and last
-        frames with a fast octree, which keeps small areas of a colour, such as a marker,
+        Size of the palette shared by every frame (taken from up to nine frames spread
+        over the animation, with a fast octree, which keeps small areas of a colour, such as a marker,
         in their own colour). A palette keeps the file about three times smaller than full
         colour and is plenty for flat-shaded figures.
     loop : int
@@ -99,12 +99,13 @@ def apng_bytes(frames: Sequence, duration: Union[float, Sequence[float]] = 100, 
     """
     import io
 
+    import numpy as np
     from PIL import Image
 
     frames = list(frames)
     if not frames:
         raise ValueError("apng_bytes needs at least one frame")
-    picks = [frames[0], frames[len(frames) // 2], frames[-1]]
+    picks = [frames[k] for k in sorted(set(np.linspace(0, len(frames) - 1, min(len(frames), 9)).astype(int)))]
     w, h = picks[0].size
     mosaic = Image.new("RGB", (w * len(picks), h))
     for n, im in enumerate(picks):
