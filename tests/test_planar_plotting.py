@@ -152,7 +152,8 @@ def test_arm_steps_scene_shows_any_point_of_the_construction():
     np.testing.assert_allclose(M_A, translation(0.5 * arm.q) @ scene.MA[2])
     assert scene.title.get_text() == "step 4: Translate A by q: r meets q, the elbow (50%)"
     assert scene.box.get_text().startswith("after step 3:\nA: $R(v) T(-\\mathbf{r})$")
-    np.testing.assert_allclose(scene.ghost.A.patch.get_xy()[:-1], transform_points(scene.MA[2], arm.FOREARM), atol=1e-12)
+    np.testing.assert_allclose(scene.ghost.A.patch.get_xy()[:-1], transform_points(scene.MA[2], arm.FOREARM),
+                               atol=1e-12)
     scene.show(7.0)
     np.testing.assert_allclose(scene.arm.world["e"], arm.end_effector(T, u, v), atol=1e-12)
 

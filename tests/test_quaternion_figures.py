@@ -88,7 +88,8 @@ def test_profile_and_keyed_path_figures():
 
 def test_keyed_chain_figure_legend_below_and_fill():
     t = np.linspace(0, 1, 21)
-    pts = np.stack([np.zeros((21, 2)), np.stack([0.1 * t, 0.5 + 0 * t], -1), np.stack([0.2 * t, -0.05 * np.sin(np.pi * t)], -1)], 1)
+    pts = np.stack([np.zeros((21, 2)), np.stack([0.1 * t, 0.5 + 0 * t], -1),
+                    np.stack([0.2 * t, -0.05 * np.sin(np.pi * t)], -1)], 1)
     y = -5 * np.sin(np.pi * t)
     fig, (ax_l, ax_r) = kp.keyed_chain_figure(pts, t, {"foot height": y}, kind="floor", fill="foot height")
     labels = [x.get_text() for x in fig.legends[0].get_texts()]

@@ -133,7 +133,7 @@ class ArmExplorer(_Blitted):
         self.elbow_gap = self.arm.gap
         gap = "< 1e-12" if self.elbow_gap < 1e-12 else f"{self.elbow_gap:.2e}"
         self.text.set_text(f"end effector e = ({e[0]:+.2f}, {e[1]:+.2f})\n"
-                           f"elbow gap |M_A r - M_B q| {gap}")
+                           rf"elbow gap $|M_A\,r - M_B\,q|$ {gap}")
         self.readout_text = (f"<b>end effector</b> M<sub>A</sub> e = ({e[0]:.3f}, {e[1]:.3f}) &nbsp;·&nbsp; "
                              f"distance from the shoulder {np.linalg.norm(e - T):.3f} &nbsp;·&nbsp; "
                              f"elbow gap {html.escape(gap)}")
