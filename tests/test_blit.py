@@ -60,3 +60,19 @@ def test_apng_bytes_has_every_frame_and_the_durations():
     assert im.convert("RGB").getpixel((0, 0)) == (160, 0, 95)    # small areas keep their own colour
     with pytest.raises(ValueError, match="at least one frame"):
         kp.apng_bytes([])
+
+
+def test_record_apng_moves_only_the_dynamic_artists():
+    fig, line, label = _figure()
+
+    def set_frame(f):
+        line.set_data([0.1, 0.1 + f / 4], [0.5, f / 4])
+
+    png = kp.record_apng(fig, set_frame, 4, [line], duration=120)
+    im = Image.open(io.BytesIO(png))
+    assert im.n_frames == 4 and im.info["duration"] == 120
+    frames = []
+    for k in range(4):
+        im.seek(k)
+        frames.append(np.asarray(im.convert("RGB"), dtype=int))
+    assert all(np.abs(frames[0] - f).sum() > 0 for f in frames[1:])       # the line moves

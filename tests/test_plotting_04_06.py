@@ -11,8 +11,13 @@ matplotlib.use("Agg")
 
 from kinlab import plotting as P  # noqa: E402
 from kinlab import rotations as R  # noqa: E402
-from kinlab.plotting._frames import apng_frame_count, render_apng  # noqa: E402
 from kinlab.transforms import rotation_y  # noqa: E402
+
+
+def apng_frame_count(png):
+    from PIL import Image
+
+    return getattr(Image.open(io.BytesIO(png)), "n_frames", 1)
 
 
 def test_lerp_timeline_holds_the_midpoint():
@@ -107,24 +112,3 @@ def test_ghost_mesh_one_colour():
     assert len(faces) == len(colors) and len(set(colors)) == 1
 
 
-def test_render_apng_draws_only_moving_artists():
-    fig = P.widget_figure(size=(3, 2))
-    ax = fig.add_subplot()
-    ax.plot([0, 1], [0, 1], color="k")
-    (dot,) = ax.plot([], [], "o", color="r")
-
-    def set_frame(f):
-        dot.set_data([f / 3], [f / 3])
-
-    png = render_apng(fig, set_frame, 4, [dot], interval=100)
-    from PIL import Image
-
-    im = Image.open(io.BytesIO(png))
-    assert im.n_frames == 4
-    frames = []
-    for k in range(4):
-        im.seek(k)
-        frames.append(np.asarray(im.convert("RGB"), dtype=int))
-    assert all(np.abs(frames[0] - f).sum() > 0 for f in frames[1:])    # the dot moves
-    full = render_apng(fig, set_frame, 2, [dot], colors=None)
-    assert apng_frame_count(full) == 2

@@ -40,7 +40,7 @@ def _tiny_animation(n=4):
 def test_animation_png_plays_without_a_script():
     data = kp.animation_png(_tiny_animation(5))
     im = Image.open(io.BytesIO(data))
-    assert data[:8] == b"\x89PNG\r\n\x1a\n" and b"acTL" in data[:200]         # an animated PNG
+    assert data[:8] == b"\x89PNG\r\n\x1a\n" and b"acTL" in data[:4096]        # an animated PNG
     assert im.n_frames == 5 and im.size == (600, 400) and im.info["duration"] == 250
     frames = []
     for k in range(im.n_frames):

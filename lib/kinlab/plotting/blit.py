@@ -16,7 +16,7 @@ from __future__ import annotations
 
 from typing import Sequence, Union
 
-__all__ = ["BlitRecorder", "apng_bytes"]
+__all__ = ["BlitRecorder", "apng_bytes", "record_apng"]
 
 
 class BlitRecorder:
@@ -116,3 +116,19 @@ def apng_bytes(frames: Sequence, duration: Union[float, Sequence[float]] = 100, 
     buf = io.BytesIO()
     indexed[0].save(buf, format="PNG", save_all=True, append_images=indexed[1:], duration=dur, loop=loop)
     return buf.getvalue()
+
+
+def record_apng(figure, set_frame, n_frames, dynamic, duration=100, colors=256) -> bytes:
+    """An animated PNG of ``n_frames`` frames: ``set_frame(f)`` moves the ``dynamic`` artists.
+
+    The one loop every animation of the workbook uses: a :class:`BlitRecorder` over the
+    figure, ``set_frame(f)`` then a frame, for ``f = 0 .. n_frames - 1``, encoded by
+    :func:`apng_bytes` (``duration`` milliseconds per frame, a shared palette of
+    ``colors``).
+    """
+    rec = BlitRecorder(figure, dynamic)
+    frames = []
+    for f in range(n_frames):
+        set_frame(f)
+        frames.append(rec.frame())
+    return apng_bytes(frames, duration=duration, colors=colors)

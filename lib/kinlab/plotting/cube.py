@@ -191,9 +191,9 @@ class LerpCollapseAnimation:
     def png(self):
         """The animation as an animated PNG (bytes; it loops). Show it with
         ``IPython.display.Image(data=anim.png(), format="png")``."""
-        from ._frames import render_apng
+        from .blit import record_apng
 
-        return render_apng(self.figure, self._frame, len(self.t), self._moving(), interval=self.interval)
+        return record_apng(self.figure, self._frame, len(self.t), self._moving(), duration=self.interval, colors=160)
 
 
 def lerp_collapse_animation(R1, R2, **kwargs):

@@ -407,9 +407,9 @@ class GimbalSweepAnimation:
     def png(self):
         """The animation as an animated PNG (bytes; it loops). Show it with
         ``IPython.display.Image(data=anim.png(), format="png")``."""
-        from ._frames import render_apng
+        from .blit import record_apng
 
-        return render_apng(self.figure, self._set_frame, self.n_frames, self._moving(), interval=self.interval)
+        return record_apng(self.figure, self._set_frame, self.n_frames, self._moving(), duration=self.interval, colors=160)
 
 
 def gimbal_sweep_animation(seq="xyz", middles=(np.pi / 2, np.pi / 4), **kwargs):

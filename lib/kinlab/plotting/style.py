@@ -180,7 +180,11 @@ def animation_png(anim, fps=None):
 
     Shown with ``IPython.display.Image(data=..., format="png")`` it plays in JupyterLab,
     in an nbconvert page and in GitHub's notebook view alike (none of which runs the
-    player's JavaScript in every case). Frames are drawn at the figure's own dpi.
+    player's JavaScript in every case). Frames are drawn at the figure's own dpi and
+    encoded by :func:`kinlab.plotting.blit.apng_bytes` (one shared palette). When the
+    animation lists the artists it moves (``anim.dynamic``, as the workbook's animations
+    do), only those are redrawn for each frame (:class:`~kinlab.plotting.blit.BlitRecorder`);
+    otherwise the whole figure is.
 
     Parameters
     ----------
@@ -194,21 +198,24 @@ def animation_png(anim, fps=None):
     bytes
         The APNG file.
     """
-    import io
-
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from PIL import Image
+
+    from .blit import BlitRecorder, apng_bytes
 
     fig = anim._fig
     fps = fps or 1000.0 / getattr(anim, "_interval", 200)
     canvas = FigureCanvasAgg(fig)         # the figure may be closed (not shown as a still image)
-    _freeze_layout(anim)
+    dynamic = getattr(anim, "dynamic", None)
+    rec = BlitRecorder(fig, dynamic) if dynamic else None
+    if rec is None:
+        _freeze_layout(anim)
     frames = []
-    for i, frame in enumerate(anim.new_frame_seq()):
+    for frame in anim.new_frame_seq():
         anim._func(frame, *anim._args)    # what FuncAnimation does to draw a frame
-        canvas.draw()
-        frames.append(Image.frombuffer("RGBA", canvas.get_width_height(), canvas.buffer_rgba()).convert("RGB"))
-    out = io.BytesIO()
-    frames[0].save(out, format="PNG", save_all=True, append_images=frames[1:], duration=int(round(1000 / fps)),
-                   loop=0)
-    return out.getvalue()
+        if rec is not None:
+            frames.append(rec.frame())
+        else:
+            canvas.draw()
+            frames.append(Image.frombuffer("RGBA", canvas.get_width_height(), canvas.buffer_rgba()).convert("RGB"))
+    return apng_bytes(frames, duration=1000.0 / fps)
