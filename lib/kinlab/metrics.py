@@ -14,7 +14,10 @@ over frames (leading dimensions in, the same out):
   lines them up *on the floor* (a rotation about the vertical +y and a translation in x
   and z), because where a character stands and which way it faces should not make two
   poses different;
-* **contact state** -- :func:`foot_contacts`, :func:`contact_distance`.
+* **contact state** -- :func:`foot_contacts`, :func:`contact_distance`; on real capture the
+  floor is rarely the plane ``y = 0`` exactly, so :func:`fit_floor` estimates it from the
+  frames where the feet stand still, and :func:`foot_skate` measures how far a planted
+  foot slides (:func:`planted_phases`, :func:`intervals`).
 
 :func:`distance_matrix` evaluates a metric between every window of one clip and every
 window of another without a Python loop over pairs, and :func:`transition_candidates`
@@ -40,6 +43,7 @@ __all__ = ["point_cloud_alignment", "point_cloud_distance", "apply_floor_transfo
            "JOINT_WEIGHT_SCHEMES", "METRICS", "FEET",
            "joint_names", "joint_rotations", "joint_angles", "joint_angle_distance", "joint_weights",
            "weighted_joint_angle_distance", "root_features", "root_distance", "window_point_clouds",
+           "intervals", "planted_phases", "FootSkate", "foot_skate", "fit_floor", "floor_height",
            "foot_contacts", "contact_distance", "distance_matrix", "TransitionCandidates",
            "transition_candidates"]
 
@@ -385,21 +389,204 @@ def _drop_short_runs(c, value, n):
     return out
 
 
-def foot_contacts(clip, height=0.06, speed=0.5, scale=None, feet=None, min_duration=0.05):
+def intervals(mask, min_length=1):
+    """Start and stop frames of every run of ``True`` in a 1-D mask (stop exclusive).
+
+    Parameters
+    ----------
+    mask : array_like of bool, shape (F,)
+    min_length : int
+        Shorter runs are left out.
+
+    Returns
+    -------
+    starts, stops : ndarray of int, shape (n,)
+        Run ``r`` covers ``mask[starts[r]:stops[r]]``.
+
+    Examples
+    --------
+    >>> intervals([0, 1, 1, 0, 1, 1, 1])
+    (array([1, 4]), array([3, 7]))
+    """
+    m = np.asarray(mask, dtype=bool)
+    if m.ndim != 1:
+        raise ValueError(f"mask must be 1-D (one value per frame), got shape {m.shape}")
+    d = np.diff(np.concatenate([[0], m.astype(np.int8), [0]]))
+    starts, stops = np.flatnonzero(d == 1), np.flatnonzero(d == -1)
+    keep = stops - starts >= int(min_length)
+    return starts[keep], stops[keep]
+
+
+def _scale(scale):
+    from .mocap import CMU_METRES_PER_UNIT
+
+    return CMU_METRES_PER_UNIT if scale is None else float(scale)
+
+
+def _fk_of(clip, what):
+    from .mocap import FKResult, Motion, forward_kinematics
+
+    if isinstance(clip, Motion):
+        clip = forward_kinematics(clip.skeleton, clip)
+    if not isinstance(clip, FKResult):
+        raise TypeError(f"{what} needs a Motion or an FKResult, got {type(clip).__name__}")
+    return clip
+
+
+def _speeds(P, fps):
+    """Speeds ``(..., F)`` of paths ``(..., F, 3)`` by central differences (0 for one frame)."""
+    if P.shape[-2] < 2:
+        return np.zeros(P.shape[:-1])
+    return np.linalg.norm(np.gradient(P, axis=-2), axis=-1) * fps
+
+
+def planted_phases(clip, joint, speed=0.3, min_duration=0.1, scale=None):
+    """Where a joint stands still: runs of frames in which it moves slower than ``speed``.
+
+    The joint's speed (central differences) must stay below ``speed`` for at least
+    ``min_duration``; dips above it shorter than 0.05 s (noise) do not end a phase.
+    Height is not used, so the test works whatever the floor's height.
+
+    Parameters
+    ----------
+    clip : Motion or FKResult
+    joint : str
+        A joint name (the END point of that bone), e.g. ``"ltoes"``, the tip of the left foot.
+    speed : float
+        Metres per second (after ``scale``).
+    min_duration : float
+        Seconds.
+    scale : float, optional
+        Metres per length unit (default :data:`kinlab.mocap.CMU_METRES_PER_UNIT`).
+
+    Returns
+    -------
+    starts, stops : ndarray of int
+        Frame ordinals (0-based, stop exclusive), in time order.
+    """
+    fk = _fk_of(clip, "planted_phases")
+    v = _speeds(fk[joint] * _scale(scale), fk.fps)
+    slow = _drop_short_runs(v < speed, False, max(int(round(0.05 * fk.fps)), 1))
+    return intervals(slow, max(int(round(min_duration * fk.fps)), 1))
+
+
+class FootSkate(NamedTuple):
+    """How far a joint slides while planted, one entry per planted phase (:func:`foot_skate`)."""
+
+    start: np.ndarray
+    stop: np.ndarray
+    slide: np.ndarray
+    height: np.ndarray
+
+    def __len__(self):
+        return int(self.slide.shape[0])
+
+
+def foot_skate(clip, joint, speed=0.3, min_duration=0.1, trim=0.1, scale=None):
+    """Foot skate: how far a planted joint slides on the floor during each planted phase.
+
+    A planted foot should not move at all. For each phase of :func:`planted_phases`,
+    ``trim`` seconds are dropped at both ends (where the foot lands and lifts off), and
+    the slide is the largest floor distance (x and z only) from where the joint was in
+    the first remaining frame.
+
+    Parameters
+    ----------
+    clip : Motion or FKResult
+    joint : str
+    speed, min_duration, scale
+        As for :func:`planted_phases`.
+    trim : float
+        Seconds left out at each end of a phase.
+
+    Returns
+    -------
+    FootSkate
+        ``start``, ``stop`` (frames of each phase, stop exclusive), ``slide`` (metres) and
+        ``height`` (the joint's mean height in the phase, metres): arrays, one entry per
+        phase long enough to measure.
+    """
+    fk = _fk_of(clip, "foot_skate")
+    P = fk[joint] * _scale(scale)
+    starts, stops = planted_phases(fk, joint, speed, min_duration, scale)
+    t = int(round(trim * fk.fps))
+    keep = stops - starts - 2 * t >= 2
+    starts, stops = starts[keep], stops[keep]
+    slide = np.empty(len(starts))
+    height = np.empty(len(starts))
+    for r, (a, b) in enumerate(zip(starts, stops)):      # a loop over the phases (a few), not frames
+        seg = P[a + t:b - t]
+        slide[r] = np.linalg.norm(seg[:, [0, 2]] - seg[0, [0, 2]], axis=-1).max()
+        height[r] = seg[:, 1].mean()
+    return FootSkate(starts, stops, slide, height)
+
+
+def fit_floor(clip, joints=("lfoot", "ltoes", "rfoot", "rtoes"), speed=0.3, scale=None, min_spread=0.25):
+    r"""The floor of a capture, fitted to the frames where the feet stand still.
+
+    Real capture rarely puts the floor exactly at ``y = 0``, or level. Every frame in
+    which one of ``joints`` moves slower than ``speed`` is taken as a point on the floor
+    (plus a constant: the joint's height above the sole), and a plane
+    :math:`y = a + b\,x + c\,z` is fitted by least squares. A slope is fitted only along
+    a direction in which those points spread by at least ``min_spread`` (standard
+    deviation, metres); otherwise it is 0 (a short clip does not pin a tilt).
+
+    Parameters
+    ----------
+    clip : Motion or FKResult
+    joints : sequence of str
+    speed : float
+        Metres per second.
+    scale : float, optional
+        Metres per length unit (default CMU's).
+    min_spread : float
+        Metres.
+
+    Returns
+    -------
+    ndarray, shape (3,)
+        ``(a, b, c)``, metres: the floor is ``y = a + b x + c z`` (see :func:`floor_height`);
+        its tilt is ``atan(hypot(b, c))``.
+    """
+    fk = _fk_of(clip, "fit_floor")
+    P = np.stack([fk[n] for n in joints]) * _scale(scale)          # (n, F, 3)
+    pts = P[_speeds(P, fk.fps) < speed]
+    if len(pts) < 3:
+        raise ValueError(f"fit_floor: only {len(pts)} frames with a foot slower than {speed} m/s; "
+                         "raise speed, or pass the floor yourself")
+    cols = [np.ones(len(pts))] + [pts[:, k] - pts[:, k].mean() for k in (0, 2)]
+    use = [True] + [bool(pts[:, k].std() >= min_spread) for k in (0, 2)]
+    A = np.column_stack([c for c, u in zip(cols, use) if u])
+    sol = np.linalg.lstsq(A, pts[:, 1], rcond=None)[0]
+    coef = np.zeros(3)
+    coef[np.flatnonzero(use)] = sol
+    coef[0] -= coef[1] * pts[:, 0].mean() + coef[2] * pts[:, 2].mean()   # back to y = a + b x + c z
+    return coef
+
+
+def floor_height(floor, x, z):
+    """Height of the floor ``y = a + b x + c z`` above ``(x, z)``; ``floor`` None means ``y = 0``."""
+    if floor is None:
+        return np.zeros(np.broadcast_shapes(np.shape(x), np.shape(z)))
+    a, b, c = check_last(as_float(floor), (3,), "floor")
+    return a + b * np.asarray(x, dtype=float) + c * np.asarray(z, dtype=float)
+
+
+def foot_contacts(clip, height=0.06, speed=0.5, scale=None, feet=None, min_duration=0.05, floor=None):
     """Which feet touch the floor, shape ``(F, n_feet)`` of bool (default: left, right).
 
     A foot is in contact in a frame when one of its joints (default :data:`FEET`: the
-    ball and the tip of the foot) is both low (height below ``height``) and slow (speed
-    below ``speed``, by central differences over frames). A swinging foot that skims the
-    floor is fast, a foot held still in the air is high: neither counts. Real capture is
-    noisy near the thresholds, so gaps in a contact shorter than ``min_duration`` are
-    closed first, then contacts shorter than that are dropped.
+    ball and the tip of the foot) is both low (less than ``height`` above the floor) and
+    slow (speed below ``speed``, by central differences over frames). A swinging foot
+    that skims the floor is fast, a foot held still in the air is high: neither counts.
+    Real capture is noisy near the thresholds, so gaps in a contact shorter than
+    ``min_duration`` are closed first, then contacts shorter than that are dropped.
 
     Parameters
     ----------
     clip : Motion or FKResult
     height : float
-        Metres (after ``scale``); default 6 cm.
+        Metres (after ``scale``) above the floor; default 6 cm.
     speed : float
         Metres per second; default 0.5 m/s.
     scale : float, optional
@@ -408,24 +595,24 @@ def foot_contacts(clip, height=0.06, speed=0.5, scale=None, feet=None, min_durat
         Default :data:`FEET`.
     min_duration : float
         Seconds; 0 keeps the raw per-frame test.
+    floor : None, "fit" or (a, b, c)
+        The floor ``y = a + b x + c z`` in metres: ``None`` is ``y = 0``; ``"fit"``
+        estimates it from the clip (:func:`fit_floor`), for captures whose floor is not
+        at ``y = 0`` or not level.
     """
-    from .mocap import CMU_METRES_PER_UNIT, FKResult, Motion, forward_kinematics
-
-    if isinstance(clip, Motion):
-        clip = forward_kinematics(clip.skeleton, clip)
-    if not isinstance(clip, FKResult):
-        raise TypeError(f"foot_contacts needs a Motion or an FKResult, got {type(clip).__name__}")
-    scale = CMU_METRES_PER_UNIT if scale is None else float(scale)
+    fk = _fk_of(clip, "foot_contacts")
+    s = _scale(scale)
     feet = FEET if feet is None else feet
+    if isinstance(floor, str):
+        if floor != "fit":
+            raise ValueError(f"floor must be None, 'fit' or (a, b, c), got {floor!r}")
+        floor = fit_floor(fk, tuple(n for joints in feet.values() for n in joints), scale=s)
     out = []
     for joints in feet.values():
-        P = np.stack([clip[n] for n in joints]) * scale                  # (n, F, 3)
-        if clip.num_frames > 1:
-            v = np.linalg.norm(np.gradient(P, axis=1), axis=-1) * clip.fps
-        else:
-            v = np.zeros(P.shape[:2])
-        c = np.any((P[..., 1] < height) & (v < speed), axis=0)
-        n = int(round(min_duration * clip.fps))
+        P = np.stack([fk[n] for n in joints]) * s                        # (n, F, 3)
+        h = P[..., 1] - floor_height(floor, P[..., 0], P[..., 2])
+        c = np.any((h < height) & (_speeds(P, fk.fps) < speed), axis=0)
+        n = int(round(min_duration * fk.fps))
         if n > 1:                                   # a loop over the feet, not the frames
             c = _drop_short_runs(_drop_short_runs(c, False, n), True, n)
         out.append(c)
@@ -449,8 +636,8 @@ METRICS = {
     "weighted_joint_angles": "joints=None, scheme='subtree': joint_angles with joint_weights(skeleton, scheme)",
     "root": "weights=None: root height, pitch and roll (root_distance)",
     "point_cloud": "joints=None, weights=None: Kovar & Gleicher over the window, one alignment per pair",
-    "contacts": "height=0.06, speed=0.5, scale=None, min_duration=0.05: feet whose contact state differs "
-                "(foot_contacts)",
+    "contacts": "height=0.06, speed=0.5, scale=None, min_duration=0.05, floor=None: feet whose contact state "
+                "differs (foot_contacts)",
 }
 
 def _seconds_per_pair(metric, J, k):
@@ -560,7 +747,7 @@ def _frame_features(clip, metric, options):
         return root_features(clip), _root_weight_vector(options.get("weights"))
     if metric == "contacts":
         c = foot_contacts(clip, options.get("height", 0.06), options.get("speed", 0.5), options.get("scale"),
-                          min_duration=options.get("min_duration", 0.05))
+                          min_duration=options.get("min_duration", 0.05), floor=options.get("floor"))
         return c.astype(float), None
     raise AssertionError(metric)  # pragma: no cover
 
@@ -569,7 +756,7 @@ _PAIR = {"joint_angles": _pair_joint_angles, "weighted_joint_angles": _pair_join
          "contacts": _pair_contacts}
 
 _OPTIONS = {"joint_angles": {"joints", "weights"}, "weighted_joint_angles": {"joints", "scheme"},
-            "root": {"weights"}, "point_cloud": {"joints", "weights"}, "contacts": {"height", "speed", "scale", "min_duration"}}
+            "root": {"weights"}, "point_cloud": {"joints", "weights"}, "contacts": {"height", "speed", "scale", "min_duration", "floor"}}
 
 
 def _point_cloud_setup(clip, options):
@@ -612,7 +799,7 @@ def distance_matrix(a, b=None, metric="point_cloud", window=1, progress=None, fr
     metric : str
         One of :data:`METRICS` (keys), with its options as keyword arguments:
         ``joints``, ``weights`` (joint weights (J,), or (3,) for ``"root"``), ``scheme``,
-        ``height``, ``speed``, ``scale``.
+        ``height``, ``speed``, ``scale``, ``min_duration``, ``floor``.
     window : int
         Frames per window (default 1: single frames).
     progress : bool, optional
