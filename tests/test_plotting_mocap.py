@@ -64,13 +64,51 @@ def test_axes_are_equal_and_show_the_floor(fk, ax3d):
     P = fk.positions * CMU_METRES_PER_UNIT
     floor = kp.setup_skeleton_axes(ax3d, P, units="m", title="walk")
     lims = np.array([ax3d.get_xlim(), ax3d.get_ylim(), ax3d.get_zlim()])
-    assert np.allclose(np.diff(lims, axis=1), np.diff(lims, axis=1)[0])  # a cube
+    sides = np.diff(lims, axis=1)[:, 0]
+    box = np.asarray(ax3d.get_box_aspect())
+    assert np.allclose(box / box[0], sides / sides[0])                    # one scale on all three axes
+    assert not np.allclose(sides, sides[0])                               # tight: not a cube
     assert lims[2, 0] <= 0.0 < lims[2, 1]                                 # the floor is in view
     Q = kp.to_plot(P.reshape(-1, 3))
     assert np.all(Q.min(0) >= lims[:, 0]) and np.all(Q.max(0) <= lims[:, 1])
     assert ax3d.get_zlabel() == "y, up [m]" and ax3d.get_title() == "walk"
     segs = floor.segments
     assert np.allclose(segs[..., 2], 0.0)  # on the floor
+    # the same round tick step on every axis, so that the short one gets few labels
+    steps = {float(np.diff(a.get_major_locator().tick_values(*lim))[0]) for a, lim in
+             zip((ax3d.xaxis, ax3d.yaxis, ax3d.zaxis), lims)}
+    assert len(steps) == 1 and steps.pop() in (0.2, 0.5, 1.0)
+
+
+def test_tight_box_fills_the_view_and_cube_is_still_available(ax3d):
+    skel = sample_skeleton()
+    P = rest_pose(skel).positions[0] * CMU_METRES_PER_UNIT
+    kp.setup_skeleton_axes(ax3d, P, margin=0.05)
+    sides = np.diff([ax3d.get_xlim(), ax3d.get_ylim(), ax3d.get_zlim()], axis=1)[:, 0]
+    extent = np.ptp(kp.to_plot(P), axis=0)
+    # every horizontal side at least min_depth (0.3) of the longest extent, and not much more than needed
+    assert np.all(sides[:2] >= 0.3 * extent.max()) and sides[0] < 0.6 * sides[1]
+    fig = plt.figure()
+    ax = fig.add_subplot(projection="3d")
+    kp.setup_skeleton_axes(ax, P, tight=False)
+    cube = np.diff([ax.get_xlim(), ax.get_ylim(), ax.get_zlim()], axis=1)[:, 0]
+    assert np.allclose(cube, cube[0])
+    plt.close(fig)
+
+
+def test_nice_step():
+    assert [kp.nice_step(x) for x in (0.7, 1.0, 0.33, 4.9, 12.0)] == [0.5, 1.0, 0.2, 2.0, 10.0]
+
+
+def test_mark_points_and_skeleton_legend(fk, ax3d):
+    ring = kp.mark_points(ax3d, fk["lfoot"][0], scale=2.0, label="planted")
+    x, y, z = ring.get_data_3d()
+    assert np.allclose(np.ravel([x, y, z]), kp.to_plot(2.0 * fk["lfoot"][0]))
+    assert ring.get_markerfacecolor() == "none"
+    leg = kp.skeleton_legend(ax3d, extra=[ring])
+    assert [t.get_text() for t in leg.get_texts()] == ["left side", "right side", "spine, head", "planted"]
+    fig_leg = kp.skeleton_legend(ax3d, where="figure")
+    assert fig_leg in ax3d.figure.legends
 
 
 def test_floor_lines_stay_put_in_the_world(ax3d):
@@ -101,13 +139,38 @@ def test_animation(fk):
     assert "<img" in html and html.count("frames[") >= 3
 
 
+def test_animation_trail_window_and_frozen_layout(fk):
+    anim = kp.animate_skeleton(fk, frames=[0, 30, 60], trails=["ltoes"], follow=20.0, trail_window=0.1, ticks=False)
+    assert anim._fig.get_layout_engine() is None or type(anim._fig.get_layout_engine()).__name__ == "PlaceHolderLayoutEngine"
+    anim._func(2)
+    line = [ln for ln in anim._fig.axes[0].lines if ln.get_label() == "ltoes"][0]
+    x, y, z = line.get_data_3d()
+    assert len(x) == 2 * 12 + 1                          # 0.1 s either side of frame 60 at 120 fps
+    assert np.allclose(np.stack([x, y, z], -1), kp.to_plot(fk["ltoes"][48:73]))
+    png = kp.animation_png(anim)
+    assert png[:8] == b"\x89PNG\r\n\x1a\n" and b"acTL" in png[:4096]
+
+
 def test_joint_heights_and_top_view(fk):
     fig, (a, b) = plt.subplots(1, 2)
-    lines = kp.plot_joint_heights(a, fk, ["ltoes", "rtoes"], scale=CMU_METRES_PER_UNIT, units="m")
+    lines = kp.plot_joint_heights(a, fk, ["ltoes", "rtoes", "ltibia", "rtibia"], scale=CMU_METRES_PER_UNIT,
+                                  units="m", labels={"ltibia": "left ankle"})
     assert np.allclose(lines[0].get_ydata(), fk["ltoes"][:, 1] * CMU_METRES_PER_UNIT)
     assert a.get_ylabel() == "height y [m]"
+    # colour = side, style = joint: all four lines told apart
+    looks = {(ln.get_color(), ln.get_linestyle()) for ln in lines}
+    assert len(looks) == 4
+    assert lines[0].get_color() == lines[2].get_color() and lines[0].get_linestyle() != lines[2].get_linestyle()
+    assert lines[0].get_linestyle() == lines[1].get_linestyle()
+    assert lines[2].get_label() == "left ankle"
+    assert a.get_legend() is not None
     kp.plot_top_view(b, fk, ["root", "ltoes"])
     assert b.yaxis_inverted()  # seen from above, z runs down the page (no mirror image)
+    plt.close(fig)
+    fig, ax = plt.subplots()
+    (ln,) = kp.plot_top_view(ax, fk, ["root"], along="z")
+    assert np.allclose(ln.get_xdata(), fk["root"][:, 2]) and np.allclose(ln.get_ydata(), fk["root"][:, 0])
+    assert not ax.yaxis_inverted() and ax.get_xlabel() == "z [ASF units]"  # z right, x up: still from above
     plt.close(fig)
 
 

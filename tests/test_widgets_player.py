@@ -62,3 +62,16 @@ def test_ik_explorer_reaches_or_clamps():
     assert np.allclose(end, [2.8, 2.1])  # the nearest reachable point, 3.5 along the ray to (4, 3)
     assert "out of reach" in ex.readout_text and "clamped" in ex.readout_text
     assert np.allclose(np.stack(ex.target.miss.get_data(), -1), [[4.0, 3.0], [2.8, 2.1]])
+
+
+def test_player_animation_shows_the_same_view(player):
+    anim = player.animation(frames=[0, 60, 120])
+    ax = anim._fig.axes[0]
+    anim._func(1)
+    x0, x1 = ax.get_xlim()
+    assert np.isclose((x0 + x1) / 2, player.fk["root"][60, 2] * CMU_METRES_PER_UNIT)   # follows the root
+    assert np.isclose(x1 - x0, 2 * player.half)                                         # the player's window
+    assert (ax.elev, ax.azim) == player.view
+    assert "floor grid" in ax.get_title() and "m" in ax.get_title()
+    assert "root height" in player.readout_text and " m " in player.readout_text
+    anim._draw_was_started = True          # frames drawn by hand above: no "never rendered" warning

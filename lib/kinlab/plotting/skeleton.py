@@ -17,7 +17,7 @@ from typing import Optional, Sequence
 import numpy as np
 
 from .spatial import draw_path, setup_3d
-from .style import COLORS
+from .style import ANIMATION_DPI, COLORS, legend_outside
 
 __all__ = [
     "PLOT_AXES",
@@ -28,6 +28,9 @@ __all__ = [
     "FloorArtist",
     "draw_floor_grid",
     "setup_skeleton_axes",
+    "nice_step",
+    "mark_points",
+    "skeleton_legend",
     "draw_trajectory",
     "draw_filmstrip",
     "animate_skeleton",
@@ -136,17 +139,19 @@ def draw_skeleton(ax, pose, frame=0, skeleton=None, scale=1.0, **kwargs):
 
 
 class FloorArtist:
-    """Grid lines on the floor ``y = 0`` over a square; ``update(centre)`` moves the square.
+    """Grid lines on the floor ``y = 0`` over a rectangle; ``update(centre)`` moves it.
 
     The lines stay at multiples of ``spacing`` in the world, so a window that follows a
-    walking character shows the floor passing under it. ``segments`` holds the current
-    lines in matplotlib's axes order.
+    walking character shows the floor passing under it. ``half`` is the half-width of
+    the rectangle, one number (a square) or ``(half_x, half_z)``. ``segments`` holds the
+    current lines in matplotlib's axes order.
     """
 
     def __init__(self, ax, centre=(0.0, 0.0), half=1.0, spacing=0.25, color=COLORS["grey"], lw=0.8, alpha=0.5):
         from mpl_toolkits.mplot3d.art3d import Line3DCollection
 
-        self.half = float(half)
+        hx, hz = np.broadcast_to(np.asarray(half, dtype=float), (2,))
+        self.half = (float(hx), float(hz))
         self.spacing = float(spacing)
         self.segments = self._segments(centre)
         self.lines = Line3DCollection(self.segments, colors=color, linewidths=lw, alpha=alpha)
@@ -154,11 +159,11 @@ class FloorArtist:
 
     def _segments(self, centre):
         cx, cz = float(centre[0]), float(centre[1])
-        h, s = self.half, self.spacing
-        xs = np.arange(np.ceil((cx - h) / s), np.floor((cx + h) / s) + 1) * s
-        zs = np.arange(np.ceil((cz - h) / s), np.floor((cz + h) / s) + 1) * s
-        segs = [[(x, 0.0, cz - h), (x, 0.0, cz + h)] for x in xs]
-        segs += [[(cx - h, 0.0, z), (cx + h, 0.0, z)] for z in zs]
+        (hx, hz), s = self.half, self.spacing
+        xs = np.arange(np.ceil((cx - hx) / s), np.floor((cx + hx) / s) + 1) * s
+        zs = np.arange(np.ceil((cz - hz) / s), np.floor((cz + hz) / s) + 1) * s
+        segs = [[(x, 0.0, cz - hz), (x, 0.0, cz + hz)] for x in xs]
+        segs += [[(cx - hx, 0.0, z), (cx + hx, 0.0, z)] for z in zs]
         return to_plot(np.array(segs)) if segs else np.zeros((0, 2, 3))
 
     def update(self, centre):
@@ -168,13 +173,22 @@ class FloorArtist:
 
 
 def draw_floor_grid(ax, centre=(0.0, 0.0), half=1.0, spacing=0.25, **kwargs):
-    """A grid on the floor ``y = 0`` around ``centre = (x, z)``; returns a :class:`FloorArtist`."""
+    """A grid on the floor ``y = 0`` around ``centre = (x, z)``; returns a :class:`FloorArtist`.
+
+    ``half``: half-width of the grid, one number or ``(half_x, half_z)``.
+    """
     return FloorArtist(ax, centre, half, spacing, **kwargs)
 
 
+def nice_step(x):
+    """The largest 1-2-5 number (..., 0.1, 0.2, 0.5, 1, 2, ...) not above ``x > 0``."""
+    e = 10.0 ** np.floor(np.log10(x))
+    return float(max(m * e for m in (1, 2, 5) if m * e <= x * (1 + 1e-9)))
+
+
 def setup_skeleton_axes(ax, points, margin=0.1, floor=True, spacing=None, units="ASF units", title=None,
-                        view=(15, -60), ticks=True):
-    """Equal y-up axes around ``points`` with the floor ``y = 0`` in view, and a floor grid.
+                        view=(15, -60), ticks=True, tight=True, min_depth=0.3, zoom=0.9):
+    """Equal-scale y-up axes around ``points``, the floor ``y = 0`` in view, and a floor grid.
 
     Parameters
     ----------
@@ -182,7 +196,7 @@ def setup_skeleton_axes(ax, points, margin=0.1, floor=True, spacing=None, units=
     points : array_like (..., 3)
         World points the view must contain (a clip's ``fk.positions``, one frame, ...).
     margin : float
-        Extra room, as a fraction of the largest extent.
+        Extra room on every side, as a fraction of the largest extent.
     floor : bool
         Draw the floor grid (returned as a :class:`FloorArtist`; ``None`` otherwise).
     spacing : float, optional
@@ -191,6 +205,17 @@ def setup_skeleton_axes(ax, points, margin=0.1, floor=True, spacing=None, units=
         For the axis labels.
     view : (elev, azim)
         Camera angles in matplotlib's frame (azimuth about the vertical, world y).
+    ticks : bool
+        Tick labels, at the same round step on all three axes (so that the short
+        depth axis gets one or two labels instead of a crowd).
+    tight : bool
+        Fit each axis to the points (with the same scale on all three: the box takes
+        their shape), so that a standing figure fills the view. ``False`` gives a cube.
+    min_depth : float
+        With ``tight``, no horizontal side of the box is shorter than this fraction of
+        the longest (a figure seen edge-on still stands on a visible floor).
+    zoom : float
+        Below 1 leaves room around the box for the axis labels.
 
     Returns
     -------
@@ -200,24 +225,78 @@ def setup_skeleton_axes(ax, points, margin=0.1, floor=True, spacing=None, units=
     lo = P.min(axis=0)
     hi = P.max(axis=0)
     lo[1] = min(lo[1], 0.0)
-    size = float(np.max(hi - lo)) * (1 + 2 * margin)
+    ext = hi - lo
+    big = float(np.max(ext))
+    if tight:
+        ext[[0, 2]] = np.maximum(ext[[0, 2]], min_depth * big)
+        half = ext / 2 + margin * big
+    else:
+        half = np.full(3, big * (1 + 2 * margin) / 2)
     mid = (lo + hi) / 2
-    half = size / 2
-    ylo = min(lo[1], 0.0) - 0.02 * size
-    box = np.array([[mid[0] - half, mid[0] + half], [ylo, ylo + size], [mid[2] - half, mid[2] + half]])
+    ylo = lo[1] - 0.02 * big
+    box = np.array([[mid[0] - half[0], mid[0] + half[0]], [ylo, ylo + 2 * half[1]],
+                    [mid[2] - half[2], mid[2] + half[2]]])
     setup_3d(ax, lim=box[list(PLOT_AXES)], labels=(f"z [{units}]", f"x [{units}]", f"y, up [{units}]"),
-             title=title, view=view, ticks=ticks, zoom=0.88)   # zoom: room for the vertical axis' labels
+             title=title, view=view, ticks=ticks, zoom=zoom)
+    for axis in (ax.xaxis, ax.yaxis, ax.zaxis):                # keep the labels clear of the tick labels
+        axis.labelpad = 12 if ticks else 2
     if ticks:
-        from matplotlib.ticker import MaxNLocator
+        from matplotlib.ticker import MultipleLocator
 
-        for axis in (ax.xaxis, ax.yaxis, ax.zaxis):  # a few round numbers: 3-D tick labels crowd
-            axis.set_major_locator(MaxNLocator(4))
+        step = nice_step(2 * float(half.max()) / 3.2)      # 3 or 4 labels on the longest axis
+        for axis in (ax.xaxis, ax.yaxis, ax.zaxis):        # the same step on all: short axes get few
+            axis.set_major_locator(MultipleLocator(step))
     if not floor:
         return None
     if spacing is None:
+        size = 2 * float(half.max())
         spacing = float(10 ** np.floor(np.log10(size / 4)))
         spacing *= 2.0 if size / spacing > 16 else 1.0
-    return draw_floor_grid(ax, (mid[0], mid[2]), half, spacing)
+    return draw_floor_grid(ax, (mid[0], mid[2]), (half[0], half[2]), spacing)
+
+
+def mark_points(ax, points, scale=1.0, label=None, color=COLORS["green"], marker="o", ms=18, mew=3.0, **kwargs):
+    """Ring world points ``(3,)`` or ``(N, 3)`` (y up) in a skeleton view, e.g. a planted foot.
+
+    Drawn as large hollow markers, so the bones inside stay visible; returns the
+    matplotlib line (pass it to :func:`skeleton_legend` as an ``extra`` entry).
+    """
+    Q = to_plot(np.atleast_2d(np.asarray(points, dtype=float)) * scale)
+    (ln,) = ax.plot(Q[:, 0], Q[:, 1], Q[:, 2], marker, mfc="none", mec=color, ms=ms, mew=mew,
+                    ls="none", label=label, zorder=10, **kwargs)
+    return ln
+
+
+def skeleton_legend(ax, extra=(), where="corner", **kwargs):
+    """A legend for stick figures: left side, right side, spine (and ``extra`` handles).
+
+    Parameters
+    ----------
+    ax : axes (2-D or 3-D)
+    extra : sequence of artists
+        More entries (for example the line of :func:`mark_points`).
+    where : {"corner", "figure", "below", "right"} or None
+        ``"corner"``: the top left corner of the axes, which a 3-D box leaves empty;
+        ``"figure"``: one legend below all the axes of ``ax``'s figure (small multiples);
+        ``"below"``, ``"right"``: outside the axes (:func:`kinlab.plotting.legend_outside`);
+        ``None``: matplotlib's ``loc="best"``.
+    """
+    from matplotlib.lines import Line2D
+
+    handles = [Line2D([], [], color=SIDE_COLORS[s], lw=3, label=f"{s} side" if s != "centre" else "spine, head")
+               for s in ("left", "right", "centre")]
+    handles += list(extra)
+    if where is None:
+        return ax.legend(handles=handles, **kwargs)
+    if where == "figure":
+        kwargs.setdefault("ncol", len(handles))
+        return ax.figure.legend(handles=handles, loc="outside lower center", **kwargs)
+    if where == "corner":
+        kwargs.setdefault("fontsize", 11)
+        return ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(0.0, 1.0), borderaxespad=0.2,
+                         **kwargs)
+    kwargs.setdefault("ncol", len(handles) if where == "below" else 1)
+    return legend_outside(ax, where, handles=handles, **kwargs)
 
 
 def draw_trajectory(ax, points, scale=1.0, **kwargs):
@@ -235,26 +314,36 @@ def draw_filmstrip(ax, fk, frames, scale=1.0, fade=0.25, lw=2.0, **kwargs):
     return out
 
 
-def animate_skeleton(fk, frames=None, scale=1.0, size=(5.0, 5.0), dpi=72, title=None, units="ASF units",
-                     trails: Sequence[str] = (), follow: Optional[float] = None, view=(15, -60)):
-    """A matplotlib animation of a clip (``anim.to_jshtml()`` for a notebook page).
+def animate_skeleton(fk, frames=None, scale=1.0, size=(6.0, 5.4), dpi=ANIMATION_DPI, title=None, units="ASF units",
+                     trails: Sequence[str] = (), follow: Optional[float] = None, view=(15, -60), ticks=True,
+                     spacing=None, trail_window: Optional[float] = None):
+    """A matplotlib animation of a clip: show it with :func:`kinlab.plotting.animation_png`.
 
     Parameters
     ----------
     fk : FKResult
     frames : sequence of int, optional
         Frame ordinals to show (default every 4th frame).
-    scale, units, view, title
-        As for :func:`setup_skeleton_axes`.
+    scale, units, view, title, ticks, spacing
+        As for :func:`setup_skeleton_axes` (``spacing``: of the floor grid).
     trails : names of joints
-        Draw each one's path up to the current frame.
+        Draw each one's path (in its side's colour).
     follow : float, optional
         Half-width of a window that follows the root (default: the whole clip in view).
+    size, dpi
+        Figure size in inches and resolution (default 6 x 5.4 in at
+        :data:`~kinlab.plotting.ANIMATION_DPI`).
+    trail_window : float, optional
+        Seconds of trail either side of the current frame (as the
+        :class:`~kinlab.widgets.MocapPlayer` draws them); default: from the first frame
+        shown up to the current one.
 
     Returns
     -------
     matplotlib.animation.FuncAnimation
-        Its figure is closed, so it is not also shown as a still image.
+        Its figure is closed, so it is not also shown as a still image. The layout is
+        computed once (the frames move artists, not labels), which halves the time per
+        frame.
     """
     import matplotlib.pyplot as plt
     from matplotlib.animation import FuncAnimation
@@ -271,18 +360,27 @@ def animate_skeleton(fk, frames=None, scale=1.0, size=(5.0, 5.0), dpi=72, title=
         return np.array([[r[0] - follow, 0.0, r[2] - follow], [r[0] + follow, 2 * follow, r[2] + follow]])
 
     if follow is None:
-        floor = setup_skeleton_axes(ax, P[frames], units=units, title=title, view=view)
+        floor = setup_skeleton_axes(ax, P[frames], units=units, title=title, view=view, ticks=ticks, spacing=spacing)
     else:
-        floor = setup_skeleton_axes(ax, window(P[frames[0], 0]), margin=0.0, units=units, title=title, view=view)
-    art = draw_skeleton(ax, fk, frames[0], scale=scale)
-    paths = [draw_trajectory(ax, P[frames[:1], fk.index(n)], label=n, lw=1.5) for n in trails]
+        floor = setup_skeleton_axes(ax, window(P[frames[0], 0]), margin=0.0, units=units, title=title, view=view,
+                                    tight=False, ticks=ticks, spacing=spacing)
+    art = draw_skeleton(ax, fk, frames[0], scale=scale, axlim_clip=follow is not None)
+    paths = [draw_trajectory(ax, P[frames[:1], fk.index(n)], label=n, lw=1.5,
+                             color=SIDE_COLORS[fk.skeleton.side(n)]) for n in trails]
     label = ax.text2D(0.02, 0.95, "", transform=ax.transAxes)
+    half = None if trail_window is None else int(round(trail_window * fk.fps))
+
+    def trail(i):
+        if half is None:
+            return np.asarray(frames[:i + 1])
+        k = frames[i]
+        return np.arange(max(k - half, 0), min(k + half + 1, fk.num_frames))
 
     def step(i):
         k = frames[i]
         art.update(P[k])
         for n, path in zip(trails, paths):
-            path.update(P[frames[:i + 1], fk.index(n)][:, list(PLOT_AXES)])
+            path.update(P[trail(i), fk.index(n)][:, list(PLOT_AXES)], head=to_plot(P[k, fk.index(n)]))
         if follow is not None:
             r = P[k, 0]
             Q = to_plot(window(r))
@@ -292,52 +390,115 @@ def animate_skeleton(fk, frames=None, scale=1.0, size=(5.0, 5.0), dpi=72, title=
         label.set_text(f"frame {fk.frame_numbers[k]}  t = {k / fk.fps:.2f} s")
         return []
 
+    step(0)
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    FigureCanvasAgg(fig).draw()          # lay out once, then keep it
+    fig.set_layout_engine("none")
     anim = FuncAnimation(fig, step, frames=len(frames), interval=1000.0 * (frames[1] - frames[0] if len(frames) > 1
                                                                           else 1) / fk.fps)
     plt.close(fig)
     return anim
 
 
-def plot_joint_heights(ax, fk, joints, scale=1.0, units="ASF units", title="Joint heights"):
-    """Height (world y) of some joints over time, one line each; returns the lines."""
-    t = (np.arange(fk.num_frames)) / fk.fps
+#: Line styles of the joints of one limb in :func:`plot_joint_heights` (the colour says the side).
+_JOINT_STYLES = ("-", "--", ":", "-.")
+
+
+def _limb_part(name, side):
+    return name[1:] if side in ("left", "right") and name[:1] in "lr" else name
+
+
+def plot_joint_heights(ax, fk, joints, scale=1.0, units="ASF units", title="Joint heights", labels=None,
+                       legend="right", floor=0.0):
+    """Height (world y) of some joints over time, one line each; returns the lines.
+
+    The colour says the side (left blue, right vermillion, as in the stick figures), the
+    line style the joint (the first kind of joint solid, the next dashed, ...), so that
+    ``["ltoes", "rtoes", "ltibia", "rtibia"]`` gives four lines that are all told apart.
+
+    Parameters
+    ----------
+    ax : Axes
+    fk : FKResult
+    joints : sequence of str
+    scale, units
+        Multiplies the heights; for the axis label.
+    labels : mapping name -> str, optional
+        Legend entries (default the joint names).
+    legend : {"right", "below"} or None
+        Outside the axes (:func:`kinlab.plotting.legend_outside`), or no legend.
+    floor : float or None
+        Height of a grey floor line (None: no line).
+    """
+    t = np.arange(fk.num_frames) / fk.fps
+    labels = labels or {}
+    parts = []
     lines = []
     for n in joints:
         side = fk.skeleton.side(n)
-        ls = "-" if side != "right" else "--"
-        (ln,) = ax.plot(t, fk[n][:, 1] * scale, ls, label=n, color=SIDE_COLORS[side] if side != "centre" else None)
+        part = _limb_part(n, side)
+        if part not in parts:
+            parts.append(part)
+        ls = _JOINT_STYLES[parts.index(part) % len(_JOINT_STYLES)]
+        (ln,) = ax.plot(t, fk[n][:, 1] * scale, ls=ls, label=labels.get(n, n), color=SIDE_COLORS[side])
         lines.append(ln)
-    ax.axhline(0.0, color=COLORS["grey"], lw=1)
+    if floor is not None:
+        ax.axhline(floor, color=COLORS["grey"], lw=1)
     ax.set_xlabel("time [s]")
     ax.set_ylabel(f"height y [{units}]")
     ax.set_title(title)
-    ax.legend(loc="upper right", ncol=2)
+    if legend:
+        legend_outside(ax, legend)
     return lines
 
 
-def plot_top_view(ax, fk, joints, scale=1.0, units="ASF units", title="Seen from above", every=None):
-    """Paths of some joints on the floor plane (x to the right, z up the page, seen from above).
+def plot_top_view(ax, fk, joints, scale=1.0, units="ASF units", title="Seen from above", every=None,
+                  legend="right", along="x", labels=None):
+    """Paths of some joints on the floor plane, seen from above (never a mirror image).
 
-    Seen from above with y towards the viewer, x points right and z *down* the page; the
-    z axis is inverted so that the view is not a mirror image. ``every`` marks every
-    n-th frame with a dot.
+    Seen from above (y towards the viewer) with x to the right, z points *down* the page,
+    so the z axis is inverted (``along="x"``, the default). For a clip that travels along
+    z, ``along="z"`` puts z to the right instead; x then points *up* the page. Equal
+    scale on both axes. ``every`` marks every n-th frame with a dot.
+
+    Parameters
+    ----------
+    ax : Axes
+    fk : FKResult
+    joints : sequence of str
+    scale, units
+        Multiplies the positions; for the axis labels.
+    legend : {"right", "below"}, a matplotlib ``loc`` string, or None
+        ``"right"``/``"below"`` put it outside the axes.
+    along : {"x", "z"}
+        The world axis drawn from left to right.
+    labels : mapping name -> str, optional
+        Legend entries (default the joint names).
     """
+    if along not in ("x", "z"):
+        raise ValueError(f"along must be 'x' or 'z', got {along!r}")
+    h, v = (0, 2) if along == "x" else (2, 0)
+    labels = labels or {}
     lines = []
     for n in joints:
         P = fk[n] * scale
         side = fk.skeleton.side(n)
-        (ln,) = ax.plot(P[:, 0], P[:, 2], label=n, color=SIDE_COLORS[side] if side != "centre" else COLORS["black"],
+        (ln,) = ax.plot(P[:, h], P[:, v], label=labels.get(n, n), color=SIDE_COLORS[side],
                         lw=1.5 if n != "root" else 2.5)
         if every:
-            ax.plot(P[::every, 0], P[::every, 2], ".", color=ln.get_color(), ms=4)
+            ax.plot(P[::every, h], P[::every, v], ".", color=ln.get_color(), ms=4)
         lines.append(ln)
     r = fk["root"] * scale
-    ax.plot([r[0, 0]], [r[0, 2]], "o", color=COLORS["green"], ms=8, label="start")
-    ax.set_aspect("equal")
-    if not ax.yaxis_inverted():
+    ax.plot([r[0, h]], [r[0, v]], "o", color=COLORS["green"], ms=9, label="start", mec=COLORS["black"])
+    ax.set_aspect("equal", adjustable="datalim")
+    if along == "x" and not ax.yaxis_inverted():
         ax.invert_yaxis()
-    ax.set_xlabel(f"x [{units}]")
-    ax.set_ylabel(f"z [{units}]")
+    ax.set_xlabel(f"{'xz'[h // 2]} [{units}]")
+    ax.set_ylabel(f"{'xz'[v // 2]} [{units}]")
     ax.set_title(title)
-    ax.legend(loc="best")
+    if legend in ("right", "below"):
+        legend_outside(ax, legend)
+    elif legend:
+        ax.legend(loc=legend)
     return lines

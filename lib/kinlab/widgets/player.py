@@ -27,7 +27,8 @@ class MocapPlayer(Explorer):
     Controls: a frame slider and a play button linked to it (in the browser). The view
     follows the character, with the floor grid passing underneath; the paths of
     ``trails`` (default: both toe tips) are drawn for half a second either side. The read-out gives the
-    frame number, the time and the heights of the root and the feet.
+    frame number, the time and the heights of the root and the toe tips. For a page
+    without a live kernel, :meth:`animation` draws the same view as an animation.
 
     Parameters
     ----------
@@ -52,11 +53,13 @@ class MocapPlayer(Explorer):
         import ipywidgets as w
 
         from ..mocap import forward_kinematics
-        from ..plotting import draw_skeleton, draw_trajectory, setup_skeleton_axes, widget_figure
+        from ..plotting import SIDE_COLORS, draw_skeleton, draw_trajectory, setup_skeleton_axes, widget_figure
 
         self.motion = motion
         self.fk = forward_kinematics(motion.skeleton, motion) if fk is None else fk
         self.scale = float(scale)
+        self.units = units
+        self.view = tuple(view)
         self.P = self.fk.positions * self.scale
         self.num_frames = self.fk.num_frames
         height = float(np.ptp(self.P[..., 1])) if self.num_frames else 1.0
@@ -65,16 +68,17 @@ class MocapPlayer(Explorer):
         ax = fig.add_subplot(projection="3d")
         self.ax = ax
         spacing = _nice(self.half / 4)
+        self.spacing = spacing
         # no tick labels: the window moves every frame and re-laying-out ~30 labels would
         # triple the redraw time; the floor grid gives the scale instead
         self.floor = setup_skeleton_axes(ax, self._window(0), margin=0.0, units=units, view=view,
-                                         spacing=spacing, ticks=False)
+                                         spacing=spacing, ticks=False, tight=False)
         ax.set_title(f"{motion.num_frames} frames at {motion.fps:g} fps; floor grid {spacing:g} {units}",
                      fontsize=11)
         self.stick = draw_skeleton(ax, self.fk, 0, scale=self.scale, axlim_clip=True)
         self.trail_names = tuple(trails)
-        self.trails = [draw_trajectory(ax, self.P[:1, self.fk.index(n)], head=False, lw=1.2)
-                       for n in self.trail_names]
+        self.trails = [draw_trajectory(ax, self.P[:1, self.fk.index(n)], head=False, lw=1.2,
+                                       color=SIDE_COLORS[self.fk.skeleton.side(n)]) for n in self.trail_names]
         self.step = int(step)
         frame = w.IntSlider(value=0, min=0, max=max(self.num_frames - 1, 0), step=1, description="frame",
                             continuous_update=True, style={"description_width": "initial"},
@@ -106,8 +110,35 @@ class MocapPlayer(Explorer):
             path.update(to_plot(self.P[span, fk.index(n)]))
         lf = self.P[k, fk.index("ltoes"), 1] if "ltoes" in fk.names else float("nan")
         rf = self.P[k, fk.index("rtoes"), 1] if "rtoes" in fk.names else float("nan")
+        u = self.units
         self.readout_text = (f"frame {fk.frame_numbers[k]} &nbsp; t = {k / fk.fps:.3f} s &nbsp; "
-                             f"root height {r[1]:.3f} &nbsp; toes: left {lf:.3f}, right {rf:.3f}")
+                             f"root height {r[1]:.3f} {u} &nbsp; toe tips: left {lf:.3f} {u}, right {rf:.3f} {u}")
+
+    def animation(self, frames=None, title=None, size=(6.0, 5.4)):
+        """The player's view as an animation, for pages without a live kernel.
+
+        The same camera, window following the root, floor grid and toe-tip trails (half
+        a second either side), drawn by :func:`kinlab.plotting.animate_skeleton`; show it
+        with ``IPython.display.Image(data=kp.animation_png(anim), format="png")``.
+
+        Parameters
+        ----------
+        frames : sequence of int, optional
+            Frame ordinals (default every 8th frame of the clip).
+        title : str, optional
+        size : (w, h) in inches
+
+        Returns
+        -------
+        matplotlib.animation.FuncAnimation
+        """
+        from ..plotting import animate_skeleton
+
+        frames = range(0, self.num_frames, 8) if frames is None else frames
+        return animate_skeleton(self.fk, frames=frames, scale=self.scale, size=size, units=self.units,
+                                trails=self.trail_names, follow=self.half, view=self.view, ticks=False,
+                                spacing=self.spacing, trail_window=0.5,
+                                title=title or f"floor grid {self.spacing:g} {self.units}")
 
     def widget(self):
         import ipywidgets as w
