@@ -42,3 +42,23 @@ def test_plot_contacts():
     kp.plot_contacts(ax, c, fps=10.0)
     assert len(ax.collections) == 2 and ax.get_xlim() == (0.0, 4.0)
     plt.close(fig)
+
+
+def test_distance_matrix_true_aspect_marks_and_legends():
+    D = np.random.default_rng(1).uniform(size=(48, 12))          # 4 s of one clip against 1 s of another
+    c = M.transition_candidates(D, 0.3, radius=2)
+    fig, axes = plt.subplots(1, 2)
+    im = kp.plot_distance_matrix(axes[0], D, candidates=c, fps=12.0, label="[m²]", colorbar="below", legend="figure")
+    assert axes[0].get_aspect() == 1.0                            # one second as long across as down
+    x0, x1, y0, y1 = im.get_extent()
+    assert np.isclose(abs(y0 - y1) / abs(x1 - x0), 4.0)
+    star = [ln for ln in axes[0].lines if ln.get_marker() == "*"][0]
+    assert np.allclose(star.get_xdata(), c.j[0] / 12.0) and star.get_markerfacecolor() == "white"
+    rings = [ln for ln in axes[0].lines if ln.get_marker() == "o"]
+    assert {ln.get_markeredgecolor() for ln in rings} == {"white", kp.COLORS["black"]}   # visible on any colour
+    assert len(fig.legends) == 1 and axes[0].get_legend() is None
+    cbar = im.colorbar
+    assert cbar.orientation == "horizontal" and cbar.ax.get_xlabel() == "[m²]"
+    kp.plot_distance_matrix(axes[1], D, candidates=c, equal=False, legend="below")
+    assert axes[1].get_aspect() == "auto" and axes[1].get_legend() is not None
+    plt.close(fig)

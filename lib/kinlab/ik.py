@@ -15,6 +15,10 @@ shoulder angle ``u`` and ``theta_1`` the elbow angle ``v``.
   point, flagged, and (by default) warned about.
 * :func:`solve_planar_ik` iterates damped least squares (or CCD) for any number of links,
   vectorised over a batch of starts or targets, deterministic.
+The exercises of notebook 03 write :func:`planar_chain_points` and the elbow-down case of
+:func:`two_link` themselves; their checkers refuse an answer that calls these two
+(:func:`kinlab._assignment.refusable`), which work as usual everywhere else.
+
 * :func:`two_bone_ik` places the middle joint of a 3-D two-bone limb (hip-knee-ankle) with
   a pole vector that says where the knee points; :mod:`kinlab.mocap.synth` uses it to plant
   the feet of the sample walk.
@@ -28,6 +32,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ._array import as_float, check_last
+from ._assignment import refusable
 
 __all__ = [
     "UnreachableTargetWarning",
@@ -94,6 +99,7 @@ class TwoLinkSolution:
         return np.vectorize(one, otypes=[object])(ok, d)
 
 
+@refusable
 def two_link(target, l1, l2, base=(0.0, 0.0), warn=True) -> TwoLinkSolution:
     r"""Analytic IK of a planar two-link arm: both elbow solutions for each target.
 
@@ -168,6 +174,7 @@ def two_link(target, l1, l2, base=(0.0, 0.0), warn=True) -> TwoLinkSolution:
     return TwoLinkSolution(out["elbow_down"], out["elbow_up"], reached, req, reachable)
 
 
+@refusable
 def planar_chain_points(lengths, angles, base=(0.0, 0.0), base_angle=0.0) -> np.ndarray:
     """Joint positions of a planar serial chain (forward kinematics).
 

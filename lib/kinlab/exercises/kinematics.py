@@ -1,9 +1,15 @@
 """Checkers for the exercises of notebook 03 (forward and inverse kinematics).
 
-* :func:`check_fk_two_link` - ``fk_two_link(l1, l2, theta1, theta2) -> (x, y)``: where the
-  end of a planar two-link arm is, with ``theta2`` relative to the first link.
-* :func:`check_elbow_angle` - ``elbow_angle(x, y, l1, l2) -> v``: the elbow angle of the
-  elbow-down solution (``v >= 0``) from the law of cosines, radians.
+* :func:`check_chain_points` - ``chain_points(lengths, angles) -> (n + 1, 2)``: forward
+  kinematics of a planar chain of any number of links (the notebook shows two), every
+  joint from the base at the origin to the end, angles relative to the previous link.
+* :func:`check_two_link_angles` - ``two_link_angles(x, y, l1, l2) -> (u, v)``: the
+  elbow-down inverse kinematics of the two-link arm, derived by the student (the notebook
+  does not print the formulas). Checked by its properties: the arm must reach the target
+  with ``0 <= v <= pi``; there is no hidden reference.
+
+Both refuse answers that call :func:`kinlab.ik.planar_chain_points` or
+:func:`kinlab.ik.two_link`.
 """
 
 from __future__ import annotations
@@ -11,85 +17,180 @@ from __future__ import annotations
 import numpy as np
 
 from ..ik import planar_chain_points, two_link
-from ._core import Case, close, make_checker
+from ._core import Case, close, make_checker, not_numbers
 
-__all__ = ["check_fk_two_link", "check_elbow_angle"]
+__all__ = ["check_chain_points", "check_two_link_angles"]
 
-
-def _fk_reference(l1, l2, theta1, theta2):
-    return planar_chain_points([l1, l2], [theta1, theta2])[-1]
+_FORBID = ("kinlab.ik.planar_chain_points", "kinlab.ik.two_link")
 
 
-def _fk_hints(case, expected, got):
-    l1, l2, t1, t2 = case.args
-    if close(got, planar_chain_points([l1, l2], [t1, t2])[1]):
-        return "that is the elbow; add the forearm, l2 long, to reach the end of the arm"
-    if close(got, l1 * np.array([np.cos(t1), np.sin(t1)]) + l2 * np.array([np.cos(t2), np.sin(t2)])):
-        return "theta2 is measured from the upper arm, not from the x axis: the forearm points at theta1 + theta2"
-    if close(got, expected[::-1]):
-        return "x and y are swapped: x = l1 cos(theta1) + ..., y = l1 sin(theta1) + ..."
-    if close(got, _fk_reference(l1, l2, np.deg2rad(t1), np.deg2rad(t2))):
-        return "the angles are already in radians: use np.cos(theta1), not np.cos(np.radians(theta1))"
+def _as(x):
+    try:
+        return np.asarray(x, dtype=float)
+    except (TypeError, ValueError):
+        return None
+
+
+# -- 1. forward kinematics of an n-link chain ---------------------------------------------------
+
+def _chain_reference(lengths, angles):
+    return planar_chain_points(lengths, angles)
+
+
+def _absolute(lengths, angles):
+    """The chain with every angle measured from the x axis (the typical mistake)."""
+    L, a = np.asarray(lengths, float), np.asarray(angles, float)
+    steps = L[:, None] * np.stack([np.cos(a), np.sin(a)], -1)
+    return np.vstack([[0.0, 0.0], np.cumsum(steps, axis=0)])
+
+
+def _chain_hints(case, expected, got):
+    lengths, angles = case.args
+    g = _as(got)
+    n = len(lengths)
+    if g is None:
+        return None
+    if g.shape == (2,) and close(g, expected[-1]):
+        return f"that is the end point only; return every joint, the base first: shape ({n + 1}, 2)"
+    if g.shape == (n, 2) and close(g, expected[1:]):
+        return f"the base (0, 0) is missing: the first row is the base, then the {n} joints that follow it"
+    if g.shape == (n + 1, 2) and close(g, _absolute(lengths, angles)):
+        return ("each angle is measured from the previous link, not from the x axis: "
+                "a link's direction is the sum of its own angle and all the angles before it")
+    if g.shape == (n + 1, 2) and close(g, expected[:, ::-1]):
+        return "x and y are swapped (x goes with the cosine)"
+    if g.shape == (n + 1, 2) and close(g, planar_chain_points(lengths, np.deg2rad(angles))):
+        return "the angles are already in radians: do not convert them"
+    if g.shape == (n + 1, 2) and close(g, planar_chain_points(lengths, np.cumsum(angles))):
+        return "the angles were summed twice: the running sum of the angles is already each link's direction"
+    if g.shape != (n + 1, 2):
+        return f"expected one row (x, y) per joint, base included: shape ({n + 1}, 2)"
     return None
 
 
-check_fk_two_link = make_checker(
-    _fk_reference,
-    cases=[Case(2.0, 1.5, 0.0, 0.0, label="stretched along x"),
-           Case(2.0, 1.5, np.pi / 2, 0.0, label="straight up"),
-           Case(2.0, 1.5, 0.0, np.pi / 2, label="elbow at 90 degrees"),
-           Case(2.0, 1.5, 0.3, np.pi, label="folded back")],
-    random_cases=lambda rng: [Case(float(rng.uniform(0.5, 3)), float(rng.uniform(0.5, 3)),
-                                   float(rng.uniform(-np.pi, np.pi)), float(rng.uniform(-np.pi, np.pi)))
-                              for _ in range(20)],
-    name="fk_two_link",
-    arg_names=["l1", "l2", "theta1", "theta2"],
-    hint="the elbow is at l1 (cos theta1, sin theta1); the forearm adds l2 (cos(theta1 + theta2), "
-         "sin(theta1 + theta2))",
-    hints=_fk_hints,
-    doc="Check fk_two_link(l1, l2, theta1, theta2) -> the end point (x, y) of a planar two-link arm.",
+def _chain_random(rng):
+    out = []
+    for n in (1, 3, 4, 5, 6):
+        L = rng.uniform(0.3, 2.0, n)
+        out.append(Case(L, rng.uniform(-np.pi, np.pi, n), label=f"{n} links"))
+    for _ in range(6):
+        n = int(rng.integers(2, 8))
+        out.append(Case(rng.uniform(0.3, 2.0, n), rng.uniform(-np.pi, np.pi, n)))
+    return out
+
+
+check_chain_points = make_checker(
+    _chain_reference,
+    cases=[Case(np.array([2.0, 1.5]), np.array([0.0, 0.0]), label="two links, stretched along x"),
+           Case(np.array([2.0, 1.5]), np.array([np.pi / 2, -np.pi / 2]), label="up, then turned back to +x"),
+           Case(np.array([1.0, 1.0, 1.0]), np.array([0.0, np.pi / 2, np.pi / 2]), label="three links, a U shape"),
+           Case(np.array([1.2, 1.0, 0.8, 0.5]), np.array([0.3, 0.3, 0.3, 0.3]), label="four links curling")],
+    random_cases=_chain_random,
+    name="chain_points",
+    arg_names=["lengths", "angles"],
+    hint="walk along the chain: keep a running direction (the angles add up) and a running position "
+         "(each link adds its length in that direction)",
+    hints=_chain_hints,
+    forbid=_FORBID,
+    doc="Check chain_points(lengths, angles) -> the (n + 1, 2) joint positions of a planar chain, base first.",
 )
 
 
-def _elbow_reference(x, y, l1, l2):
-    return float(two_link([x, y], l1, l2, warn=False).elbow_down[1])
+# -- 2. two-link IK, derived ------------------------------------------------------------------------
+
+def _end(l1, l2, u, v):
+    return np.array([l1 * np.cos(u) + l2 * np.cos(u + v), l1 * np.sin(u) + l2 * np.sin(u + v)])
 
 
-def _elbow_hints(case, expected, got):
-    try:
-        g = float(np.asarray(got, dtype=float))
-    except (TypeError, ValueError):
-        return "return one number: the elbow angle in radians"
-    if np.isclose(g, np.pi - expected, atol=1e-9):
-        return ("that is the inside angle of the triangle at the elbow; the joint angle is measured from "
-                "the straight arm, so it is pi minus that (use d^2 - l1^2 - l2^2 in the numerator)")
-    if np.isclose(g, -expected, atol=1e-9):
-        return "that is the elbow-up solution; the elbow-down one is the positive angle"
-    if np.isclose(g, np.degrees(expected), atol=1e-6):
-        return "the answer should be in radians, not degrees"
+def _pair(got):
+    """``(u, v)`` as floats, or a sentence why ``got`` is not two numbers."""
+    why = not_numbers(got)
+    if why is not None:
+        return None, why
+    g = np.asarray(got, dtype=float)
+    if g.shape != (2,):
+        if g.shape == ():
+            return None, "expected the two angles (u, v), got one number"
+        return None, f"expected the two angles (u, v), got shape {g.shape}"
+    if not np.all(np.isfinite(g)):
+        return None, f"the result is not finite: (u, v) = ({g[0]}, {g[1]})"
+    return (float(g[0]), float(g[1])), None
+
+
+def _ik_verify(case, got):
+    x, y, l1, l2 = case.args
+    uv, why = _pair(got)
+    if why:
+        return why
+    u, v = uv
+    reach = _end(l1, l2, u, v)
+    miss = float(np.hypot(*(reach - (x, y))))
+    if miss > 1e-8 * (l1 + l2):
+        return (f"with u = {u:.6g}, v = {v:.6g} the hand is at ({reach[0]:.6g}, {reach[1]:.6g}), "
+                f"{miss:.3g} from the target ({x:.6g}, {y:.6g})")
+    if not -1e-9 <= v <= np.pi + 1e-9:
+        return f"the hand reaches the target, but v = {v:.6g}: the elbow-down solution has 0 <= v <= pi"
     return None
 
 
-def _reachable_targets(rng, n):
+def _ik_hints(case, expected, got):
+    x, y, l1, l2 = case.args
+    uv, why = _pair(got)
+    if uv is None:
+        if "not finite" in (why or ""):
+            return ("NaN: at the edge of the reachable ring round-off can push the cosine of the elbow angle "
+                    "a hair past +-1; clip it to [-1, 1] before arccos")
+        return None
+    u, v = uv
+    true_u, true_v = (float(a) for a in two_link([x, y], l1, l2, warn=False).elbow_down)
+    same = lambda a, b: abs(np.arctan2(np.sin(a - b), np.cos(a - b))) < 1e-6     # noqa: E731
+    if same(v, -true_v) and same(u, float(two_link([x, y], l1, l2, warn=False).elbow_up[0])):
+        return "that is the elbow-up solution (v < 0); the exercise asks for the one with v >= 0"
+    if same(v, np.pi - true_v):
+        return ("v is the inside angle of the triangle at the elbow; the joint angle is measured from the "
+                "straight arm (v = 0 stretched), so the two add up to pi")
+    if same(v, np.degrees(true_v)) or same(u, np.degrees(true_u)):
+        return "return radians, not degrees"
+    if same(v, true_v) and same(u, true_u + np.pi):
+        return ("u is off by 180 degrees: arctan(y / x) cannot tell the target (x, y) from (-x, -y); "
+                "np.arctan2(y, x) gives the direction in every quadrant")
+    if same(v, true_v) and not same(u, true_u):
+        return ("v is right, u is not: the upper arm does not point at the target; "
+                "find the angle at the shoulder between the upper arm and the line to the target "
+                "(draw the triangle), and mind which side of that line the elbow lies on")
+    return None
+
+
+def _reachable(rng, n):
     out = []
     while len(out) < n:
-        l1, l2 = rng.uniform(0.5, 3, 2)
+        l1, l2 = rng.uniform(0.5, 3.0, 2)
         d = rng.uniform(abs(l1 - l2) + 1e-3, l1 + l2 - 1e-3)
         a = rng.uniform(-np.pi, np.pi)
         out.append(Case(float(d * np.cos(a)), float(d * np.sin(a)), float(l1), float(l2)))
     return out
 
 
-check_elbow_angle = make_checker(
-    _elbow_reference,
-    cases=[Case(3.5, 0.0, 2.0, 1.5, label="fully stretched: 0"),
-           Case(0.0, 2.5, 2.0, 1.5, label="d^2 = l1^2 + l2^2: a right angle"),
-           Case(-1.0, 1.0, 2.0, 1.5),
-           Case(0.5, 0.0, 2.0, 1.5, label="fully folded: pi")],
-    random_cases=lambda rng: _reachable_targets(rng, 20),
-    name="elbow_angle",
+def _edge_cases():
+    a = 0.1       # at this angle (x^2 + y^2 - l1^2 - l2^2) / (2 l1 l2) rounds to 1 + 2e-16
+    return [Case(1.0, 2.5, 2.0, 1.5, label="the target of section 8"),
+            Case(-2.0, -1.0, 2.0, 1.5, label="behind and below the shoulder (x < 0)"),
+            Case(0.0, 2.5, 2.0, 1.5, label="d^2 = l1^2 + l2^2: a right angle at the elbow"),
+            Case(float(3.5 * np.cos(a)), float(3.5 * np.sin(a)), 2.0, 1.5, label="on the outer edge: stretched"),
+            Case(0.0, -0.5, 2.0, 1.5, label="on the inner edge: folded back")]
+
+
+check_two_link_angles = make_checker(
+    None,
+    cases=_edge_cases(),
+    random_cases=lambda rng: _reachable(rng, 20),
+    name="two_link_angles",
     arg_names=["x", "y", "l1", "l2"],
-    hint="law of cosines: cos v = (x^2 + y^2 - l1^2 - l2^2) / (2 l1 l2), and v = arccos(...) >= 0",
-    hints=_elbow_hints,
-    doc="Check elbow_angle(x, y, l1, l2) -> the elbow-down joint angle (>= 0, radians).",
+    verify=_ik_verify,
+    hint=("the shoulder, the elbow and the target make a triangle with sides l1, l2 and d; the law of cosines "
+          "in that triangle gives the elbow, then the shoulder is the target's direction corrected by the "
+          "angle between the upper arm and the line to the target"),
+    hints=_ik_hints,
+    forbid=_FORBID,
+    doc="Check two_link_angles(x, y, l1, l2) -> (u, v): the elbow-down IK (v >= 0) reaches the target.",
 )

@@ -1,21 +1,25 @@
 """Checkers for notebook 11 (evaluation functions).
 
 * :func:`check_geodesic_angles` - ``geodesic_angles(Ra, Rb) -> theta``: the per-joint
-  rotation angle between two stacks of rotation matrices ``(..., 3, 3)``, in ``[0, pi]``.
-* :func:`check_alignment_angle` - ``alignment_angle(P, Q, w) -> theta``: the rotation about
-  +y of Kovar & Gleicher's closed-form alignment of point cloud ``Q`` to ``P``.
+  rotation angle between two stacks of rotation matrices ``(..., 3, 3)``, in ``[0, pi]``,
+  found from the trace (the student derives how).
+* :func:`check_velocity_distance` - ``velocity_distance(A, B, fps) -> d``: a new evaluation
+  function, velocities compared after the Kovar-Gleicher alignment of the positions:
+  ``sum |v_a - R_y(theta) v_b|^2`` over the window's frame differences and joints, with
+  ``theta`` the angle that lines the positions of ``B`` up with those of ``A``. Its
+  reference is not printed in the notebook.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from ..metrics import point_cloud_alignment
+from ..metrics import apply_floor_transform, point_cloud_alignment, point_cloud_distance
 from ..rotations import angle_between, matrix_from_axis_angle, random_matrices
 from ..transforms import rotation_y
-from ._core import Case, close, compare_allclose, compare_angles, make_checker
+from ._core import Case, close, compare_allclose, make_checker
 
-__all__ = ["check_geodesic_angles", "check_alignment_angle"]
+__all__ = ["check_geodesic_angles", "check_velocity_distance"]
 
 
 def _as(x):
@@ -41,7 +45,10 @@ def _geo_hints(case, expected, got):
         return "return radians, not degrees"
     tr = np.trace(np.swapaxes(Ra, -1, -2) @ Rb, axis1=-2, axis2=-1)
     if close(g, np.arccos(np.clip(tr / 3, -1, 1)), atol=1e-7):
-        return "cos(theta) = (trace - 1) / 2 (a rotation by theta has trace 1 + 2 cos theta)"
+        return ("the trace of a rotation by theta is not 3 cos(theta): work it out for R_z(theta), "
+                "whose axis stays fixed (the trace does not depend on the axis)")
+    if close(g, np.arccos(np.clip((tr - 1) / 2, -1, 1)) / 2, atol=1e-7) or close(g, 2 * expected, atol=1e-7):
+        return "off by a factor 2: solve the trace of R_z(theta) for theta itself"
     if g.shape != expected.shape:
         return "one angle per pair: sum over the matrix indices only, keep the leading dimensions"
     return None
@@ -70,73 +77,108 @@ check_geodesic_angles = make_checker(
     name="geodesic_angles",
     arg_names=["Ra", "Rb"],
     compare=lambda e, g: compare_allclose(e, g, atol=1e-7),
-    hint="theta = arccos((trace(Ra^T Rb) - 1) / 2), computed for every pair along the leading dimensions",
+    hint=("the angle of the relative rotation Ra^T Rb, from its trace (the trace is the same in every "
+          "basis, so compute it for a rotation about z); every pair along the leading dimensions"),
     hints=_geo_hints,
     doc="Check geodesic_angles(Ra, Rb) -> the rotation angle between Ra and Rb, shape (...), radians.",
 )
 
 
-# -- 2. the Kovar-Gleicher alignment angle -------------------------------------------------------
+# -- 2. a velocity-aware distance --------------------------------------------------------------
 
-def _kg_reference(P, Q, w):
-    return float(point_cloud_alignment(P, Q, w)[0])
+def _velocity_reference(A, B, fps):
+    theta = point_cloud_alignment(A.reshape(-1, 3), B.reshape(-1, 3))[0]
+    va = np.diff(A, axis=0) * fps
+    vb = np.diff(B, axis=0) * fps @ rotation_y(theta).T
+    return float(((va - vb) ** 2).sum())
 
 
-def _kg_hints(case, expected, got):
-    P, Q, w = case.args
+def _velocity_hints(case, expected, got):
+    A, B, fps = case.args
     g = _as(got)
     if g is None or g.shape != ():
-        return "return one angle (radians)"
-    d = float(np.arctan2(np.sin(g - expected), np.cos(g - expected)))
-    if abs(abs(d) - np.pi) < 1e-6:
-        return ("off by 180 deg: np.arctan(num / den) lands on the cost maximum when den < 0; "
-                "use np.arctan2(num, den)")
-    if abs(np.arctan2(np.sin(g + expected), np.cos(g + expected))) < 1e-6:
-        return ("the sign is flipped: theta rotates Q onto P, and num = sum w (x z' - x' z) - "
-                "(xbar zbar' - xbar' zbar) / W with the primed values from Q")
-    # with plain means for the centring terms
-    W = w.sum()
-    x, z, xq, zq = P[:, 0], P[:, 2], Q[:, 0], Q[:, 2]
-    xb, zb, xqb, zqb = (w * x).sum(), (w * z).sum(), (w * xq).sum(), (w * zq).sum()
-    A = (w * (x * zq - xq * z)).sum() - (xb * zqb - xqb * zb) / W ** 2
-    B = (w * (x * xq + z * zq)).sum() - (xb * xqb + zb * zqb) / W ** 2
-    if abs(np.arctan2(np.sin(g - np.arctan2(A, B)), np.cos(g - np.arctan2(A, B)))) < 1e-9:
-        return "x-bar is a weighted SUM (sum of w_i x_i), and the correction term divides by W once"
+        return "return one number: the sum over frames and joints"
+    g = float(g)
+    theta, x0, z0 = point_cloud_alignment(A.reshape(-1, 3), B.reshape(-1, 3))
+    va, vb = np.diff(A, axis=0) * fps, np.diff(B, axis=0) * fps
+
+    def d(vb_moved, a=va):
+        return float(((a - vb_moved) ** 2).sum())
+
+    def near(x):
+        return np.isclose(g, x, rtol=1e-7, atol=1e-9) and not np.isclose(expected, x, rtol=1e-7, atol=1e-9)
+
+    if near(d(vb)):
+        return ("B's velocities are compared as captured, but B faces another way: turn them by the angle "
+                "that lines B's positions up with A's")
+    if near(d(vb @ rotation_y(theta))):
+        return "turned the wrong way round: theta turns B onto A, so apply R_y(theta) to B's velocities"
+    if near(expected / fps ** 2):
+        return "these are displacements per frame; velocities are per second (multiply by fps)"
+    if near(d(apply_floor_transform(vb, theta, x0, z0))):
+        return ("velocities are directions (w = 0): the floor shift (x0, z0) moves points, not velocities; "
+                "only the rotation applies")
+    if near(float(point_cloud_distance(va.reshape(-1, 3), vb.reshape(-1, 3)))):
+        return ("that aligns the velocities by their own best floor move: the shift it allows subtracts the "
+                "mean velocity, so two clips at different speeds could look alike; use the rotation found "
+                "from the positions")
+    if near(float(point_cloud_distance(A.reshape(-1, 3), B.reshape(-1, 3)))):
+        return "that is the distance between the positions; compare the velocities (frame differences)"
+    if near(expected / va[..., 0].size):
+        return "a sum over frames and joints, not a mean"
     return None
 
 
-def _cloud(rng, n, angle, noise):
-    P = rng.normal(size=(n, 3)) * [3.0, 1.0, 3.0]
-    t = np.array([rng.normal() * 5, 0.0, rng.normal() * 5])
-    Q = (rotation_y(-angle) @ (P - t).T).T + noise * rng.normal(size=(n, 3))
-    return P, Q
+def _window(rng, k, J):
+    """A random window of joint positions (k, J, 3) that moves: a drift plus wobble, y up, metres."""
+    base = rng.normal(size=(J, 3)) * [0.3, 0.5, 0.3] + [0.0, 1.0, 0.0]
+    drift = rng.normal(size=3) * [1.0, 0.05, 1.0]
+    t = np.arange(k)[:, None, None] / 120.0
+    return base + drift * t + 0.01 * rng.normal(size=(k, J, 3))
 
 
-def _kg_random(rng):
-    out = []
-    for _ in range(10):
-        P, Q = _cloud(rng, int(rng.integers(4, 30)), float(rng.uniform(-np.pi, np.pi)), 0.3)
-        out.append(Case(P, Q, rng.uniform(0.1, 2.0, len(P))))
+def _moved(P, angle, dx, dz):
+    return P @ rotation_y(angle).T + np.array([dx, 0.0, dz])
+
+
+def _velocity_cases():
+    rng = np.random.default_rng(5)
+    A = _window(rng, 8, 6)
+    out = [Case(A, _moved(A, 2.0, 3.0, -1.0), 120.0, label="B is A turned by 2 rad and moved: distance 0"),
+           Case(A, _moved(_window(rng, 8, 6), 2.6, -4.0, 2.0), 120.0,
+                label="another window, facing the other way (the alignment turns by more than 90 deg)")]
+    try:                                             # real capture: a walk against a run (metres)
+        from ..mocap import CMU_METRES_PER_UNIT, cmu_clip, forward_kinematics
+
+        walk = forward_kinematics(*cmu_clip("07_05"))
+        run = forward_kinematics(*cmu_clip("09_06"))
+        for i, j in ((100, 40), (300, 90)):
+            out.append(Case(walk.positions[i:i + 10] * CMU_METRES_PER_UNIT, run.positions[j:j + 10] *
+                            CMU_METRES_PER_UNIT, 120.0, label=f"CMU walk frames {i}-{i + 9} vs run frames {j}-{j + 9}"))
+    except Exception:  # noqa: BLE001 - without the bundled data the random cases still check
+        pass
     return out
 
 
-def _fixed_cases():
-    rng = np.random.default_rng(42)
-    P, Q = _cloud(rng, 12, 2.8, 0.0)
-    P2, Q2 = _cloud(rng, 9, -0.7, 0.2)
-    return [Case(P, Q, np.ones(12), label="an exact turn of 2.8 rad (the denominator is negative)"),
-            Case(P2, Q2, np.linspace(0.5, 2.0, 9), label="a noisy turn, uneven weights")]
+def _velocity_random(rng):
+    out = []
+    for _ in range(6):
+        k, J = int(rng.integers(2, 12)), int(rng.integers(3, 12))
+        A = _window(rng, k, J)
+        B = _moved(_window(rng, k, J), rng.uniform(-np.pi, np.pi), *rng.normal(size=2) * 3)
+        out.append(Case(A, B, float(rng.choice([30.0, 60.0, 120.0]))))
+    return out
 
 
-check_alignment_angle = make_checker(
-    _kg_reference,
-    cases=_fixed_cases(),
-    random_cases=_kg_random,
-    name="alignment_angle",
-    arg_names=["P", "Q", "w"],
-    compare=lambda e, g: compare_angles(e, g, atol=1e-9),
-    hint="theta = atan2(A, B) with A = sum w (x z' - x' z) - (xbar zbar' - xbar' zbar) / W and "
-         "B = sum w (x x' + z z') - (xbar xbar' + zbar zbar') / W, bars being weighted sums",
-    hints=_kg_hints,
-    doc="Check alignment_angle(P, Q, w) -> theta of the closed-form floor alignment of Q to P (radians).",
+check_velocity_distance = make_checker(
+    _velocity_reference,
+    cases=_velocity_cases(),
+    random_cases=_velocity_random,
+    name="velocity_distance",
+    arg_names=["A", "B", "fps"],
+    compare=lambda e, g: compare_allclose(e, g, atol=1e-9, rtol=1e-7),
+    hint=("velocities by differences of frames (per second); B's turned by the rotation of the Kovar-Gleicher "
+          "alignment of the positions; then the sum of the squared differences"),
+    hints=_velocity_hints,
+    doc="Check velocity_distance(A, B, fps) -> sum |v_a - R_y(theta) v_b|^2 with theta from the positions.",
 )

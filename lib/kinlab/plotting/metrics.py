@@ -11,35 +11,59 @@ __all__ = ["plot_distance_matrix", "plot_contacts"]
 
 
 def plot_distance_matrix(ax, D, title="Distance matrix", label="distance", candidates=None, fps=None,
-                         a_name="clip a", b_name="clip b", cmap="viridis", max_marks=30, colorbar=True):
+                         a_name="clip a", b_name="clip b", cmap="viridis", max_marks=30, colorbar="right",
+                         equal=True, legend="below"):
     """A distance matrix as a heat map; ``D[i, j]`` at row ``i`` (down) and column ``j``.
 
     Parameters
     ----------
     D : array_like (Na, Nb)
+    title : str
+    label : str
+        The colour bar's label: say exactly what the numbers are, with units
+        (``"sum of squared angles [rad²]"``, ``"[m²]"``, ...).
     candidates : TransitionCandidates, optional
-        Marked with white circles, the best ``max_marks`` of them, the best one numbered 1.
+        The best ``max_marks`` of them ringed (a white ring inside a black one: visible on
+        any colour), the best one marked with a large white star.
     fps : float, optional
         Label the axes in seconds instead of frames.
+    colorbar : {"right", "below"} or False
+    equal : bool
+        The same scale on both axes (with ``fps``: one second is as long across as down),
+        so that a 4 s by 1 s matrix is drawn four times as tall as it is wide.
+    legend : {"below", "right", "figure"} or None
+        Where the candidates' legend goes, if there are candidates: outside the axes, or
+        (``"figure"``) once below all the axes of the figure (small multiples).
 
     Returns
     -------
     matplotlib.image.AxesImage
     """
+    from .style import legend_outside
+
     D = np.asarray(D, dtype=float)
     f = 1.0 / fps if fps else 1.0
     unit = "s" if fps else "frame"
     extent = (-0.5 * f, (D.shape[1] - 0.5) * f, (D.shape[0] - 0.5) * f, -0.5 * f)
-    im = ax.imshow(D, cmap=cmap, origin="upper", extent=extent, aspect="auto", interpolation="nearest")
+    im = ax.imshow(D, cmap=cmap, origin="upper", extent=extent, aspect="equal" if equal else "auto",
+                   interpolation="nearest")
     if colorbar:
-        ax.figure.colorbar(im, ax=ax, label=label, shrink=0.9)
+        horizontal = colorbar == "below"
+        ax.figure.colorbar(im, ax=ax, label=label, shrink=0.9 if not horizontal else 1.0,
+                           location="bottom" if horizontal else "right", pad=0.12 if horizontal else 0.03)
     if candidates is not None and len(candidates):
         n = min(len(candidates), max_marks)
-        ax.plot(candidates.j[:n] * f, candidates.i[:n] * f, "o", mfc="none", mec="white", mew=2, ms=10,
-                label=f"transition candidates ({len(candidates)})")
-        ax.plot(candidates.j[0] * f, candidates.i[0] * f, "x", color=COLORS["vermillion"], mew=3, ms=12,
-                label="best")
-        ax.legend(loc="lower left", fontsize=10)
+        x, y = candidates.j[:n] * f, candidates.i[:n] * f
+        (outer,) = ax.plot(x, y, "o", mfc="none", mec=COLORS["black"], mew=3.6, ms=11, zorder=3)
+        (inner,) = ax.plot(x, y, "o", mfc="none", mec="white", mew=1.6, ms=11, zorder=4)
+        (best,) = ax.plot(candidates.j[0] * f, candidates.i[0] * f, "*", mfc="white", mec=COLORS["black"], mew=1.5,
+                          ms=22, zorder=5)
+        handles = [(outer, inner), best]       # a tuple: the two rings drawn on top of each other
+        labels = [f"transition candidates ({len(candidates)})", "the best candidate"]
+        if legend == "figure":
+            ax.figure.legend(handles, labels, loc="outside lower center", ncol=2)
+        elif legend:
+            legend_outside(ax, legend, handles=handles, labels=labels, **({"ncol": 2} if legend == "below" else {}))
     ax.set_xlabel(f"{b_name} [{unit}]")
     ax.set_ylabel(f"{a_name} [{unit}]")
     ax.set_title(title)
@@ -48,7 +72,11 @@ def plot_distance_matrix(ax, D, title="Distance matrix", label="distance", candi
 
 
 def plot_contacts(ax, contacts, fps=120.0, labels=("left foot", "right foot"), title="Foot contacts"):
-    """Contact state over time: one bar per foot, filled where the foot is down."""
+    """Contact state over time: one bar per foot, filled where the foot is down.
+
+    Left blue, right vermillion (the sides' colours of the stick figures); the bars are
+    labelled on the y axis, so no legend is needed.
+    """
     c = np.asarray(contacts, dtype=bool)
     t = np.arange(c.shape[0] + 1) / fps
     colors = [COLORS["blue"], COLORS["vermillion"], COLORS["green"], COLORS["orange"]]
