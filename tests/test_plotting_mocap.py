@@ -207,3 +207,19 @@ def test_animation_html_uses_jpeg_frames(fk):
     anim = kp.animate_skeleton(fk, frames=[0, 10])
     html = kp.animation_html(anim, frame_format="jpeg")
     assert "data:image/jpeg;base64" in html and "data:image/png" not in html
+
+
+def test_ik_convergence_colours_match_the_chains():
+    fig, ax = plt.subplots()
+    cols = [kp.COLORS["blue"], kp.COLORS["purple"]]
+    lines = kp.plot_ik_convergence(ax, np.array([[1.0, 2.0], [0.1, 0.5]]), labels=["a", "b"], colors=cols,
+                                   legend=False)
+    assert [ln.get_color() for ln in lines] == cols and ax.get_legend() is None
+    plt.close(fig)
+
+
+def test_top_view_marks_the_origin(fk):
+    fig, ax = plt.subplots()
+    kp.plot_top_view(ax, fk, ["root"], origin=True, legend="best")
+    assert "origin (0, 0)" in [t.get_text() for t in ax.get_legend().get_texts()]
+    plt.close(fig)

@@ -97,20 +97,23 @@ def draw_target(ax, target, reached=None, **kwargs):
     return TargetArtist(ax, target, reached, **kwargs)
 
 
-def plot_ik_convergence(ax, history, labels=None, title="Distance to the target"):
+def plot_ik_convergence(ax, history, labels=None, title="Distance to the target", colors=None, legend=True):
     """Error against iteration (log scale) for each run of an iterative IK solver.
 
-    ``history`` is ``IKResult.history``: ``(iterations + 1, runs...)``.
+    ``history`` is ``IKResult.history``: ``(iterations + 1, runs...)``. ``colors``: one
+    per run (to match a drawing of the chains); ``legend``: draw one when ``labels`` are
+    given.
     """
     H = np.asarray(history, dtype=float).reshape(len(history), -1)
     lines = []
     for k in range(H.shape[1]):
+        style = {} if colors is None else {"color": colors[k]}
         (ln,) = ax.semilogy(np.arange(H.shape[0]), np.maximum(H[:, k], 1e-16),
-                            label=None if labels is None else labels[k])
+                            label=None if labels is None else labels[k], **style)
         lines.append(ln)
     ax.set_xlabel("iteration")
     ax.set_ylabel("distance to target")
     ax.set_title(title)
-    if labels is not None:
+    if labels is not None and legend:
         ax.legend()
     return lines

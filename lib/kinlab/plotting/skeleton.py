@@ -238,8 +238,8 @@ def setup_skeleton_axes(ax, points, margin=0.1, floor=True, spacing=None, units=
                     [mid[2] - half[2], mid[2] + half[2]]])
     setup_3d(ax, lim=box[list(PLOT_AXES)], labels=(f"z [{units}]", f"x [{units}]", f"y, up [{units}]"),
              title=title, view=view, ticks=ticks, zoom=zoom)
-    for axis in (ax.xaxis, ax.yaxis, ax.zaxis):                # keep the labels clear of the tick labels
-        axis.labelpad = 12 if ticks else 2
+    for axis, pad in ((ax.xaxis, 12), (ax.yaxis, 12), (ax.zaxis, 16)):   # labels clear of the tick labels
+        axis.labelpad = pad if ticks else 2
     if ticks:
         from matplotlib.ticker import MultipleLocator
 
@@ -454,7 +454,7 @@ def plot_joint_heights(ax, fk, joints, scale=1.0, units="ASF units", title="Join
 
 
 def plot_top_view(ax, fk, joints, scale=1.0, units="ASF units", title="Seen from above", every=None,
-                  legend="right", along="x", labels=None):
+                  legend="right", along="x", labels=None, origin=False):
     """Paths of some joints on the floor plane, seen from above (never a mirror image).
 
     Seen from above (y towards the viewer) with x to the right, z points *down* the page,
@@ -475,6 +475,8 @@ def plot_top_view(ax, fk, joints, scale=1.0, units="ASF units", title="Seen from
         The world axis drawn from left to right.
     labels : mapping name -> str, optional
         Legend entries (default the joint names).
+    origin : bool
+        Mark the world's origin (where the capture room's coordinates start).
     """
     if along not in ("x", "z"):
         raise ValueError(f"along must be 'x' or 'z', got {along!r}")
@@ -491,6 +493,8 @@ def plot_top_view(ax, fk, joints, scale=1.0, units="ASF units", title="Seen from
         lines.append(ln)
     r = fk["root"] * scale
     ax.plot([r[0, h]], [r[0, v]], "o", color=COLORS["green"], ms=9, label="start", mec=COLORS["black"])
+    if origin:
+        ax.plot([0.0], [0.0], "P", color=COLORS["black"], ms=11, label="origin (0, 0)")
     ax.set_aspect("equal", adjustable="datalim")
     if along == "x" and not ax.yaxis_inverted():
         ax.invert_yaxis()

@@ -126,6 +126,7 @@ class MocapPlayer(Explorer):
         frames : sequence of int, optional
             Frame ordinals (default every 8th frame of the clip).
         title : str, optional
+            Above the grid spacing, which is always shown (the axes have no tick labels).
         size : (w, h) in inches
 
         Returns
@@ -138,7 +139,7 @@ class MocapPlayer(Explorer):
         return animate_skeleton(self.fk, frames=frames, scale=self.scale, size=size, units=self.units,
                                 trails=self.trail_names, follow=self.half, view=self.view, ticks=False,
                                 spacing=self.spacing, trail_window=0.5,
-                                title=title or f"floor grid {self.spacing:g} {self.units}")
+                                title=(f"{title}\n" if title else "") + f"floor grid {self.spacing:g} {self.units}")
 
     def widget(self):
         import ipywidgets as w
