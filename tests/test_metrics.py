@@ -218,7 +218,8 @@ def test_contacts_on_a_real_walk(request):
     skel = mocap.read_asf(asf)
     c = M.foot_contacts(mocap.read_amc(amc, skel))
     feet = [f for _, f in _phases(c)]
-    # the first five contacts of CMU 07_05 alternate (R, L, R, L, R); at the end the subject stops
+    # the first five contacts of CMU 07_05 alternate (R, L, R, L, R); later steps are missed with the floor at
+    # y = 0 because the capture's floor rises along the walk (floor="fit" finds them: test_metrics_contacts.py)
     assert len(feet) >= 5 and all(a != b for a, b in zip(feet[:5], feet[1:5]))
     raw = M.foot_contacts(mocap.read_amc(amc, skel), min_duration=0)
     assert len(_phases(raw)) > len(_phases(c))          # without the clean-up, the noise flickers
