@@ -52,11 +52,15 @@ def solutions():
         if not any("### BEGIN SOLUTION" in c.source for c in nb.cells if c.cell_type == "code"):
             continue
         ns = notebook_solutions(path)
+        solved = {n for c in nb.cells if c.cell_type == "code" and "### BEGIN SOLUTION" in c.source
+                  for n in re.findall(r"^def (\w+)", c.source, re.M)}
         for c in nb.cells:
             for name, fn, extra in CALL.findall(c.source) if c.cell_type == "code" else ():
                 names = re.findall(r"\w+", extra)
-                if fn in ns and name not in out and all(e in ns for e in names):
-                    out[name] = (ns[fn], tuple(ns[e] for e in names))
+                if fn in ns and all(e in ns for e in names) and (name not in out or fn in solved):
+                    if name in out and out[name][2]:
+                        continue                     # keep the first exercise solution
+                    out[name] = (ns[fn], tuple(ns[e] for e in names), fn in solved)
     return out
 
 
@@ -66,7 +70,7 @@ def short_time_limit(monkeypatch):
 
 
 def _run(check, f, solutions):
-    return check(f, *solutions.get(check.__name__, (None, ()))[1])
+    return check(f, *solutions.get(check.__name__, (None, (), False))[1])
 
 
 def test_every_checker_is_used_by_a_notebook_with_its_solution(solutions):

@@ -126,3 +126,37 @@ def test_run_notebooks_clean_names_animations_deterministically():
     nb.cells = [c]
     out = clean(nb).cells[0].outputs[0].data["text/html"]
     assert uid not in out and out.count("kinlab000o0") == 2
+
+
+TIME_LINE = re.compile(r"^\*\*Time:\*\* about .+ in lecture.*, .+ (for self-study|for the assignment).*\.$", re.M)
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.name)
+def test_first_cell_says_how_long_it_takes(path):
+    nb = nbformat.read(path, as_version=4)
+    assert TIME_LINE.search(nb.cells[0].source), "the first cell needs a line '**Time:** about N min in lecture, ...'"
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.name)
+def test_code_cells_are_short(path):
+    nb = nbformat.read(path, as_version=4)
+    long = [i for i, c in enumerate(nb.cells) if c.cell_type == "code" and len(c.source.strip().splitlines()) > 15]
+    assert not long, f"code cells over 15 lines at {long}: move the boilerplate into kinlab"
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.name)
+def test_think_questions_have_an_instructors_answer_the_students_do_not_get(path):
+    nb = nbformat.read(path, as_version=4)
+    questions = [c for c in nb.cells if c.cell_type == "markdown" and re.search(r"\*\*(Exercise \d+ · )?Think[.:]?\*\*",
+                                                                                  c.source)]
+    for c in questions:
+        assert student.MD_BEGIN in c.source and student.MD_END in c.source, c.source[:80]
+    snb, _ = student.student_notebook(nb, path.name)
+    text = "\n".join(c.source for c in snb.cells)
+    assert text.count(student.MD_STUB) >= len(questions) and student.MD_BEGIN not in text
+
+
+@pytest.mark.parametrize("name", ["05_euler_angles.ipynb", "07_quaternions.ipynb"])
+def test_long_notebooks_have_a_core_and_a_going_further_part(name):
+    nb = nbformat.read(REPO / "notebooks" / name, as_version=4)
+    assert any(c.cell_type == "markdown" and re.search(r"^## Going further", c.source, re.M) for c in nb.cells)
