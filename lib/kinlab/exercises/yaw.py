@@ -186,13 +186,17 @@ def check_heading_of(heading_of):
 
 # -- 2. yaw, roll, pitch (Y-Z-X) ----------------------------------------------------------------
 
-def _triple(got, shape):
+def _arrays(got, parts, what):
+    """Check a tuple answer ``got`` part by part: ``parts`` is ``[(name, shape), ...]``.
+
+    Returns the arrays, or ``None`` and one line saying what is wrong with which part.
+    """
     if got is None:
         return None, not_numbers(None)
-    if not isinstance(got, (tuple, list)) or len(got) != 3:
-        return None, f"return three things (yaw, roll, pitch), got {_show(got)}"
-    arrays = []
-    for name, g in zip(("yaw", "roll", "pitch"), got):
+    if not isinstance(got, (tuple, list)) or len(got) != len(parts):
+        return None, f"return {what}, got {_show(got)}"
+    out = []
+    for (name, shape), g in zip(parts, got):
         why = not_numbers(g)
         if why:
             return None, f"{name}: {why}"
@@ -201,8 +205,12 @@ def _triple(got, shape):
             return None, f"{name}: expected shape {shape}, got {a.shape}"
         if not np.all(np.isfinite(a)):
             return None, f"{name} contains NaN or infinity"
-        arrays.append(a)
-    return arrays, None
+        out.append(a)
+    return out, None
+
+
+def _triple(got, shape):
+    return _arrays(got, [("yaw", shape), ("roll", shape), ("pitch", shape)], "three things (yaw, roll, pitch)")
 
 
 def _yrp_verify(case, got):
@@ -404,22 +412,8 @@ def check_wash_clip(wash_clip):
 # -- 4. re-animation -------------------------------------------------------------------------------------
 
 def _root_pair(got, F):
-    if got is None:
-        return None, not_numbers(None)
-    if not isinstance(got, (tuple, list)) or len(got) != 2:
-        return None, f"return a pair (position (F, 3), rotation (F, 3, 3)), got {_show(got)}"
-    out = []
-    for name, g, shape in (("position", got[0], (F, 3)), ("rotation", got[1], (F, 3, 3))):
-        why = not_numbers(g)
-        if why:
-            return None, f"{name}: {why}"
-        a = np.asarray(g, dtype=float)
-        if a.shape != shape:
-            return None, f"{name}: expected shape {shape}, got {a.shape}"
-        if not np.all(np.isfinite(a)):
-            return None, f"{name} contains NaN or infinity"
-        out.append(a)
-    return out, None
+    return _arrays(got, [("position", (F, 3)), ("rotation", (F, 3, 3))],
+                   "a pair (position (F, 3), rotation (F, 3, 3))")
 
 
 def _rigid_check(motion, root, start_yaw, start_xz, what):

@@ -16,7 +16,7 @@ import numpy as np
 
 from .. import arm as _arm
 from ..transforms import transform_points, transform_vectors, translation
-from .style import AXIS_COLORS, COLORS, use_style
+from .style import AXIS_COLORS, COLORS, freeze_layout, use_style
 
 __all__ = [
     "ARM_COLORS",
@@ -465,8 +465,7 @@ def arm_steps_animation(T, u, v, frames_per_step=3, hold=1, size=(7.0, 5.2), dpi
     for k in range(1, len(scene.steps)):
         xs += [k + s for s in np.linspace(0, 1, frames_per_step + 1)[1:]] + [k + 1.0] * hold
     scene.show(1.0)
-    fig.canvas.draw()
-    fig.set_layout_engine("none")      # a fixed layout: saving then draws each frame once, not twice
+    freeze_layout(fig)      # a fixed layout: saving then draws each frame once, not twice
 
     def frame(i):
         scene.show(xs[i])

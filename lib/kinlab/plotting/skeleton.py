@@ -17,7 +17,7 @@ from typing import Optional, Sequence
 import numpy as np
 
 from .spatial import draw_path, setup_3d
-from .style import ANIMATION_DPI, COLORS, legend_outside
+from .style import ANIMATION_DPI, COLORS, freeze_layout, legend_outside
 
 __all__ = [
     "PLOT_AXES",
@@ -393,8 +393,8 @@ def animate_skeleton(fk, frames=None, scale=1.0, size=(6.0, 5.4), dpi=ANIMATION_
     step(0)
     from matplotlib.backends.backend_agg import FigureCanvasAgg
 
-    FigureCanvasAgg(fig).draw()          # lay out once, then keep it
-    fig.set_layout_engine("none")
+    FigureCanvasAgg(fig)
+    freeze_layout(fig)
     anim = FuncAnimation(fig, step, frames=len(frames), interval=1000.0 * (frames[1] - frames[0] if len(frames) > 1
                                                                           else 1) / fk.fps)
     plt.close(fig)

@@ -21,7 +21,7 @@ import re
 import matplotlib as mpl
 
 __all__ = ["COLORS", "AXIS_COLORS", "METHOD_COLORS", "use_style", "subplots", "widget_figure", "animation_html",
-           "animation_png", "legend_outside", "ANIMATION_DPI"]
+           "animation_png", "legend_outside", "freeze_layout", "ANIMATION_DPI"]
 
 #: Okabe-Ito colours (distinguishable with colour-blindness and on a projector).
 COLORS = {
@@ -123,16 +123,22 @@ _PLAYER_ICONS = {
 }
 
 
-def _freeze_layout(anim):
-    """Lay the figure out once, for its first frame, and keep that layout for every frame.
+def freeze_layout(fig):
+    """Lay ``fig`` out once, as it is now, and keep that layout from then on.
 
-    Constrained layout would otherwise run again for each saved frame (most of the cost
-    of a 3-D animation), and it could shift the axes from frame to frame.
+    Animations and widgets move artists, never labels: constrained layout would otherwise
+    run again for every frame or redraw (most of the cost of a 3-D figure), and it could
+    shift the axes from one frame to the next. The figure needs a canvas (pyplot's, or
+    ``FigureCanvasAgg(fig)``).
     """
-    fig = anim._fig
     if fig.get_layout_engine() is not None:
         fig.canvas.draw()
         fig.set_layout_engine("none")
+    return fig
+
+
+def _freeze_layout(anim):
+    freeze_layout(anim._fig)
 
 
 def _offline_player(html):

@@ -13,7 +13,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..plotting.gimbal import draw_gimbal, gimbal_factors
-from ..plotting.style import widget_figure
+from ..plotting.style import freeze_layout, widget_figure
 from ..rotations import EULER_SEQUENCES, matrix_from_euler, parse_euler_sequence
 from .base import Explorer, angle_slider
 
@@ -78,10 +78,7 @@ class GimbalExplorer(Explorer):
         }
         self._seq = None
         super().__init__(fig, controls)
-        # Lay the figure out once, then freeze it: the constrained-layout pass costs about a
-        # third of every redraw, and nothing that moves changes the layout.
-        fig.canvas.draw()
-        fig.set_layout_engine("none")
+        freeze_layout(fig)      # constrained layout would cost a third of every redraw
 
     def _relabel(self, seq):
         low = seq.lower()

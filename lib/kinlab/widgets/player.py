@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..plotting.style import freeze_layout
 from .base import Explorer, float_slider
 
 __all__ = ["MocapPlayer", "TwoLinkIKExplorer"]
@@ -13,12 +14,6 @@ def _nice(x):
     """The 1-2-5 number nearest below ``x`` (grid spacings)."""
     e = 10.0 ** np.floor(np.log10(x))
     return float(max(m * e for m in (1, 2, 5) if m * e <= x))
-
-
-def _freeze_layout(fig):
-    """Lay the figure out once and keep it: the controls move artists, never labels."""
-    fig.canvas.draw()
-    fig.set_layout_engine("none")
 
 
 class MocapPlayer(Explorer):
@@ -87,7 +82,7 @@ class MocapPlayer(Explorer):
                            interval=int(round(1000.0 * self.step / motion.fps)), description="play")
         w.jslink((self.play, "value"), (frame, "value"))
         super().__init__(fig, {"frame": frame}, columns=1)
-        _freeze_layout(fig)
+        freeze_layout(fig)
 
     def _window(self, k):
         r = self.P[k, 0]
@@ -195,7 +190,7 @@ class TwoLinkIKExplorer(Explorer):
             "elbow": w.ToggleButtons(options=["down", "up"], value="down", description="elbow"),
         }
         super().__init__(fig, controls, columns=3)
-        _freeze_layout(fig)
+        freeze_layout(fig)
 
     def update(self, x=2.0, y=1.5, elbow="down"):
         from ..ik import planar_chain_points, two_link
