@@ -32,7 +32,9 @@ class BlitRecorder:
         Everything that moves or changes between frames (lines, patches, texts, 3-D
         collections, titles). Everything else is background.
 
-    Usage: change the dynamic artists, call :meth:`frame`, repeat.
+    Usage: change the dynamic artists, call :meth:`frame` (a PIL image), :meth:`png` (bytes,
+    what a widget shows) or :meth:`draw` (the canvas only), repeat. Widgets, animated PNGs
+    and the slerp and arm explorers all draw this way.
     """
 
     def __init__(self, figure, dynamic: Sequence):
@@ -41,10 +43,10 @@ class BlitRecorder:
         self._background = None
 
     def _capture(self):
+        from .style import freeze_layout
+
         canvas = self.figure.canvas
-        if self.figure.get_layout_engine() is not None:
-            canvas.draw()                            # lay out with everything visible,
-            self.figure.set_layout_engine("none")    # then keep that layout fixed
+        freeze_layout(self.figure)                   # lay out with everything visible, then keep it
         hidden = [a for a in self.dynamic if a.get_visible()]
         for a in hidden:
             a.set_visible(False)
@@ -53,10 +55,8 @@ class BlitRecorder:
         for a in hidden:
             a.set_visible(True)
 
-    def frame(self):
-        """The figure as it is now, as a PIL RGB image (background restored, dynamic artists drawn)."""
-        from PIL import Image
-
+    def draw(self):
+        """Restore the background and draw the dynamic artists as they are now (Agg canvas)."""
         if self._background is None:
             self._capture()
         canvas = self.figure.canvas
@@ -70,8 +70,23 @@ class BlitRecorder:
                 a.axes.draw_artist(a)
             else:
                 self.figure.draw_artist(a)
+
+    def frame(self):
+        """The figure as it is now, as a PIL RGB image (background restored, dynamic artists drawn)."""
+        from PIL import Image
+
+        self.draw()
+        canvas = self.figure.canvas
         w, h = canvas.get_width_height(physical=True)
         return Image.frombuffer("RGBA", (w, h), bytes(canvas.buffer_rgba()), "raw", "RGBA", 0, 1).convert("RGB")
+
+    def png(self, compress_level=1) -> bytes:
+        """The figure as it is now, as PNG bytes (a fast zlib level: what a widget shows)."""
+        import io
+
+        buf = io.BytesIO()
+        self.frame().save(buf, format="png", compress_level=compress_level)
+        return buf.getvalue()
 
 
 def apng_bytes(frames: Sequence, duration: Union[float, Sequence[float]] = 100, colors: int = 256,

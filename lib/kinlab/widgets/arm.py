@@ -15,11 +15,11 @@ rendered once and cached; an update restores it and draws only the moving artist
 from __future__ import annotations
 
 import html
-import io
 
 import numpy as np
 
 from .. import arm as _arm
+from ..plotting.blit import BlitRecorder
 from ..plotting.planar import ArmArtist, ArmStepsScene, setup_2d
 from ..plotting.style import COLORS, widget_figure
 from .base import Explorer, angle_slider, float_slider
@@ -32,35 +32,20 @@ class _Blitted(Explorer):
 
     def _init_blit(self, dynamic):
         self._dynamic = sorted(dynamic, key=lambda a: a.get_zorder())
-        self._background = None
+        self._blit = None
+
+    def _recorder(self):
+        if self._blit is None:
+            self._blit = BlitRecorder(self.figure, self._dynamic)
+        return self._blit
 
     def draw(self):
         """Restore the cached static background and draw the moving artists (Agg)."""
-        canvas = self.figure.canvas
-        if self._background is None:
-            canvas.draw()                           # lay out with everything visible,
-            self.figure.set_layout_engine("none")   # then keep that layout fixed
-            for a in self._dynamic:
-                a.set_visible(False)
-            canvas.draw()
-            self._background = canvas.copy_from_bbox(self.figure.bbox)
-            for a in self._dynamic:
-                a.set_visible(True)
-        canvas.restore_region(self._background)
-        for a in self._dynamic:
-            self.figure.draw_artist(a)
+        self._recorder().draw()
 
     def png(self) -> bytes:
         """The current picture as PNG (blit draw, then encode the Agg buffer)."""
-        from PIL import Image
-
-        self.draw()
-        canvas = self.figure.canvas
-        w, h = canvas.get_width_height(physical=True)
-        img = Image.frombuffer("RGBA", (w, h), canvas.buffer_rgba(), "raw", "RGBA", 0, 1).convert("RGB")
-        buf = io.BytesIO()
-        img.save(buf, format="png", compress_level=2)   # fastest zlib level here, ~60 kB a frame
-        return buf.getvalue()
+        return self._recorder().png(compress_level=2)   # fastest zlib level here, ~60 kB a frame
 
 
 class ArmExplorer(_Blitted):

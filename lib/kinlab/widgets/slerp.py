@@ -17,6 +17,7 @@ import numpy as np
 from .. import interpolation as _I
 from .. import quaternions as _Q
 from .. import rotations as _R
+from ..plotting.blit import BlitRecorder
 from ..plotting.keyframes import InterpolationPathsArtist, lerp_marker_points, view_of_path
 from ..plotting.spatial import setup_3d
 from ..plotting.style import COLORS, METHOD_COLORS, widget_figure
@@ -95,7 +96,7 @@ class SlerpExplorer(Explorer):
             "no_flip": w.Checkbox(value=no_flip, description="no shortest-path flip"),
         }
         self.state = {}
-        self._background = None
+        self._blit = None
         super().__init__(fig, controls)
 
     # -- fast redraw: the sphere, axes and legends are drawn once ----------------------
@@ -104,39 +105,18 @@ class SlerpExplorer(Explorer):
         return [*p.lines.values(), *p.tick_pts.values(), *p.heads.values(), p.key_pts, *p.key_text,
                 *self.speed_lines.values(), self.norm_line, *self.t_lines]
 
-    def _capture_background(self):
-        arts = self._dynamic_artists()
-        for a in arts:
-            a.set_visible(False)
-        self.figure.canvas.draw()
-        # freeze the layout so that the saved background stays valid
-        self.figure.set_layout_engine("none")
-        self._background = self.figure.canvas.copy_from_bbox(self.figure.bbox)
-        for a in arts:
-            a.set_visible(True)
+    def _recorder(self):
+        if self._blit is None:
+            self._blit = BlitRecorder(self.figure, self._dynamic_artists())
+        return self._blit
 
     def draw(self):
         """Redraw only what moves: restore the static background, draw the dynamic artists."""
-        if self._background is None:
-            self._capture_background()
-        canvas = self.figure.canvas
-        canvas.restore_region(self._background)
-        for a in self._dynamic_artists():
-            a.axes.draw_artist(a)
+        self._recorder().draw()
 
     def png(self) -> bytes:
         """The current picture as PNG (fast zlib level; the pixels are those of :meth:`draw`)."""
-        import io
-
-        from PIL import Image
-
-        self.draw()
-        canvas = self.figure.canvas
-        w, h = canvas.get_width_height(physical=True)
-        buf = io.BytesIO()
-        Image.frombuffer("RGBA", (w, h), canvas.buffer_rgba(), "raw", "RGBA", 0, 1).save(
-            buf, format="png", compress_level=1)
-        return buf.getvalue()
+        return self._recorder().png(compress_level=1)
 
     def update(self, angle1, azimuth1, elevation1, angle2, azimuth2, elevation2, t, no_flip):
         q1 = key_quaternion(angle1, azimuth1, elevation1)
