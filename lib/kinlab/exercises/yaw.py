@@ -457,6 +457,18 @@ def _reanimate_hints(motion, W, got, start_yaw, start_xz):
     return None
 
 
+def _needs_wash_clip(name, student, wash_clip):
+    """The result to give when the checker lacks the student's wash_clip, or is handed kinlab's own."""
+    if wash_clip is None:
+        return CheckResult(name, False, f"✘ {name}: pass your wash_clip of Exercise 3 too: "
+                                        f"check_{name}({name}, wash_clip)", "error")
+    for fn, n in ((student, name), (wash_clip, "wash_clip")):
+        refused = refuse_kinlab(fn, n)
+        if refused is not None:
+            return refused
+    return None
+
+
 def check_reanimate_root(reanimate_root, wash_clip=None):
     """Check ``reanimate_root(washed, start_yaw, start_xz) -> (position (F, 3), rotation (F, 3, 3))``.
 
@@ -465,13 +477,9 @@ def check_reanimate_root(reanimate_root, wash_clip=None):
     with edited deltas.
     """
     name = "reanimate_root"
-    if wash_clip is None:
-        return CheckResult(name, False, f"✘ {name}: pass your wash_clip of Exercise 3 too: "
-                                        "check_reanimate_root(reanimate_root, wash_clip)", "error")
-    for fn, n in ((reanimate_root, name), (wash_clip, "wash_clip")):
-        refused = refuse_kinlab(fn, n)
-        if refused is not None:
-            return refused
+    refused = _needs_wash_clip(name, reanimate_root, wash_clip)
+    if refused is not None:
+        return refused
     cases = _wash_cases()
     starts = [(_D(90.0), (0.0, 0.0)), (_D(-150.0), (120.0, -35.0)), (_D(200.0), (-10.0, 60.0)),
               (_D(45.0), (5.0, 5.0)), (_D(0.0), (0.0, 0.0))]
@@ -697,13 +705,9 @@ def check_splice_clips(splice_clips, wash_clip=None):
     be ``a``'s, then ``b``'s first step at the join, then ``b``'s.
     """
     name = "splice_clips"
-    if wash_clip is None:
-        return CheckResult(name, False, f"✘ {name}: pass your wash_clip of Exercise 3 too: "
-                                        "check_splice_clips(splice_clips, wash_clip)", "error")
-    for fn, n in ((splice_clips, name), (wash_clip, "wash_clip")):
-        refused = refuse_kinlab(fn, n)
-        if refused is not None:
-            return refused
+    refused = _needs_wash_clip(name, splice_clips, wash_clip)
+    if refused is not None:
+        return refused
     cases = _splice_cases()
     for n, (label, a, b) in enumerate(cases, 1):
         where = f"case {n} of {len(cases)} ({label})"
