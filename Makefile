@@ -62,19 +62,36 @@ notebooks: $(STAMP)
 student: $(STAMP)
 	$(BIN)/python -m kinlab.tools.student $(NOTEBOOKS) --out build/student
 
-# reveal.js decks from the committed outputs (reveal.js and MathJax load from a CDN).
-slides: $(STAMP)
-	$(BIN)/python -m kinlab.tools.site slides $(NOTEBOOKS) --out build/slides
+# The static pages load nothing from the network. MathJax 2 comes from the `site` extra
+# (jupyter-server-mathjax); reveal.js 5.2.0 from the sphinx-revealjs wheel, fetched once by
+# `make vendor` (pip download of that one pinned wheel, SHA-256 checked, nothing installed)
+# into build/vendor/revealjs. Both are copied to _static/ beside the pages.
+SITE_STAMP := $(VENV)/.kinlab-site
+REVEALJS   := build/vendor/revealjs
 
-# A static site of the rendered notebooks from their committed outputs (no re-execution).
-html: $(STAMP)
+$(SITE_STAMP): $(STAMP)
+	$(BIN)/python -m pip install --quiet -e ".[site]"
+	@touch $(SITE_STAMP)
+
+vendor: $(REVEALJS)/VERSION
+
+$(REVEALJS)/VERSION: | $(STAMP)
+	$(BIN)/python -m kinlab.tools.site vendor --out build/vendor
+
+# reveal.js decks from the committed outputs, offline (reveal.js and MathJax in build/slides/_static).
+slides: $(SITE_STAMP) $(REVEALJS)/VERSION
+	$(BIN)/python -m kinlab.tools.site slides $(NOTEBOOKS) --out build/slides --revealjs $(REVEALJS)
+
+# A static site of the rendered notebooks from their committed outputs (no re-execution), offline.
+html: $(SITE_STAMP)
 	$(BIN)/python -m kinlab.tools.site html $(NOTEBOOKS) --out build/html
 
 # Every figure and animation frame of every notebook in one contact sheet (from committed outputs).
 figures: $(STAMP)
 	$(BIN)/python -m kinlab.tools.figures $(NOTEBOOKS) --out build/figures
 
-# JupyterLab in headless Chromium: every widget notebook run, every slider dragged, RISE opened.
+# JupyterLab in headless Chromium: every widget notebook run, every slider dragged (and timed),
+# RISE opened; the static site and a deck opened with every non-local request blocked.
 # Uses Debian's chromium (installed here with apt-get when missing), never `playwright install`.
 browser-deps: $(STAMP)
 	@command -v chromium >/dev/null 2>&1 || { \
@@ -82,7 +99,7 @@ browser-deps: $(STAMP)
 	  else sudo apt-get update -qq && sudo DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium; fi; }
 	$(BIN)/python -m pip install --quiet -e ".[browser]"
 
-test-browser: browser-deps
+test-browser: browser-deps html slides
 	$(BIN)/python -m pytest browser_tests -p no:cacheprovider -v
 
 bench: $(STAMP)

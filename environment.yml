@@ -1,7 +1,7 @@
 # Conda (conda-forge) alternative to `make lab` / `make test`:
 #   conda env create -f environment.yml && conda activate kinlab
 #   jupyter lab notebooks/00_start_here.ipynb
-# The package list mirrors pyproject.toml (dependencies plus the test, bench, dev and browser extras;
+# The package list mirrors pyproject.toml (dependencies plus the test, bench, dev, browser and site extras;
 # conda-forge calls numpy-quaternion `quaternion` and jupyterlab-rise `jupyterlab_rise`);
 # tests/test_packaging.py checks that the two agree.
 name: kinlab
@@ -31,5 +31,7 @@ dependencies:
   - nbstripout >=0.8,<0.10
   # extra: browser (the browser tests also need Debian's chromium or another Chromium)
   - playwright >=1.50,<2
+  # extra: site (MathJax for the offline static pages of `make html` / `make slides`)
+  - jupyter-server-mathjax >=0.2.6,<0.3
   - pip:
       - -e .

@@ -21,8 +21,8 @@ def _split(req):
 def pyproject_deps():
     data = tomllib.loads((REPO / "pyproject.toml").read_text())
     reqs = list(data["project"]["dependencies"])
-    for extra in ("test", "bench", "dev", "browser"):
-        reqs += data["project"]["optional-dependencies"][extra]
+    for extra in data["project"]["optional-dependencies"].values():   # every extra
+        reqs += extra
     out = {}
     for r in reqs:
         name, spec = _split(r)
