@@ -108,3 +108,61 @@ def browser(tmp_path_factory):
             args=CHROMIUM_ARGS, viewport={"width": 1400, "height": 1000})
         yield ctx
         ctx.close()
+
+
+# -- widget latency: collected by the slider test, printed at the end of every run ------------
+#: notebook -> {"drag": [...], "step": [...]}: ms from releasing a slider (drag) or pressing an
+#: arrow key on it (one step, one value) to its new figure in the page
+LATENCIES: dict = {}
+LATENCY_GOAL_MS = 150.0
+
+
+@pytest.fixture(scope="session")
+def latencies():
+    return LATENCIES
+
+
+def _median(xs):
+    xs = sorted(xs)
+    n = len(xs)
+    return xs[n // 2] if n % 2 else 0.5 * (xs[n // 2 - 1] + xs[n // 2])
+
+
+def latency_table(data, goal=LATENCY_GOAL_MS):
+    """Lines of text: median and worst per notebook and overall, and whether the goal is met.
+
+    ``data`` maps a notebook to ``{"drag": [ms, ...], "step": [ms, ...]}``; the goal is about
+    drags (release to the new figure).
+    """
+    if not data:
+        return []
+
+    def cells(xs):
+        return f"{len(xs):>5} {_median(xs):>7.0f} {max(xs):>7.0f}" if xs else f"{0:>5} {'-':>7} {'-':>7}"
+
+    lines = [f"{'':<28} {'drag: release -> figure':>21}   {'one step (arrow key)':>21}",
+             f"{'notebook':<28} {'n':>5} {'median':>7} {'worst':>7}   {'n':>5} {'median':>7} {'worst':>7}  [ms]"]
+    for name, kinds in sorted(data.items()):
+        lines.append(f"{name:<28} {cells(kinds.get('drag', []))}   {cells(kinds.get('step', []))}")
+    drags = [x for k in data.values() for x in k.get("drag", [])]
+    steps = [x for k in data.values() for x in k.get("step", [])]
+    lines.append(f"{'all':<28} {cells(drags)}   {cells(steps)}")
+    if drags:
+        met = _median(drags) <= goal
+        lines.append(f"goal: median <= {goal:.0f} ms from release to new figure: {'met' if met else 'NOT met'}"
+                     f" (median {_median(drags):.0f} ms over {len(drags)} drags; measured, not asserted)")
+    return lines
+
+
+def pytest_terminal_summary(terminalreporter):
+    lines = latency_table(LATENCIES)
+    if not lines:
+        return
+    terminalreporter.section("widget latency in JupyterLab")
+    for line in lines:
+        terminalreporter.write_line(line)
+    SHOTS.mkdir(parents=True, exist_ok=True)
+    (SHOTS / "latency.json").write_text(json.dumps(
+        {"date": time.strftime("%Y-%m-%d"), "goal_ms": LATENCY_GOAL_MS,
+         "ms": {name: {k: [round(x, 1) for x in v] for k, v in kinds.items()}
+                for name, kinds in sorted(LATENCIES.items())}}, indent=1))

@@ -83,6 +83,58 @@ def settle(area, quiet=1.0, timeout=15.0):
     return last
 
 
+# Widget latency: from the mouse release (or a key press) to the new figure in the page, timed in
+# the page itself: performance.now() at pointerup/keydown, and at each `load` of an output <img>.
+# With continuous updates a drag sends several values; the figure of the released value is the
+# last image to load once the output has settled. Canvases (ipympl) are timed by polling.
+ARM_TIMER = """(el) => {
+  const t = {start: null, loads: []};
+  window.__klTimer = t;
+  const mark = () => { if (t.start === null) t.start = performance.now(); };
+  for (const ev of ['pointerup', 'mouseup', 'keydown'])
+    document.addEventListener(ev, mark, {capture: true, once: true});
+  if (!el.__klTimed) {
+    el.__klTimed = true;
+    el.addEventListener('load', e => {
+      if (e.target.tagName === 'IMG' && window.__klTimer) window.__klTimer.loads.push(performance.now());
+    }, true);
+  }
+}"""
+
+
+def timed(page, area, action):
+    """Run ``action()`` (a drag or a key press), wait until the output settles; returns the ms
+    from the release (key press) to the last new image, 0 if it had already arrived, or None
+    when the figure did not change."""
+    area.evaluate(ARM_TIMER)
+    before = area.evaluate(SNAPSHOT)
+    action()
+    released, polled = time.perf_counter(), None
+    while time.perf_counter() < released + 15:
+        now = area.evaluate(SNAPSHOT)
+        if now["imgs"] != before["imgs"] or now["canv"] != before["canv"]:
+            polled = (time.perf_counter() - released) * 1e3
+            break
+        time.sleep(0.02)
+    settle(area)
+    timer = page.evaluate("() => window.__klTimer")
+    after = [t for t in timer["loads"] if timer["start"] is not None and t >= timer["start"]]
+    if after:
+        return after[-1] - timer["start"]
+    return 0.0 if timer["loads"] else polled
+
+
+def record(latencies, name, kind, ms):
+    if ms is not None:
+        latencies.setdefault(name, {}).setdefault(kind, []).append(ms)
+
+
+def key_step(page, handle, key):
+    handle.evaluate(CENTRE_IN_PANEL)
+    handle.focus()
+    page.keyboard.press(key)
+
+
 def drag(page, handle, dx):
     # JupyterLab scrolls inside its own notebook panel: centre the handle there, check it is
     # on screen, then press, move and release like a user
@@ -102,7 +154,7 @@ def drag(page, handle, dx):
 
 
 @pytest.mark.parametrize("name", widget_notebooks())
-def test_widgets_render_and_respond(lab, browser, name):
+def test_widgets_render_and_respond(lab, browser, name, latencies):
     page = browser.new_page()
     try:
         open_and_run(page, lab, name)
@@ -123,7 +175,13 @@ def test_widgets_render_and_respond(lab, browser, name):
                 assert all(not s.endswith(":0") for s in before["imgs"]), "an image did not load"
             changed = False
             for dx in (30, -60, 30):
-                drag(page, handle, dx)
+                if has_figure:
+                    ms = timed(page, area, lambda: drag(page, handle, dx))
+                    if ms is None:
+                        continue        # no new figure within 15 s: the end of the range?
+                    record(latencies, name, "drag", ms)
+                else:
+                    drag(page, handle, dx)
                 deadline = time.time() + 15
                 while time.time() < deadline:
                     after = area.evaluate(SNAPSHOT)
@@ -135,8 +193,14 @@ def test_widgets_render_and_respond(lab, browser, name):
                 if changed:
                     # put it back near where it was, so the next slider starts from the
                     # notebook's state (a key at a full turn, say, makes its axis sliders inert)
-                    drag(page, handle, -dx)
-                    settle(area)
+                    if has_figure:
+                        record(latencies, name, "drag", timed(page, area, lambda: drag(page, handle, -dx)))
+                        # one value, no backlog: one slider step with the keyboard, and back
+                        for key in ("ArrowRight", "ArrowLeft"):
+                            record(latencies, name, "step", timed(page, area, lambda: key_step(page, handle, key)))
+                    else:
+                        drag(page, handle, -dx)
+                        settle(area)
                     break
             label = slider.inner_text().strip().splitlines()[0] if slider.inner_text().strip() else f"#{i}"
             if not changed:

@@ -15,11 +15,15 @@ renderer) and point at a ``_static/`` folder written beside the pages:
   one wheel, checked against its SHA-256, unpacked to ``build/vendor/revealjs``; ``make
   slides`` does it). After that nothing is fetched again.
 
+The decks use reveal.js's ``white`` theme (its fonts are local; ``simple`` imports web fonts),
+with headings as typed rather than in capitals.
+
 A widget output (which needs a live kernel) is replaced by a short note (:data:`WIDGET_NOTE`);
-the figure that the notebook shows after each widget is the static view. matplotlib animation players still
-carrying Font Awesome's web font get plain-character buttons (as ``kp.animation_html``
-does). Every page is checked for remote scripts, stylesheets, images and fonts after it is
-written (:func:`remote_assets`); a page that would load one is an error.
+the static figures that the notebooks keep beside their widgets show the same ideas. A
+matplotlib animation player that still carries Font Awesome's web font gets plain-character
+buttons (as ``kp.animation_html`` does). Every page is checked for remote scripts,
+stylesheets, images and fonts before it is written (:func:`remote_assets`); a page that would
+load one is an error.
 
 Usage::
 
@@ -67,8 +71,8 @@ DEFAULT_REVEALJS = Path("build/vendor/revealjs")
 _REMOTE = r"""(?:https?:)?//[^\s"'<>)]+"""
 _DATA_URI = re.compile(r"""data:[^"'\s)<>]*""")
 _REMOTE_PATTERNS = (
-    re.compile(r"""<(?:script|img|iframe|audio|video|source|track|embed|input)\b[^>]*?\ssrc\s*=\s*["']?(""" + _REMOTE + ")",
-               re.I),
+    re.compile(r"""<(?:script|img|iframe|audio|video|source|track|embed|input)\b[^>]*?\ssrc\s*=\s*["']?("""
+               + _REMOTE + ")", re.I),
     re.compile(r"""<link\b[^>]*?\shref\s*=\s*["']?(""" + _REMOTE + ")", re.I),
     re.compile(r"""url\(\s*["']?(""" + _REMOTE + ")", re.I),
     re.compile(r"""@import\s+["'](""" + _REMOTE + ")", re.I),
