@@ -121,7 +121,7 @@ def test_font_awesome_player_gets_plain_buttons(tmp_path, fake_assets):
     site.build_html([path], tmp_path / "out", mathjax_dir=fake_assets / "mathjax")
     page = (tmp_path / "out" / "01_tiny.html").read_text()
     assert "font-awesome" not in page and '<i class="fa' not in page
-    assert "\u25b6\ufe0e" in page or "&#x25B6;&#xFE0E;" in page, "the play button is a plain character"
+    assert "\u25b6" in page or "&#x25B6;" in page, "the play button is a plain character"
 
 
 def test_missing_revealjs_says_what_to_run(tmp_path):

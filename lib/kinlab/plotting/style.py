@@ -21,7 +21,7 @@ import re
 import matplotlib as mpl
 
 __all__ = ["COLORS", "AXIS_COLORS", "METHOD_COLORS", "use_style", "subplots", "widget_figure", "animation_html",
-           "animation_png", "legend_outside", "freeze_layout", "ANIMATION_DPI"]
+           "animation_png", "legend_outside", "freeze_layout", "offline_player_html", "ANIMATION_DPI"]
 
 #: Okabe-Ito colours (distinguishable with colour-blindness and on a projector).
 COLORS = {
@@ -114,12 +114,12 @@ def legend_outside(ax, where="right", **kwargs):
                      borderaxespad=0.0, **kwargs)
 
 
-#: Font Awesome icon of each button of matplotlib's player -> a character every font has,
-#: so that the player needs no web font (offline, static pages).
+#: Font Awesome icon of each button of matplotlib's player -> characters that DejaVu (and
+#: every common font) has, so that the player needs no web font (offline, static pages).
 _PLAYER_ICONS = {
-    "fa-minus": "&minus;", "fa-plus": "+", "fa-fast-backward": "&#x23EE;", "fa-step-backward": "&#x23F4;&#xFE0E;|",
-    "fa-play fa-flip-horizontal": "&#x25C0;&#xFE0E;", "fa-pause": "&#x23F8;&#xFE0E;", "fa-play": "&#x25B6;&#xFE0E;",
-    "fa-step-forward": "|&#x23F5;&#xFE0E;", "fa-fast-forward": "&#x23ED;",
+    "fa-minus": "&minus;", "fa-plus": "+", "fa-fast-backward": "|&#x25C0;&#x25C0;",
+    "fa-step-backward": "&#x25C0;|", "fa-play fa-flip-horizontal": "&#x25C0;", "fa-pause": "&#x275A;&#x275A;",
+    "fa-play": "&#x25B6;", "fa-step-forward": "|&#x25B6;", "fa-fast-forward": "&#x25B6;&#x25B6;|",
 }
 
 
@@ -141,8 +141,18 @@ def _freeze_layout(anim):
     freeze_layout(anim._fig)
 
 
-def _offline_player(html):
-    """Drop the player's web-font stylesheet and draw its buttons with plain characters."""
+def offline_player_html(html):
+    """matplotlib's ``to_jshtml`` player without its web font: the buttons drawn with characters.
+
+    Parameters
+    ----------
+    html : str
+        The player's HTML (``anim.to_jshtml()``, or a page that holds one).
+
+    Returns
+    -------
+    str
+    """
     html = re.sub(r"<link[^>]*font-awesome[^>]*>", "", html)
 
     def icon(m):
@@ -178,7 +188,7 @@ def animation_html(anim, frame_format="png", default_mode="once", embed_limit_mb
     _freeze_layout(anim)
     with mpl.rc_context({"animation.frame_format": frame_format, "savefig.dpi": "figure",
                          "animation.embed_limit": embed_limit_mb}):
-        return _offline_player(anim.to_jshtml(default_mode=default_mode))
+        return offline_player_html(anim.to_jshtml(default_mode=default_mode))
 
 
 def animation_png(anim, fps=None):

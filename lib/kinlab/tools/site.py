@@ -220,7 +220,7 @@ def _static_outputs(nb):
     A matplotlib player that still uses Font Awesome (``to_jshtml``) gets the buttons of
     ``kp.animation_html``.
     """
-    from kinlab.plotting.style import _offline_player
+    from kinlab.plotting.style import offline_player_html
 
     for cell in nb.cells:
         for out in cell.get("outputs", []) if cell.cell_type == "code" else []:
@@ -231,7 +231,7 @@ def _static_outputs(nb):
             page = data.get("text/html")
             page = "".join(page) if isinstance(page, list) else page
             if page is not None and "font-awesome" in page:
-                data["text/html"] = _offline_player(page)
+                data["text/html"] = offline_player_html(page)
     return nb
 
 
