@@ -14,7 +14,7 @@ export PYTHONHASHSEED := 0
 export MPLBACKEND := Agg
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
 
-.PHONY: lab test unit nbval bench notebooks student slides html figures test-browser browser-deps git-filter clean help
+.PHONY: lab test unit nbval bench notebooks student slides html figures vendor test-browser browser-deps git-filter clean help
 
 help:
 	@sed -n '2,5p' Makefile
@@ -22,7 +22,7 @@ help:
 $(STAMP): pyproject.toml
 	@test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -e ".[test,dev]"
+	$(BIN)/python -m pip install --quiet -e ".[test,dev,site]"
 	@$(MAKE) --no-print-directory git-filter
 	@touch $(STAMP)
 
