@@ -441,7 +441,185 @@ def make_checker(
                               time_limit=time_limit, verify=verify)
 
     check.reference = reference
+    check._kinlab_checker = True     # a checker: grading mode wraps it (see `graded`)
 
     check.__doc__ = doc or f"Check your implementation of {name or 'the exercise'} (run it on fixed and random cases)."
     check.__name__ = f"check_{name}" if name else "check"
     return check
+
+
+# -- grading a class (``make grade``) and nbgrader ------------------------------------------------------
+#
+# In a notebook a checker prints its verdict and nothing else happens. Two environment variables
+# change that for grading, and only then (read once, when this module is imported):
+#
+# * ``KINLAB_GRADING=<path>``: every checker appends one JSON line to ``<path>`` when it returns:
+#   ``{"checker": "check_rigid_inverse", "module": "kinlab.exercises.transformations",
+#   "status": "failed", "passed": false, "message": "..."}``. ``checker`` is the checker's own
+#   name (the module attribute), so the record names the exercise whatever the student called
+#   their function. ``make grade`` (:mod:`kinlab.tools.grade`) grades from these records.
+# * ``KINLAB_GRADING_RAISE=1``, or nbgrader's own ``NBGRADER_EXECUTION`` (set by ``nbgrader
+#   autograde`` and ``nbgrader validate``): a checker whose verdict is not "passed" raises
+#   :class:`CheckFailed` (with the same message), so that nbgrader scores the test cell 0.
+#
+# ``KINLAB_GRADING_TIME_LIMIT=<seconds>`` replaces :data:`TIME_LIMIT` (a grader may lower it).
+# Every ``check_*`` of the ``kinlab.exercises`` modules is wrapped when its module is imported
+# (an import hook, installed only in grading mode); nested checker calls record once.
+
+GRADING_ENV = "KINLAB_GRADING"
+GRADING_RAISE_ENV = "KINLAB_GRADING_RAISE"
+GRADING_TIME_LIMIT_ENV = "KINLAB_GRADING_TIME_LIMIT"
+#: nbgrader sets this while it executes a notebook ("autograde" or "validate").
+NBGRADER_ENV = "NBGRADER_EXECUTION"
+
+
+class CheckFailed(AssertionError):
+    """A checker's verdict in grading mode when it is not "passed" (nbgrader: the test cell fails).
+
+    ``result`` is the :class:`CheckResult`; the exception's text is its message.
+    """
+
+    def __init__(self, result: CheckResult):
+        super().__init__(result.message)
+        self.result = result
+
+
+def grading_settings(environ=None) -> dict:
+    """What grading mode the environment asks for: ``{"record": path or None, "raise": bool}``."""
+    import os
+
+    env = os.environ if environ is None else environ
+    flag = env.get(GRADING_RAISE_ENV, "").strip().lower() not in ("", "0", "false", "no")
+    return {"record": env.get(GRADING_ENV) or None,
+            "raise": flag or env.get(NBGRADER_ENV, "") in ("autograde", "validate")}
+
+
+_GRADING = grading_settings()
+_grading_depth = 0
+
+
+def _record(checker: str, module: str, result: CheckResult) -> None:
+    import json
+
+    path = _GRADING["record"]
+    if not path:
+        return
+    line = {"checker": checker, "module": module, "status": result.status, "passed": bool(result.passed),
+            "message": result.message}
+    with open(path, "a", encoding="utf-8") as fh:     # one line, flushed at once: a later crash keeps it
+        fh.write(json.dumps(line, ensure_ascii=False) + "\n")
+
+
+def graded(check: Callable, checker: Optional[str] = None, module: Optional[str] = None) -> Callable:
+    """``check`` wrapped for grading: its verdict is recorded and, in raise mode, a failure raises.
+
+    Only the outermost checker call records (a checker that calls another records once). A
+    checker that raises (wrong number of arguments, interrupted) is recorded as "error" (or
+    "timed out" for a KeyboardInterrupt: the grader stopping a cell) and the exception goes on.
+    """
+    if getattr(check, "_kinlab_graded", False):
+        return check
+    checker = checker or getattr(check, "__name__", "check")
+    module = module or getattr(check, "__module__", "")
+
+    @functools.wraps(check)
+    def wrapper(*args, **kwargs):
+        global _grading_depth
+        _grading_depth += 1
+        try:
+            result = check(*args, **kwargs)
+        except BaseException as exc:
+            if _grading_depth == 1:
+                status = "timed out" if isinstance(exc, KeyboardInterrupt) else "error"
+                text = str(exc).strip().splitlines()[0] if str(exc).strip() else ""
+                _record(checker, module, CheckResult(checker, False, f"✘ {checker} raised {type(exc).__name__}"
+                                                                     + (f": {text}" if text else ""), status))
+            raise
+        finally:
+            _grading_depth -= 1
+        if _grading_depth == 0:
+            if not isinstance(result, CheckResult):
+                result = CheckResult(checker, False, f"✘ {checker} returned {_show(result)}, not a verdict", "error")
+            _record(checker, module, result)
+            if _GRADING["raise"] and not result.passed:
+                raise CheckFailed(result)
+        return result
+
+    wrapper._kinlab_graded = True
+    return wrapper
+
+
+def wrap_checkers(module) -> list:
+    """Wrap every checker of ``module`` (its ``check_*`` names) with :func:`graded`; returns the names.
+
+    A checker is a function built by :func:`make_checker` or defined in the module itself;
+    helpers imported from here (``check_function``) are left alone.
+    """
+    names = getattr(module, "__all__", None) or [n for n in vars(module) if n.startswith("check_")]
+    done = []
+    for name in names:
+        fn = getattr(module, name, None)
+        if not name.startswith("check_") or not callable(fn) or getattr(fn, "_kinlab_graded", False):
+            continue
+        if getattr(fn, "_kinlab_checker", False) or getattr(fn, "__module__", None) == module.__name__:
+            setattr(module, name, graded(fn, name, module.__name__))
+            done.append(name)
+    return done
+
+
+class _GradingLoader:
+    """Runs a module with its own loader, then wraps its checkers (grading mode only)."""
+
+    def __init__(self, loader):
+        self._loader = loader
+
+    def create_module(self, spec):
+        return self._loader.create_module(spec)
+
+    def exec_module(self, module):
+        self._loader.exec_module(module)
+        wrap_checkers(module)
+
+    def __getattr__(self, name):            # get_source, get_filename, ... for tracebacks and inspect
+        return getattr(self._loader, name)
+
+
+class _GradingFinder:
+    """A meta-path finder for ``kinlab.exercises.*``: the modules load as usual, then get wrapped."""
+
+    PREFIX = "kinlab.exercises."
+
+    def find_spec(self, fullname, path, target=None):
+        import sys
+
+        if not fullname.startswith(self.PREFIX) or fullname == __name__:
+            return None
+        for finder in sys.meta_path:
+            if finder is self or not hasattr(finder, "find_spec"):
+                continue
+            spec = finder.find_spec(fullname, path, target)
+            if spec is not None:
+                if spec.loader is not None and hasattr(spec.loader, "exec_module"):
+                    spec.loader = _GradingLoader(spec.loader)
+                return spec
+        return None
+
+
+def _start_grading() -> None:
+    import os
+    import sys
+
+    global TIME_LIMIT
+    limit = os.environ.get(GRADING_TIME_LIMIT_ENV)
+    if limit:
+        TIME_LIMIT = float(limit)
+    if not (_GRADING["record"] or _GRADING["raise"]):
+        return
+    if not any(isinstance(f, _GradingFinder) for f in sys.meta_path):
+        sys.meta_path.insert(0, _GradingFinder())
+    for name, mod in list(sys.modules.items()):      # any checker module loaded before this one
+        if name.startswith(_GradingFinder.PREFIX) and name != __name__ and mod is not None:
+            wrap_checkers(mod)
+
+
+_start_grading()
