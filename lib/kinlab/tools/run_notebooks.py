@@ -2,7 +2,8 @@
 
 Each notebook gets a fresh kernel (a restart), all cells run in order with a per-cell
 timeout, the outputs and execution counts are written back together with the slide
-metadata of :mod:`kinlab.tools.slides`, and volatile metadata
+metadata of :mod:`kinlab.tools.slides` and the nbgrader cell metadata of
+:mod:`kinlab.tools.nbgrader_cells` (both by rule), and volatile metadata
 (timings, widget state) is dropped exactly as the git filter
 ``nbstripout --keep-output --keep-count`` would. The environment is pinned
 (``PYTHONHASHSEED=0``, the Agg backend) so that text outputs are reproducible and
@@ -76,10 +77,11 @@ def run(path, timeout=CELL_TIMEOUT):
     import nbformat
     from nbclient import NotebookClient
 
+    from . import nbgrader_cells
     from .slides import assign
 
     path = Path(path)
-    nb = assign(nbformat.read(path, as_version=4))
+    nb = nbgrader_cells.assign(assign(nbformat.read(path, as_version=4)))
     client = NotebookClient(
         nb,
         timeout=timeout,
