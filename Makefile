@@ -14,7 +14,8 @@ export PYTHONHASHSEED := 0
 export MPLBACKEND := Agg
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
 
-.PHONY: lab test unit nbval bench notebooks student slides html figures test-browser browser-deps git-filter clean help
+.PHONY: lab test unit nbval bench notebooks student slides html figures test-browser browser-deps git-filter clean help \
+        grade grade-env nbgrader-course
 
 help:
 	@sed -n '2,5p' Makefile
@@ -25,6 +26,39 @@ $(STAMP): pyproject.toml
 	$(BIN)/python -m pip install --quiet -e ".[test,dev]"
 	@$(MAKE) --no-print-directory git-filter
 	@touch $(STAMP)
+
+# Instructors' tools (nbgrader, repo2docker) in a venv of their own: students never install them, and
+# their JupyterLab extensions stay out of `make lab`. Where pip cannot install them, the reason goes to
+# .venv-grade/NBGRADER-UNAVAILABLE and the nbgrader test skips saying so (make does not fail).
+GRADE_VENV  := .venv-grade
+GRADE_STAMP := $(GRADE_VENV)/.kinlab-installed
+
+$(GRADE_STAMP): pyproject.toml
+	@test -x $(GRADE_VENV)/bin/python || $(PYTHON) -m venv $(GRADE_VENV)
+	@rm -f $(GRADE_VENV)/NBGRADER-UNAVAILABLE
+	@$(GRADE_VENV)/bin/python -m pip install --quiet --upgrade pip >/dev/null 2>&1 || true
+	@if $(GRADE_VENV)/bin/python -m pip install --quiet -e ".[grade,binder]" > $(GRADE_VENV)/pip.log 2>&1; \
+	then echo "instructor tools installed in $(GRADE_VENV) (nbgrader, repo2docker)"; \
+	else cp $(GRADE_VENV)/pip.log $(GRADE_VENV)/NBGRADER-UNAVAILABLE; \
+	     echo "nbgrader could not be installed (see $(GRADE_VENV)/NBGRADER-UNAVAILABLE)"; fi
+	@touch $(GRADE_STAMP)
+
+grade-env: $(GRADE_STAMP)
+
+# Grade a class: every notebook under SUBMISSIONS/<student>/ in a fresh kernel, GRADE_JOBS at a time.
+#   make grade SUBMISSIONS=dir [ASSIGNMENT="04_matrix_interpolation.ipynb ..."]
+# -> build/grades/grades.csv and build/grades/feedback/<student>.html (see kinlab/tools/grade.py).
+GRADE_JOBS ?= $(shell nproc 2>/dev/null || echo 2)
+grade: $(STAMP)
+	@test -n "$(SUBMISSIONS)" || { echo 'usage: make grade SUBMISSIONS=dir [ASSIGNMENT="NN_name.ipynb ..."]'; exit 2; }
+	$(BIN)/python -m kinlab.tools.grade "$(SUBMISSIONS)" --source notebooks --out build/grades \
+	    --jobs $(GRADE_JOBS) $(if $(ASSIGNMENT),--notebooks $(ASSIGNMENT),)
+
+# An nbgrader course folder (config + source/<assignment>/ with the nbgrader metadata rule applied):
+#   make nbgrader-course ASSIGNMENT_NAME=ps1 ASSIGNMENT="notebooks/04_matrix_interpolation.ipynb"
+nbgrader-course: $(STAMP) $(GRADE_STAMP)
+	@test -n "$(ASSIGNMENT_NAME)" -a -n "$(ASSIGNMENT)" || { echo 'usage: make nbgrader-course ASSIGNMENT_NAME=ps1 ASSIGNMENT="notebooks/NN_name.ipynb ..."'; exit 2; }
+	$(BIN)/python -m kinlab.tools.nbgrader_course build/course --assignment $(ASSIGNMENT_NAME) $(ASSIGNMENT)
 
 # nbstripout as a metadata-only clean filter: outputs and execution counts stay
 # (nbval compares them). `nbstripout --install` would not store these flags.
@@ -41,12 +75,13 @@ LAB_FLAGS := $(if $(filter 0,$(shell id -u 2>/dev/null)),--allow-root,)
 lab: $(STAMP)
 	$(BIN)/jupyter lab $(LAB_FLAGS) notebooks/00_start_here.ipynb
 
-# Unit tests and every notebook under strict nbval (outputs and counts compared).
-test: $(STAMP)
+# Unit tests and every notebook under strict nbval (outputs and counts compared). The unit tests
+# include make grade on a simulated class and the nbgrader round trip (hence the instructor venv).
+test: $(STAMP) $(GRADE_STAMP)
 	$(BIN)/python -m pytest -n $(JOBS) --dist loadscope tests \
 	    --nbval --nbval-current-env --nbval-sanitize-with tests/nbval_sanitize.cfg notebooks
 
-unit: $(STAMP)
+unit: $(STAMP) $(GRADE_STAMP)
 	$(BIN)/python -m pytest -n $(JOBS) --dist loadscope tests
 
 nbval: $(STAMP)

@@ -1,0 +1,77 @@
+"""The problem sheet of the grading tests: five real exercises (notebooks 00, 02, 04) in one notebook.
+
+Built from the instructor's notebooks (the grader's source) and from their student edition
+(what students fill in), cell for cell, behind one short set-up cell.
+"""
+
+from __future__ import annotations
+
+import textwrap
+from pathlib import Path
+
+import nbformat
+from nbformat.v4 import new_code_cell, new_markdown_cell, new_notebook
+
+from kinlab.tools import nbgrader_cells, student
+
+REPO = Path(__file__).resolve().parents[1]
+SHEET = "90_problem_sheet.ipynb"
+PARTS = ("00_start_here.ipynb", "02_transformations.ipynb", "04_matrix_interpolation.ipynb")
+EXERCISES = ("rotate_point_2d", "rotation_about_pivot", "rigid_inverse", "nearest_rotation", "lerp_determinant")
+COLUMNS = [f"90_problem_sheet:{e}" for e in EXERCISES]
+SETUP = ("%matplotlib inline\nimport numpy as np\n\nimport kinlab.notebook as nb\n"
+         "from kinlab import transforms as tf\n\nnb.setup()")
+
+
+def build_sheet(edition: bool):
+    """The problem sheet: the instructor's version, or (``edition``) the student edition's."""
+    cells = [new_markdown_cell("# 90 · Problem sheet\n\nFive exercises from notebooks 00, 02 and 04."),
+             new_code_cell(SETUP)]
+    for name in PARTS:
+        source = nbformat.read(REPO / "notebooks" / name, as_version=4)
+        nb = student.student_notebook(source, name)[0] if edition else source
+        for i, j, _ in nbgrader_cells.exercise_cells(source):
+            if source.cells[i - 1].cell_type == "markdown":
+                cells.append(new_markdown_cell(nb.cells[i - 1].source))
+            cells += [new_code_cell(nb.cells[i].source), new_code_cell(nb.cells[j].source)]
+    out = new_notebook(cells=cells)
+    out.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3", "language": "python"}
+    return out
+
+
+def solutions():
+    """``{exercise: body}``: the instructor's solution lines of each exercise, dedented."""
+    out = {}
+    for name in PARTS:
+        source = nbformat.read(REPO / "notebooks" / name, as_version=4)
+        for i, _, checker in nbgrader_cells.exercise_cells(source):
+            _, removed = student.strip_solutions(source.cells[i].source)
+            out[checker.removeprefix("check_")] = textwrap.dedent("\n".join(removed))
+    return out
+
+
+def cell_of(nb, exercise, checker=False):
+    """Index of the exercise's function cell (``def exercise(``) or of its checker cell."""
+    for i, c in enumerate(nb.cells):
+        if c.cell_type != "code":
+            continue
+        if checker and f"check_{exercise}(" in c.source:
+            return i
+        if not checker and f"def {exercise}(" in c.source:
+            return i
+    raise KeyError(exercise)
+
+
+def fill(nb, exercise, body):
+    """Replace the stub of ``exercise`` by ``body`` (the lines inside the function)."""
+    c = nb.cells[cell_of(nb, exercise)]
+    lines, out = c.source.split("\n"), []
+    for line in lines:
+        if line.strip() == student.STUB[0]:
+            continue
+        if line.strip() == student.STUB[1]:
+            indent = line[: len(line) - len(line.lstrip())]
+            out += [indent + b if b.strip() else "" for b in body.strip("\n").split("\n")]
+        else:
+            out.append(line)
+    c.source = "\n".join(out)
