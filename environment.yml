@@ -3,7 +3,9 @@
 #   jupyter lab notebooks/00_start_here.ipynb
 # The package list mirrors pyproject.toml (dependencies plus the test, bench, dev and browser extras;
 # conda-forge calls numpy-quaternion `quaternion` and jupyterlab-rise `jupyterlab_rise`);
-# tests/test_packaging.py checks that the two agree.
+# tests/test_packaging.py checks that the two agree. The instructors' extras `grade` (nbgrader) and
+# `binder` (repo2docker) are left out on purpose: repo2docker (Binder, JupyterHub images) builds the
+# students' environment from this file (README, "For instructors"); `make grade-env` installs them.
 name: kinlab
 channels:
   - conda-forge

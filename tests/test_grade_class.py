@@ -31,7 +31,7 @@ from nbformat.v4 import new_code_cell
 
 from kinlab.tools import grade, student
 
-CELL_TIMEOUT = 20          # seconds per cell (the normal cells of the sheet take well under 1 s)
+CELL_TIMEOUT = 12          # seconds per cell (the sheet's cells take 1.5 s at most here, 5 s under a load of 10)
 CHECK_TIME_LIMIT = 2       # seconds per case for a student's function (the checkers' own is 10)
 
 
@@ -116,9 +116,10 @@ def make_class(root: Path):
     hand_in("raises_inside", nb, [P, P, P, E, P], {"nearest_rotation": "raised ZeroDivisionError: my bug"})
     nb = new(); complete(nb, sol, skip=("rotate_point_2d",)); fill(nb, "rotate_point_2d", "while True:\n    pass")
     hand_in("loops_in_function", nb, [T, P, P, P, P], {"rotate_point_2d": f"stopped after {CHECK_TIME_LIMIT:g} s"})
-    nb = new(); complete(nb, sol)      # a top-level loop that swallows the checker's alarm and the interrupt
-    nb.cells[cell_of(nb, "lerp_determinant")].source += ("\n\nwhile True:\n    try:\n        pass\n"
-                                                          "    except BaseException:\n        pass")
+    nb = new(); complete(nb, sol)      # a top-level loop that swallows the interrupt (asleep: no CPU burnt)
+    nb.cells[cell_of(nb, "lerp_determinant")].source += ("\n\nimport time\nwhile True:\n    try:\n"
+                                                          "        time.sleep(0.05)\n    except BaseException:\n"
+                                                          "        pass")
     hand_in("loops_catching_everything", nb, [P, P, P, P, T], {"lerp_determinant": "the kernel was shut down"})
     nb = new(); complete(nb, sol, skip=("nearest_rotation",))
     fill(nb, "nearest_rotation", "import time\nwhile True:\n    try:\n        time.sleep(0.05)\n"

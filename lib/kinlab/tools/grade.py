@@ -212,6 +212,7 @@ def execute(path, job_dir, *, cell_timeout=CELL_TIMEOUT, notebook_timeout=NOTEBO
     kernel_env["KINLAB_GRADING"] = str(records.resolve())
     client = NotebookClient(nb, timeout=int(cell_timeout), kernel_name="python3", allow_errors=True,
                             interrupt_on_timeout=False, record_timing=False, startup_timeout=120,
+                            shutdown_kernel="immediate",     # every record is on disk already
                             resources={"metadata": {"path": str(job_dir.resolve())}})
     deadline = time.monotonic() + notebook_timeout
     try:
