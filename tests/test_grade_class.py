@@ -174,6 +174,9 @@ def make_class(root: Path):
                           + "\n\ncheck_rotate_point_2d(rotate_point_2d)")
     nb.cells.insert(k + 1, fixed)
     hand_in("fixed_and_checked_again", nb, [P] * 5, {"rotate_point_2d": "passed all"})
+    nb = new(); complete(nb, sol)          # output straight to file descriptor 1, half a line of it
+    nb.cells[1].source += "\nimport os\nos.write(1, b'no newline after this')\nos.system('echo from a shell')"
+    hand_in("writes_to_the_terminal", nb, [P] * 5)
     (root / "not_a_notebook").mkdir()
     (root / "not_a_notebook" / SHEET).write_text("{ this is not json", encoding="utf-8")
     expected["not_a_notebook"] = ([E] * 5, {ex: "not a readable notebook" for ex in EXERCISES})

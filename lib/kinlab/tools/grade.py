@@ -402,7 +402,7 @@ class Worker:
                 if not line:                       # the worker died
                     self.stop()
                     return False
-                if line.strip() == f"{_DONE} {job_dir}":
+                if line.rstrip("\n").endswith(f"{_DONE} {job_dir}"):
                     return True
         finally:
             sel.close()
@@ -412,7 +412,15 @@ _DONE = "KINLAB-GRADE-DONE"
 
 
 def serve():
-    """The worker's loop (``--serve``): one JSON job per line on stdin, a done line on stdout."""
+    """The worker's loop (``--serve``): one JSON job per line on stdin, a done line on stdout.
+
+    The answers go out on a copy of stdout; file descriptor 1 itself is pointed at stderr (the
+    worker's log), so whatever a kernel or a student's ``os.system`` prints there cannot get
+    mixed into them.
+    """
+    answers = os.fdopen(os.dup(1), "w", buffering=1)
+    os.dup2(2, 1)
+    sys.stdout = sys.stderr
     for line in sys.stdin:
         if not line.strip():
             continue
@@ -422,7 +430,8 @@ def serve():
                     notebook_timeout=job["notebook_timeout"], env=job["env"])
         except Exception as exc:  # noqa: BLE001 - keep serving; the parent grades from cells.json
             print(f"worker: {type(exc).__name__}: {exc}", file=sys.stderr)
-        print(f"{_DONE} {job['job']}", flush=True)
+        answers.write(f"{_DONE} {job['job']}\n")
+        answers.flush()
 
 
 def _run_job(worker, path, job_dir, cell_timeout, notebook_timeout, env):
