@@ -2,7 +2,7 @@
 
     .venv/bin/python benchmarks/grade_class.py [--jobs 2] [--whole 04_matrix_interpolation.ipynb --copies 8]
 
-Prints the grade table of the simulated class (49 students, 46 notebooks to run; the same
+Prints the grade table of the simulated class (50 students, 47 notebooks to run; the same
 limits as the test) and its throughput in notebooks graded per minute; with ``--whole``, the
 throughput on copies of one whole notebook solved completely (the instructor's solutions). The
 machine's load average is printed too: the machine is shared, so say it with the figure.

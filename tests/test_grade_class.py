@@ -1,15 +1,15 @@
-"""``make grade`` on a simulated class: 46 submissions built here from the student edition.
+"""``make grade`` on a simulated class: 50 students (47 notebooks to run) built here from the student edition.
 
 The assignment is a problem sheet made of the real exercise cells of three notebooks (00, 02
 and 04: five exercises, five checkers with their hints), taken verbatim from the instructor's
 notebooks (the grader's source) and from their student edition (what the students fill in),
 behind one short set-up cell. Whole notebooks would grade the same way, only slower: a
 submission of 04 costs about 14 s of CPU here, mostly its sympy derivations and figures,
-against about 3 s for the sheet (``benchmarks/README.md``); a class of 46 whole notebooks
+against about 3 s for the sheet (``benchmarks/README.md``); a class of 47 whole notebooks
 would hold both cores for minutes inside ``make test``. ``test_nbgrader.py`` grades whole
 notebooks (00).
 
-Every student's exact expected grade is in :data:`CLASS`: complete, partial, not started,
+Every student's exact expected grade is in :func:`make_class`: complete, partial, not started,
 wrong in each way a hint knows (the hint must be in the feedback), crashing, looping (in the
 function: the checker stops it; at the top level, catching every interrupt: the grader
 shuts the kernel down), killing the kernel, tampered with (checker cell deleted, function

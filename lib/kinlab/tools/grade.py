@@ -177,7 +177,8 @@ def execute(path, job_dir, *, cell_timeout=CELL_TIMEOUT, notebook_timeout=NOTEBO
         ``{"status": "completed" | "kernel died" | "stopped" | "unreadable" | "no kernel",
         "message": str, "cells": [{"index", "first_line", "outcome", "error", "checks"}]}``
         with ``outcome`` one of "ok", "error", "timed out", "kernel died", "not run", and
-        ``checks`` the line numbers of ``checks.jsonl`` the cell wrote.
+        ``checks`` the line numbers of ``checks.jsonl`` the cell wrote. ``index`` counts from 0;
+        the messages count cells from 1, as a reader of the notebook would.
     """
     import nbformat
     from nbclient import NotebookClient
@@ -228,7 +229,7 @@ def execute(path, job_dir, *, cell_timeout=CELL_TIMEOUT, notebook_timeout=NOTEBO
                 left = deadline - time.monotonic()
                 if left < 1:
                     result.update(status="stopped", message=f"the notebook ran past its limit of "
-                                                            f"{notebook_timeout:g} s before cell {i}")
+                                                            f"{notebook_timeout:g} s before cell {i + 1}")
                     continue
                 limit = max(1, int(min(cell_timeout, left)))
                 client.timeout = limit
@@ -242,13 +243,13 @@ def execute(path, job_dir, *, cell_timeout=CELL_TIMEOUT, notebook_timeout=NOTEBO
                     client.km.interrupt_kernel()
                     if not _responsive(client, RECOVER_TIMEOUT):
                         result.update(status="stopped",
-                                      message=f"cell {i} ({entry['first_line']}) ran past the time limit of "
+                                      message=f"cell {i + 1} ({entry['first_line']}) ran past the time limit of "
                                               f"{limit} s and did not stop when interrupted: the kernel was shut down")
                         client.km.shutdown_kernel(now=True)
                 except DeadKernelError:
                     entry.update(outcome="kernel died", error="the kernel died")
                     result.update(status="kernel died",
-                                  message=f"the kernel died in cell {i} ({entry['first_line']}): it called os._exit, "
+                                  message=f"the kernel died in cell {i + 1} ({entry['first_line']}): it called os._exit, "
                                           "crashed, or ran out of memory; the cells after it did not run")
                 entry["checks"] = list(range(before, n_records()))
                 save()
@@ -519,7 +520,6 @@ def grade(submissions, out_dir="build/grades", *, source="notebooks", notebooks=
     t0 = time.perf_counter()
 
     import queue
-    import threading
 
     workers = queue.Queue()
     (out_dir / "work").mkdir(parents=True, exist_ok=True)
@@ -535,12 +535,11 @@ def grade(submissions, out_dir="build/grades", *, source="notebooks", notebooks=
         finally:
             workers.put(worker)
 
-    runs, lock = {}, threading.Lock()
+    runs = {}
     try:
         with ThreadPoolExecutor(max_workers=jobs) as pool:
             for k, ((s, n, _), run) in enumerate(pool.map(job, todo), 1):
-                with lock:
-                    runs[s, n] = run
+                runs[s, n] = run
                 log(f"  [{k}/{len(todo)}] {s}/{n}: {run['status']}")
     finally:
         while not workers.empty():
@@ -564,9 +563,9 @@ def grade(submissions, out_dir="build/grades", *, source="notebooks", notebooks=
             if run is not None:
                 if run["status"] != "completed":
                     notes[s].append((n, run["message"]))
-                for c in run["cells"]:
-                    if c["outcome"] in ("error", "timed out", "kernel died"):
-                        notes[s].append((n, f"cell {c['index']} ({c['first_line']}): {c['error']}"))
+                for c in run["cells"]:              # (a kernel's death is in the run's message)
+                    if c["outcome"] in ("error", "timed out"):
+                        notes[s].append((n, f"cell {c['index'] + 1} ({c['first_line']}): {c['error']}"))
         extra = sorted(set(found[s]) - set(names))
         if extra:
             notes[s].append(("", "not graded (not part of this assignment): " + ", ".join(extra)))
