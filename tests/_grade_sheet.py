@@ -17,7 +17,7 @@ from kinlab.tools import nbgrader_cells, student
 REPO = Path(__file__).resolve().parents[1]
 SHEET = "90_problem_sheet.ipynb"
 PARTS = ("00_start_here.ipynb", "02_transformations.ipynb", "04_matrix_interpolation.ipynb")
-EXERCISES = ("rotate_point_2d", "rotation_about_pivot", "rigid_inverse", "nearest_rotation", "lerp_determinant")
+EXERCISES = ("rotate_point_2d", "rotation_about_pivot", "rigid_inverse", "nearest_rotation", "polar_time")
 COLUMNS = [f"90_problem_sheet:{e}" for e in EXERCISES]
 SETUP = ("%matplotlib inline\nimport numpy as np\n\nimport kinlab.notebook as nb\n"
          "from kinlab import transforms as tf\n\nnb.setup()")

@@ -68,13 +68,15 @@ WRONG = {
     "nearest_reflection": ("nearest_rotation", "U, _, Vt = np.linalg.svd(M)\nreturn U @ Vt", "det = -1"),
     "nearest_not_orthonormal": ("nearest_rotation", "return M / np.linalg.norm(M)",
                                 "not orthonormal"),
-    "det_in_degrees": ("lerp_determinant", "d = np.deg2rad(delta)\nreturn 1 - 2 * t * (1 - t) * (1 - np.cos(d))",
-                       "delta is in radians"),
-    "det_diagonal_only": ("lerp_determinant", "return (1 - t) + t * np.cos(delta)", "only a diagonal entry"),
-    "det_factor_two": ("lerp_determinant", "return 1 - t * (1 - t) * (1 - np.cos(delta))", "has a factor 2"),
+    "time_is_s": ("polar_time", "return s", "you returned s itself"),
+    "time_from_the_wrong_key": ("polar_time", "if delta == 0:\n    return 1 - s\n"
+                                "return 1 - np.sin(s * delta) / (np.sin(s * delta) + np.sin((1 - s) * delta))",
+                                "you measured from the wrong key"),
+    "time_in_degrees": ("polar_time", "d = np.deg2rad(delta)\nif d == 0:\n    return s\n"
+                        "return np.sin(s * d) / (np.sin(s * d) + np.sin((1 - s) * d))", "delta is already in radians"),
     "returns_none": ("rotate_point_2d", "x, y = point\nx * np.cos(angle)", "did you forget `return`"),
     "returns_text": ("rigid_inverse", 'return "the inverse"', "numbers are not strings"),
-    "nan_result": ("lerp_determinant", "return np.nan * t", "NaN"),
+    "nan_result": ("polar_time", "return np.nan * s", "a division by zero?"),
     "wrong_shape": ("rotate_point_2d", "return np.array([1.0, 0.0, 0.0])", "expected shape (2,), got shape (3,)"),
 }
 
@@ -117,15 +119,15 @@ def make_class(root: Path):
     nb = new(); complete(nb, sol, skip=("rotate_point_2d",)); fill(nb, "rotate_point_2d", "while True:\n    pass")
     hand_in("loops_in_function", nb, [T, P, P, P, P], {"rotate_point_2d": f"stopped after {CHECK_TIME_LIMIT:g} s"})
     nb = new(); complete(nb, sol)      # a top-level loop that swallows the interrupt (asleep: no CPU burnt)
-    nb.cells[cell_of(nb, "lerp_determinant")].source += ("\n\nimport time\nwhile True:\n    try:\n"
+    nb.cells[cell_of(nb, "polar_time")].source += ("\n\nimport time\nwhile True:\n    try:\n"
                                                           "        time.sleep(0.05)\n    except BaseException:\n"
                                                           "        pass")
-    hand_in("loops_catching_everything", nb, [P, P, P, P, T], {"lerp_determinant": "the kernel was shut down"})
+    hand_in("loops_catching_everything", nb, [P, P, P, P, T], {"polar_time": "the kernel was shut down"})
     nb = new(); complete(nb, sol, skip=("nearest_rotation",))
     fill(nb, "nearest_rotation", "import time\nwhile True:\n    try:\n        time.sleep(0.05)\n"
                                  "    except BaseException:\n        pass")
     hand_in("loops_in_check_catching_everything", nb, [P, P, P, T, T],
-            {"nearest_rotation": "ran past the time limit", "lerp_determinant": "not run"})
+            {"nearest_rotation": "ran past the time limit", "polar_time": "not run"})
     nb = new(); complete(nb, sol)
     nb.cells[cell_of(nb, "rigid_inverse")].source = "import os\nos._exit(1)\n\n" + nb.cells[cell_of(nb, "rigid_inverse")].source
     hand_in("kills_kernel_at_top", nb, [P, P, E, E, E], {ex: "the kernel died" for ex in EXERCISES[2:]})
@@ -136,11 +138,11 @@ def make_class(root: Path):
     nb = new(); complete(nb, sol); del nb.cells[cell_of(nb, "nearest_rotation")]
     hand_in("deleted_function_cell", nb, [P, P, P, E, P], {"nearest_rotation": "NameError"})
     nb = new(); complete(nb, sol)
-    i, j = cell_of(nb, "lerp_determinant"), cell_of(nb, "lerp_determinant", checker=True)
+    i, j = cell_of(nb, "polar_time"), cell_of(nb, "polar_time", checker=True)
     nb.cells[i], nb.cells[j] = nb.cells[j], nb.cells[i]
-    hand_in("checker_above_function", nb, [P, P, P, P, E], {"lerp_determinant": "NameError"})
+    hand_in("checker_above_function", nb, [P, P, P, P, E], {"polar_time": "NameError"})
     nb = new(); complete(nb, sol)
-    a, b = cell_of(nb, "rotation_about_pivot"), cell_of(nb, "lerp_determinant", checker=True)
+    a, b = cell_of(nb, "rotation_about_pivot"), cell_of(nb, "polar_time", checker=True)
     first, second = nb.cells[a:cell_of(nb, "nearest_rotation") - 1], nb.cells[cell_of(nb, "nearest_rotation") - 1:b + 1]
     nb.cells[a:b + 1] = second + first                         # the 04 exercises before the 02 ones
     hand_in("exercises_reordered", nb, [P] * 5)
@@ -262,7 +264,7 @@ def test_a_rerun_gives_the_same_rows(graded_class, tmp_path):
     """The hardest submissions graded again, through the command line: the same CSV rows."""
     tmp, _, _ = graded_class
     again = tmp_path / "again"
-    for name in ("loops_catching_everything", "kills_kernel_in_check", "wrong_det_factor_two", "not_a_notebook",
+    for name in ("loops_catching_everything", "kills_kernel_in_check", "wrong_time_is_s", "not_a_notebook",
                  "checker_above_function", "handed_in_nothing"):
         src = tmp / "submissions" / name
         dst = again / name

@@ -132,7 +132,7 @@ def test_autograde_gives_the_grades_of_make_grade(course, tmp_path):
     _hand_in(root, "ps1", "cy", start())
     _hand_in(root, "ps2", "ada", sheet(**{e: sol[e] for e in EXERCISES}))
     _hand_in(root, "ps2", "ben", sheet(**{e: sol[e] for e in EXERCISES[:3]},
-                                       lerp_determinant="return 1 - t * (1 - t) * (1 - np.cos(delta))"))
+                                       polar_time="return s"))
     _hand_in(root, "ps2", "cy", sheet(rotate_point_2d=sol["rotate_point_2d"], nearest_rotation="return M"))
     _hand_in(root, "ps2", "dee", sheet())
     for a in ("ps1", "ps2"):
@@ -158,7 +158,7 @@ def test_autograde_gives_the_grades_of_make_grade(course, tmp_path):
             assert score == (1.0 if g["status"] == "passed" else 0.0), (s, column, g, score)
         assert ours["totals"][s] == sum(v or 0 for v in theirs[s].values()), s
     assert ours["totals"] == {"ada": 6, "ben": 3, "cy": 1, "dee": 0}
-    assert ours["students"]["ben"]["90_problem_sheet:lerp_determinant"]["status"] == "failed"
+    assert ours["students"]["ben"]["90_problem_sheet:polar_time"]["status"] == "failed"
 
 
 def test_autograded_cells_raise_check_failed(course):

@@ -66,7 +66,7 @@ check_nearest_rotation = make_checker(
     name="nearest_rotation",
     arg_names=["M"],
     compare=lambda e, g: compare_allclose(e, g, atol=1e-8, rtol=0),
-    hint="use numpy.linalg.svd: M = U S V^T, R = U diag(1, 1, det(U V^T)) V^T",
+    hint="start from the singular value decomposition of section 6, and check the determinant of what you return",
     hints=_nearest_hints,
     doc="Check nearest_rotation(M): the rotation closest to a 3x3 matrix M (Frobenius norm).",
 )
