@@ -94,11 +94,8 @@ def test_rule_on_every_notebook(path):
 
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.name)
 def test_committed_notebooks_follow_the_rule(path):
-    """Like the slide rule: `make notebooks` writes the metadata. Notebooks not yet regenerated since
-    the rule came in (no nbgrader metadata at all) are skipped, saying so."""
+    """Like the slide rule: `make notebooks` writes the metadata, and the committed notebooks carry it."""
     nb = nbformat.read(path, as_version=4)
-    if not any("nbgrader" in c.metadata for c in nb.cells):
-        pytest.skip(f"{path.name} has no nbgrader metadata yet: run `make notebooks` to apply the rule")
     want = nbgrader_cells.assign(copy.deepcopy(nb))
     assert [c.metadata.get("nbgrader") for c in nb.cells] == [c.metadata.get("nbgrader") for c in want.cells], \
         "run `make notebooks` to refresh the nbgrader metadata"
