@@ -18,11 +18,17 @@ def _split(req):
     return m.group(1).lower(), m.group(2).replace(" ", "")
 
 
+#: Extras only instructors install (``make grade-env``, in .venv-grade): left out of environment.yml on
+#: purpose, because repo2docker (Binder, JupyterHub) builds the students' environment from that file.
+INSTRUCTOR_EXTRAS = ("grade", "binder")
+
+
 def pyproject_deps():
     data = tomllib.loads((REPO / "pyproject.toml").read_text())
     reqs = list(data["project"]["dependencies"])
-    for extra in data["project"]["optional-dependencies"].values():   # every extra
-        reqs += extra
+    for name, extra in data["project"]["optional-dependencies"].items():   # every extra but the instructors'
+        if name not in INSTRUCTOR_EXTRAS:
+            reqs += extra
     out = {}
     for r in reqs:
         name, spec = _split(r)
