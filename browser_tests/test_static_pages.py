@@ -166,15 +166,35 @@ MISSING_GLYPHS = """(btns) => {
 }"""
 
 
-def _players(site_dir):
-    return [p.stem for p in sorted(site_dir.glob("[0-9]*.html")) if "anim-buttons" in p.read_text()]
+def _player_page(site_dir):
+    """A page with a matplotlib player: the first notebook page that has one, else one written here.
+
+    The notebooks now show their animations as animated PNGs; ``kp.animation_html`` (and
+    ``site.py``'s rewrite of any ``to_jshtml`` player) must still work offline, so when no
+    page has a player, the arm-construction animation of notebook 01 is put on a page of its own.
+    """
+    for p in sorted(site_dir.glob("[0-9]*.html")):
+        if "anim-buttons" in p.read_text():
+            return p
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import numpy as np
+
+    import kinlab.plotting as kp
+
+    anim = kp.arm_steps_animation(np.array([1.0, 0.5]), np.deg2rad(40.0), np.deg2rad(60.0), frames_per_step=2)
+    page = SHOTS / "player.html"
+    SHOTS.mkdir(parents=True, exist_ok=True)
+    page.write_text(f"<!DOCTYPE html><html><body>{kp.animation_html(anim)}</body></html>")
+    return page
 
 
 def test_animation_player_advances_offline(built, offline):
     site_dir, _ = built
-    stems = _players(site_dir)
-    assert stems, "no page has a matplotlib animation player (notebook 03 had one)"
-    offline.open(site_dir / f"{stems[0]}.html")
+    page = _player_page(site_dir)
+    stems = [page.stem]
+    offline.open(page)
     player = offline.page.locator(".animation").first
     player.scroll_into_view_if_needed()
     frame = player.locator("img").first
@@ -198,10 +218,23 @@ def test_animation_player_advances_offline(built, offline):
     print(f"{stems[0]}.html: the player steps and plays offline; buttons {labels}", flush=True)
 
 
+def _is_animated_png(data):
+    """An ``acTL`` chunk before the first ``IDAT``, walking the chunks (a palette comes first)."""
+    at = 8
+    while at + 8 <= len(data):
+        length, kind = int.from_bytes(data[at:at + 4], "big"), data[at + 4:at + 8]
+        if kind == b"acTL":
+            return True
+        if kind in (b"IDAT", b"IEND"):
+            return False
+        at += 12 + length
+    return False
+
+
 def _animated_pngs(page_file):
-    """How many embedded PNGs of a page are animated (an ``acTL`` chunk before the image data)."""
-    found = re.findall(r'src="data:image/png;base64,([A-Za-z0-9+/]{200})', page_file.read_text())
-    return sum(b"acTL" in base64.b64decode(head) for head in found)
+    """How many embedded PNGs of a page are animated."""
+    found = re.findall(r'src="data:image/png;base64,([A-Za-z0-9+/=]+)"', page_file.read_text())
+    return sum(_is_animated_png(base64.b64decode(b64)) for b64 in found)
 
 
 def test_animated_png_decodes(built, offline):
