@@ -7,6 +7,7 @@ PYTHON   ?= python3
 VENV     := .venv
 BIN      := $(VENV)/bin
 STAMP    := $(VENV)/.kinlab-installed
+LAB_STAMP := $(VENV)/.kinlab-lab
 NOTEBOOKS := $(sort $(wildcard notebooks/[0-9][0-9]_*.ipynb))
 JOBS     ?= 2
 # Stable text output in kernels and tests (set/dict order, no GUI backend).
@@ -20,12 +21,42 @@ export PYDEVD_DISABLE_FILE_VALIDATION := 1
 help:
 	@sed -n '2,5p' Makefile
 
+# `make test PYTHON=python3.X` with a .venv of another Python would test the old one: say so instead.
+ifeq ($(origin PYTHON),command line)
+ifneq ($(wildcard $(BIN)/python),)
+PY_WANT := $(shell $(PYTHON) -c 'import sys; print("%d.%d" % sys.version_info[:2])' 2>/dev/null)
+PY_HAVE := $(shell $(BIN)/python -c 'import sys; print("%d.%d" % sys.version_info[:2])' 2>/dev/null)
+ifeq ($(PY_WANT),)
+$(error PYTHON=$(PYTHON) does not run)
+endif
+ifneq ($(PY_WANT),$(PY_HAVE))
+$(error $(VENV) runs Python $(PY_HAVE) but PYTHON=$(PYTHON) is Python $(PY_WANT): remove $(VENV) and .venv-grade (or use a fresh clone) to switch)
+endif
+endif
+endif
+
+# Python >= 3.10 (pyproject.toml's requires-python), checked before a venv is made with it.
+define NEW_VENV
+@test -x $(1)/bin/python || { \
+  $(PYTHON) -c 'import sys; sys.exit(sys.version_info < (3, 10))' 2>/dev/null || { \
+    echo "kinlab needs Python 3.10 or newer; PYTHON=$(PYTHON) is: $$($(PYTHON) --version 2>&1)"; exit 1; }; \
+  $(PYTHON) -m venv $(1); }
+endef
+
+# Developers and CI: kinlab with the test, dev (nbstripout) and site (MathJax) extras, and the git filter.
 $(STAMP): pyproject.toml
-	@test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
+	$(call NEW_VENV,$(VENV))
 	$(BIN)/python -m pip install --quiet --upgrade pip
 	$(BIN)/python -m pip install --quiet -e ".[test,dev,site]"
 	@$(MAKE) --no-print-directory git-filter
-	@touch $(STAMP)
+	@touch $(STAMP) $(LAB_STAMP)
+
+# Students (`make lab`): kinlab and what the notebooks need, no developer tools.
+$(LAB_STAMP): pyproject.toml
+	$(call NEW_VENV,$(VENV))
+	$(BIN)/python -m pip install --quiet --upgrade pip
+	$(BIN)/python -m pip install --quiet -e .
+	@touch $(LAB_STAMP)
 
 # Instructors' tools (nbgrader, repo2docker) in a venv of their own: students never install them, and
 # their JupyterLab extensions stay out of `make lab`. Where pip cannot install them, the reason goes to
@@ -34,7 +65,7 @@ GRADE_VENV  := .venv-grade
 GRADE_STAMP := $(GRADE_VENV)/.kinlab-installed
 
 $(GRADE_STAMP): pyproject.toml
-	@test -x $(GRADE_VENV)/bin/python || $(PYTHON) -m venv $(GRADE_VENV)
+	$(call NEW_VENV,$(GRADE_VENV))
 	@rm -f $(GRADE_VENV)/NBGRADER-UNAVAILABLE
 	@$(GRADE_VENV)/bin/python -m pip install --quiet --upgrade pip >/dev/null 2>&1 || true
 	@if $(GRADE_VENV)/bin/python -m pip install --quiet -e ".[grade,binder]" > $(GRADE_VENV)/pip.log 2>&1; \
@@ -72,7 +103,7 @@ git-filter:
 # JupyterLab refuses to run as root without --allow-root (containers, CI boxes).
 LAB_FLAGS := $(if $(filter 0,$(shell id -u 2>/dev/null)),--allow-root,)
 
-lab: $(STAMP)
+lab: $(LAB_STAMP)
 	$(BIN)/jupyter lab $(LAB_FLAGS) notebooks/00_start_here.ipynb
 
 # Unit tests and every notebook under strict nbval (outputs and counts compared). The unit tests

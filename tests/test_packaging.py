@@ -1,45 +1,73 @@
 """The repository's promises: dependency lists in sync, set-up targets, committed notebooks."""
 
+import ast
 import hashlib
+import importlib.metadata as md
 import json
 import re
 import subprocess
-import tomllib
+import sys
 from pathlib import Path
 
 import pytest
 
+try:
+    import tomllib
+except ModuleNotFoundError:  # Python 3.10: the `test` extra installs tomli there
+    import tomli as tomllib
+
+import kinlab
+
 REPO = Path(__file__).resolve().parents[1]
-CONDA_NAMES = {"numpy-quaternion": "quaternion", "jupyterlab-rise": "jupyterlab_rise"}
+CONDA_NAMES = {"numpy-quaternion": "quaternion", "jupyterlab-rise": "jupyterlab_rise",
+               "jupyter-core": "jupyter_core"}
 
 
 def _split(req):
-    m = re.match(r"^\s*([A-Za-z0-9_.\-]+)\s*(.*)$", req)
+    """``"numpy>=2.1,<2.5"`` -> ``("numpy", ">=2.1,<2.5")``; an environment marker is dropped."""
+    m = re.match(r"^\s*([A-Za-z0-9_.\-]+)\s*([^;]*)", req)
     return m.group(1).lower(), m.group(2).replace(" ", "")
 
 
-#: Extras only instructors install (``make grade-env``, in .venv-grade): left out of environment.yml on
-#: purpose, because repo2docker (Binder, JupyterHub) builds the students' environment from that file.
+#: Extras only instructors install (``make grade-env``, in .venv-grade): left out of the conda files on
+#: purpose, because repo2docker (Binder, JupyterHub) builds the students' environment from environment.yml.
 INSTRUCTOR_EXTRAS = ("grade", "binder")
+#: Tools for tests, browser tests, benchmarks and notebook maintenance: never in what a student installs.
+DEVELOPER_TOOLS = ("nbval", "playwright", "nbstripout", "numpy-quaternion", "pytest", "pytest-xdist",
+                   "hypothesis", "scipy", "tomli", "jupyter-server-mathjax", "nbgrader", "jupyter-repo2docker")
 
 
-def pyproject_deps():
-    data = tomllib.loads((REPO / "pyproject.toml").read_text())
-    reqs = list(data["project"]["dependencies"])
-    for name, extra in data["project"]["optional-dependencies"].items():   # every extra but the instructors'
-        if name not in INSTRUCTOR_EXTRAS:
-            reqs += extra
+def _pyproject():
+    return tomllib.loads((REPO / "pyproject.toml").read_text(encoding="utf-8"))
+
+
+def _as_conda(reqs):
     out = {}
     for r in reqs:
         name, spec = _split(r)
+        assert out.get(CONDA_NAMES.get(name, name), spec) == spec, f"{name} has two different ranges"
         out[CONDA_NAMES.get(name, name)] = spec
-    return out, data["project"]["requires-python"]
+    return out
 
 
-def environment_deps():
+def pyproject_deps():
+    """The students' packages (conda names) and requires-python."""
+    data = _pyproject()
+    return _as_conda(data["project"]["dependencies"]), data["project"]["requires-python"]
+
+
+def pyproject_extras():
+    """Every extra but the instructors' (conda names)."""
+    extras = _pyproject()["project"]["optional-dependencies"]
+    return _as_conda([r for name, reqs in extras.items() if name not in INSTRUCTOR_EXTRAS for r in reqs])
+
+
+def environment_deps(name="environment.yml"):
+    """``({package: range}, python range, [pip lines])`` of a conda environment file."""
     out, python, pip = {}, None, []
     section = None
-    for line in (REPO / "environment.yml").read_text().splitlines():
+    text = (REPO / name).read_text(encoding="utf-8")
+    for line in text.splitlines():
         if not line.strip() or line.lstrip().startswith("#"):
             continue
         if not line.startswith(" "):
@@ -51,26 +79,101 @@ def environment_deps():
         if item.startswith("- pip:"):
             section = "pip"
             continue
-        name, spec = _split(item[1:].strip())
-        if name == "python":
+        name_, spec = _split(item[1:].strip())
+        if name_ == "python":
             python = spec
-        elif name != "pip":
-            out[name] = spec
-    for line in (REPO / "environment.yml").read_text().split("- pip:")[1].splitlines():
-        if line.strip().startswith("-"):
-            pip.append(line.strip()[1:].strip())
+        elif name_ != "pip":
+            out[name_] = spec
+    if "- pip:" in text:
+        for line in text.split("- pip:")[1].splitlines():
+            if line.strip().startswith("-"):
+                pip.append(line.strip()[1:].strip())
     return out, python, pip
 
 
+def _diff(py, env):
+    return (f"only in pyproject: {sorted(set(py) - set(env))}; only in the conda file: "
+            f"{sorted(set(env) - set(py))}; different ranges: "
+            f"{sorted(k for k in set(py) & set(env) if py[k] != env[k])}")
+
+
 def test_environment_yml_matches_pyproject():
+    """environment.yml (students, Binder) is pyproject's dependencies, nothing more."""
     py, requires_python = pyproject_deps()
     env, python, pip = environment_deps()
-    assert env == py, (
-        f"only in pyproject: {sorted(set(py) - set(env))}; only in environment.yml: "
-        f"{sorted(set(env) - set(py))}; different ranges: "
-        f"{sorted(k for k in set(py) & set(env) if py[k] != env[k])}")
+    assert env == py, _diff(py, env)
     assert python == requires_python
     assert pip == ["-e ."]
+
+
+def test_environment_dev_yml_matches_the_extras():
+    """environment-dev.yml is every extra but the instructors' (markers dropped: conda has none)."""
+    py = pyproject_extras()
+    env, python, pip = environment_deps("environment-dev.yml")
+    assert env == py, _diff(py, env)
+    assert python is None and pip == []
+
+
+def test_what_a_student_installs_has_no_developer_tools():
+    students = {_split(r)[0] for r in _pyproject()["project"]["dependencies"]}
+    assert not students & set(DEVELOPER_TOOLS), sorted(students & set(DEVELOPER_TOOLS))
+    extras = {_split(r)[0] for reqs in _pyproject()["project"]["optional-dependencies"].values() for r in reqs}
+    assert {"nbval", "playwright", "nbstripout", "numpy-quaternion"} <= extras
+
+
+#: Modules of kinlab that are tools of one extra, and may import it (the rest imports only the core).
+TOOL_EXTRAS = {"kinlab.tools.run_notebooks": "dev", "kinlab.tools.site": "site"}
+
+
+def _imports(path):
+    """Top-level names of every absolute import in a module (at the top or inside functions)."""
+    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+        if isinstance(node, ast.Import):
+            yield from (a.name.split(".")[0] for a in node.names)
+        elif isinstance(node, ast.ImportFrom) and node.level == 0 and node.module:
+            yield node.module.split(".")[0]
+
+
+def test_every_import_of_kinlab_is_declared():
+    """Each third-party module kinlab imports belongs to a declared distribution."""
+    data = _pyproject()["project"]
+    core = {_split(r)[0] for r in data["dependencies"]}
+    extras = {k: {_split(r)[0] for r in v} for k, v in data["optional-dependencies"].items()}
+    dists = md.packages_distributions()
+    missing = []
+    for path in sorted((REPO / "lib" / "kinlab").rglob("*.py")):
+        module = ".".join(path.relative_to(REPO / "lib").with_suffix("").parts).removesuffix(".__init__")
+        allowed = core | extras.get(TOOL_EXTRAS.get(module), set())
+        for name in set(_imports(path)):
+            if name in sys.stdlib_module_names or name in ("kinlab", "__future__"):
+                continue
+            owners = {d.lower().replace("_", "-") for d in dists.get(name, [])}
+            if not owners & allowed:
+                missing.append(f"{module} imports {name} (from {sorted(owners) or 'nothing installed'})")
+    assert not missing, missing
+
+
+def test_one_source_for_the_version():
+    project = _pyproject()["project"]
+    assert "version" not in project and "version" in project["dynamic"]
+    assert _pyproject()["tool"]["setuptools"]["dynamic"]["version"] == {"attr": "kinlab.__version__"}
+    assert md.version("kinlab") == kinlab.__version__
+
+
+def test_make_lab_installs_only_what_students_need():
+    mk = (REPO / "Makefile").read_text(encoding="utf-8")
+    stamp = re.search(r"^lab: (\S+)", mk, re.M).group(1)
+    rule = mk.split(f"\n{stamp}:")[1].split("\n\n")[0]
+    installs = [ln.split("install", 1)[1] for ln in rule.splitlines() if "pip install" in ln]
+    assert installs[-1].split() == ["--quiet", "-e", "."], installs
+
+
+def test_readme_says_which_pythons_are_tested_and_how_to_install_without_make():
+    text = (REPO / "README.md").read_text(encoding="utf-8")
+    tested = text.split("### Tested Python versions")[1].split("\n#")[0]
+    for v in ("3.10", "3.11", "3.12", "3.13"):
+        assert v in tested
+    assert "pip install -e \".[test,dev,site]\"" in text and "python -m pip install -e ." in text
 
 
 def test_makefile_targets_and_strict_nbval():

@@ -142,7 +142,10 @@ def test_vendor_does_not_fetch_again(tmp_path, fake_assets, monkeypatch):
 
 
 def test_templates_are_package_data():
-    import tomllib
+    try:
+        import tomllib
+    except ModuleNotFoundError:  # Python 3.10: the `test` extra installs tomli there
+        import tomli as tomllib
 
     data = tomllib.loads((REPO / "pyproject.toml").read_text())["tool"]["setuptools"]["package-data"]["kinlab"]
     shipped = {p for pattern in data for p in (REPO / "lib" / "kinlab").glob(pattern)}
