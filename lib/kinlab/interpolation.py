@@ -349,6 +349,9 @@ def _aligned_keys(keys):
 
 def _segments(K, t):
     t = as_float(t)
+    if not np.all(np.isfinite(t)):
+        bad = np.asarray(t)[~np.isfinite(t)].ravel()[0]
+        raise ValueError(f"t must be finite (key i is at t = i, 0 <= t <= {K - 1}), got {bad}")
     i = np.clip(np.floor(t).astype(int), 0, K - 2)
     return i, t - i
 
@@ -444,6 +447,11 @@ def angular_velocity(q, t, frame="world"):
     T = q.shape[-2]
     if T < 2 or t.shape != (T,):
         raise ValueError(f"need T >= 2 samples and t of shape (T,); got q {q.shape}, t {t.shape}")
+    steps = np.diff(t)
+    if not np.all(steps > 0):                      # also NaN and inf
+        k = int(np.argmax(~(steps > 0)))
+        raise ValueError(f"t must be finite and strictly increasing: t[{k}] = {float(t[k])}, "
+                         f"t[{k + 1}] = {float(t[k + 1])} (a repeated or decreasing time gives no velocity)")
     if frame not in ("world", "body"):
         raise ValueError(f"frame must be 'world' or 'body', got {frame!r}")
     ahead = np.concatenate([q[..., 1:, :], q[..., -1:, :]], axis=-2)

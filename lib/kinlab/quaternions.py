@@ -118,28 +118,81 @@ def conjugate(q):
     return out
 
 
+#: Sums of squares inside this open range are computed without overflow or loss to underflow;
+#: outside it the components are scaled by their largest magnitude first.
+_SAFE_SQUARES = (1e-280, 1e280)
+
+
+def _scaled(q):
+    """``(q / m, m)`` with ``m`` the largest ``|component|`` of each quaternion (1 where it is 0)."""
+    m = np.max(np.abs(q), axis=-1)
+    m = np.where((m > 0) & np.isfinite(m), m, 1.0)
+    return q / m[..., None], m
+
+
+def _norm2_and_scale(q):
+    """``(n2, m)`` with ``|q|^2 = m^2 n2`` and no overflow or underflow in ``n2``.
+
+    The plain sum of squares is used where it is safe (nearly always); quaternions with a
+    tiny or huge norm (``1e-200``, ``1e200``) are scaled by their largest component first.
+    """
+    n2 = np.asarray(np.einsum("...i,...i->...", q, q))
+    m = np.ones_like(n2)
+    odd = ~((n2 > _SAFE_SQUARES[0]) & (n2 < _SAFE_SQUARES[1]))   # also NaN and inf
+    if np.any(odd):
+        odd &= np.all(np.isfinite(q), axis=-1)                   # those stay as they are
+        qs, ms = _scaled(q[odd])
+        n2[odd] = np.einsum("...i,...i->...", qs, qs)
+        m[odd] = ms
+    return n2, m
+
+
 def norm(q):
-    r"""Norm :math:`\|q\| = \sqrt{s^2 + x^2 + y^2 + z^2}`, shape ``(...)``."""
+    r"""Norm :math:`\|q\| = \sqrt{s^2 + x^2 + y^2 + z^2}`, shape ``(...)``.
+
+    Accurate for any finite ``q``, however large or small (``norm([1e200, 0, 0, 0])`` is
+    ``1e200``, not ``inf``).
+    """
     q = _q(q)
-    return np.sqrt(np.einsum("...i,...i->...", q, q))
+    n2, m = _norm2_and_scale(q)
+    return m * np.sqrt(n2)
+
+
+def _refuse_nonfinite(q, what):
+    bad = ~np.all(np.isfinite(q), axis=-1)
+    if np.any(bad):
+        k = int(np.argmax(bad.ravel()))
+        where = "" if q.ndim == 1 else f" ({int(np.count_nonzero(bad))} of {bad.size}; the first at index " \
+            f"{np.unravel_index(k, bad.shape)})"
+        raise ValueError(f"cannot {what} a quaternion holding NaN or infinity{where}: "
+                         f"{q.reshape(-1, 4)[k].tolist()}")
 
 
 def normalize(q):
-    """``q / |q|``. Raises ``ValueError`` for a zero quaternion (it has no direction)."""
+    """``q / |q|``, accurate for any finite non-zero ``q`` (components are scaled first).
+
+    Raises ``ValueError`` for a zero quaternion (it has no direction) and for NaN or
+    infinite components (they have none either).
+    """
     q = _q(q)
-    n = norm(q)
-    if np.any(n == 0):
+    _refuse_nonfinite(q, "normalize")
+    n2, m = _norm2_and_scale(q)
+    if np.any(n2 == 0):
         raise ValueError("cannot normalize a zero quaternion")
-    return q / n[..., None]
+    return (q / m[..., None]) / np.sqrt(n2)[..., None]
 
 
 def inverse(q):
-    r"""Inverse :math:`q^{-1} = [s, -v] / \|q\|^2`, so that :math:`q q^{-1} = [1, 0, 0, 0]`."""
+    r"""Inverse :math:`q^{-1} = [s, -v] / \|q\|^2`, so that :math:`q q^{-1} = [1, 0, 0, 0]`.
+
+    Components are scaled first, so tiny and huge quaternions invert without a spurious
+    zero or overflow; the result overflows only where it must (``|q| < 1e-308``).
+    """
     q = _q(q)
-    n2 = np.einsum("...i,...i->...", q, q)
+    n2, m = _norm2_and_scale(q)
     if np.any(n2 == 0):
         raise ValueError("a zero quaternion has no inverse")
-    return conjugate(q) / n2[..., None]
+    return (conjugate(q) / m[..., None]) / (n2 * m)[..., None]
 
 
 def dot(p, q):

@@ -176,7 +176,12 @@ def elementary_rotation(axis, angle):
 
     Returns ``(..., 3, 3)`` for ``angle (...)``.
     """
-    i = _AXES[axis.lower()] if isinstance(axis, str) else int(axis)
+    if isinstance(axis, str) and axis.lower() in _AXES:
+        i = _AXES[axis.lower()]
+    elif not isinstance(axis, (str, bool, np.bool_)) and isinstance(axis, (int, np.integer)) and 0 <= axis <= 2:
+        i = int(axis)
+    else:
+        raise ValueError(f"axis must be 'x', 'y', 'z' or 0, 1, 2, got {axis!r}")
     return (rotation_x, rotation_y, rotation_z)[i](angle)
 
 
@@ -614,7 +619,7 @@ def rotation_vector_from_matrix(R, check=True):
     return rotation_vector_from_quaternion(quaternion_from_matrix(R, check=check))
 
 
-def angle_between(R1, R2):
+def angle_between(R1, R2, check=True):
     r"""Geodesic angle in ``[0, pi]`` between rotation matrices: the angle of :math:`R_1^\mathsf{T} R_2`.
 
     Uses :math:`\theta = \operatorname{atan2}(\tfrac12\|\mathrm{vee}(A - A^\mathsf{T})\|,
@@ -624,6 +629,10 @@ def angle_between(R1, R2):
     Parameters
     ----------
     R1, R2 : array_like, shape (..., 3, 3)
+    check : bool
+        Refuse matrices that are not rotations (``ValueError``, see
+        :func:`check_rotation_matrix`): for a reflection or a squashed matrix the formula
+        gives a number that is no angle (``diag(1, 1, -1)`` would be 0 from ``I``).
 
     Returns
     -------
@@ -631,6 +640,9 @@ def angle_between(R1, R2):
     """
     R1 = check_last(as_float(R1), (3, 3), "R1")
     R2 = check_last(as_float(R2), (3, 3), "R2")
+    if check:
+        check_rotation_matrix(R1, name="R1")
+        check_rotation_matrix(R2, name="R2")
     A = np.swapaxes(R1, -1, -2) @ R2
     w = np.stack([A[..., 2, 1] - A[..., 1, 2], A[..., 0, 2] - A[..., 2, 0],
                   A[..., 1, 0] - A[..., 0, 1]], -1)

@@ -22,7 +22,7 @@ standing ``"14_24_f099-120"``) and :func:`sample_skeleton`, :func:`sample_motion
 
 from .amc import format_amc, parse_amc, read_amc, write_amc
 from .asf import format_asf, parse_asf, read_asf, write_asf
-from .errors import ParseError
+from .errors import ParseError, TruncatedFileWarning
 from .fk import (
     FKResult,
     axis_matrix,
@@ -48,6 +48,7 @@ from .skeleton import CMU_METRES_PER_UNIT, Bone, Motion, Root, Skeleton
 
 __all__ = [
     "ParseError",
+    "TruncatedFileWarning",
     "Bone",
     "Root",
     "Skeleton",

@@ -20,13 +20,14 @@ from __future__ import annotations
 
 import math
 import re
+import warnings
 from itertools import chain, repeat
 from pathlib import Path
 from typing import Dict, List, Optional
 
 import numpy as np
 
-from .errors import ParseError
+from .errors import ParseError, TruncatedFileWarning, decode_text, display_name
 from .skeleton import Motion, Skeleton
 
 __all__ = ["read_amc", "parse_amc", "write_amc", "format_amc"]
@@ -54,15 +55,37 @@ def _header_lines(lines, h) -> List[str]:
     return [_text(lines[k]).strip() for k in range(h) if lines[k].strip()]
 
 
-def parse_amc(data, skeleton: Skeleton, fps: float = 120.0, path="<string>") -> Motion:
-    """Parse AMC text or bytes (see :func:`read_amc`); ``path`` is used in messages."""
+TRUNCATED = ("error", "drop")
+
+
+def parse_amc(data, skeleton: Skeleton, fps: float = 120.0, path="<string>", truncated: str = "error") -> Motion:
+    """Parse AMC text or bytes (see :func:`read_amc`); ``path`` is used in messages.
+
+    A leading byte-order mark is ignored, and bytes starting with a UTF-16 byte-order
+    mark are decoded as UTF-16.
+    """
+    return _parse_amc(data, skeleton, fps, path, truncated, stacklevel=3)
+
+
+def _parse_amc(data, skeleton, fps, path, truncated, stacklevel):
     if isinstance(data, str):
+        if _looks_like_a_file_name(data):
+            raise ParseError(f"got the file name {data.strip()!r}, not the file's text: read_amc(path, skeleton) "
+                             "reads a file", path, 1)
         data = data.encode("utf-8", "surrogateescape")
+    elif isinstance(data, (bytearray, memoryview)):
+        data = bytes(data)
+    elif not isinstance(data, bytes):
+        raise TypeError(f"parse_amc takes the text of an AMC file (str or bytes), got {type(data).__name__}; "
+                        "read_amc(path, skeleton) reads a file")
     if not isinstance(skeleton, Skeleton):
         raise TypeError(f"skeleton must be a Skeleton (from read_asf), got {type(skeleton).__name__}")
     fps = float(fps)
     if not math.isfinite(fps) or fps <= 0:
         raise ValueError(f"fps must be a positive number, got {fps!r}")
+    if truncated not in TRUNCATED:
+        raise ValueError(f"truncated must be 'error' or 'drop', got {truncated!r}")
+    data = decode_text(data, path, "AMC")
     lines = data.splitlines()
     h = _header_end(lines)
     header = _header_lines(lines, h)
@@ -71,8 +94,63 @@ def parse_amc(data, skeleton: Skeleton, fps: float = 120.0, path="<string>") -> 
     if fast is not None:
         frames, channels = fast
     else:
-        frames, channels = _parse_careful(list(map(bytes.split, lines)), h, skeleton, path)
+        rows = list(map(bytes.split, lines))
+        try:
+            frames, channels = _parse_careful(rows, h, skeleton, path)
+        except ParseError as err:
+            cut = _cut_in_last_frame(rows, h, skeleton, path, err)
+            if cut is None:
+                raise
+            k, frames, channels = cut
+            number = _text(rows[k][0])
+            if truncated == "error":
+                reader = "parse_amc(data, skeleton" if str(path).startswith("<") else "read_amc(path, skeleton"
+                raise ParseError(f"{err.reason}; the file ends in the middle of frame {number}: "
+                                 f"{reader}, truncated='drop') reads its {len(frames)} complete "
+                                 f"frame{'s' if len(frames) != 1 else ''}", path, err.line) from None
+            warnings.warn(f"{display_name(path)} ends in the middle of frame {number} (line {k + 1}): read its "
+                          f"{len(frames)} complete frame{'s' if len(frames) != 1 else ''} and dropped that one "
+                          f"({err.reason})", TruncatedFileWarning, stacklevel=stacklevel)
     return Motion(skeleton, channels, frames, fps, header)
+
+
+def _looks_like_a_file_name(text: str) -> bool:
+    s = text.strip()
+    return bool(s) and "\n" not in s and "\r" not in s and s.lower().endswith(".amc")
+
+
+def _cut_in_last_frame(rows, h, skeleton, path, err):
+    """``(k, frames, channels)`` when ``err`` comes from a last frame cut off at the end of the file.
+
+    ``k`` is the row of the last frame number; the frames and channels are those of the
+    complete frames before it. ``None`` when the error is anything else: a bad line
+    before the last frame, or a last line that no cut can explain (too many values, a
+    bone that no bone name starts with).
+    """
+    ints = [i for i in range(h, len(rows)) if len(rows[i]) == 1 and _INT.match(rows[i][0])]
+    if not ints:
+        return None
+    k = ints[-1]
+    last = max(i for i in range(len(rows)) if rows[i])
+    bad = err.line - 1
+    if bad == last and last > k:
+        # the error is on the last line: it must be the start of a bone line the frame lacks
+        toks = rows[last]
+        name = _text(toks[0])
+        seen = {_text(r[0]) for r in rows[k + 1:last] if r}
+        bone = skeleton.bones.get(name)
+        if bone is not None:
+            if name in seen or len(toks) - 1 > len(bone.dof):
+                return None
+        elif len(toks) > 1 or not any(b.startswith(name) and b not in seen for b in skeleton.dof_bones):
+            return None
+    elif bad != k:                                # k: the last frame lacks bones (cut at a line end)
+        return None
+    try:
+        frames, channels = _parse_careful(rows[:k], h, skeleton, path)
+    except ParseError:
+        return None
+    return k, frames, channels
 
 
 def _body_tokens(body, counts):
@@ -218,18 +296,18 @@ def _parse_careful(rows, h, skeleton: Skeleton, path):
         store[name].extend(vals)
         current[name] = ln
     if current is None:
-        last = max(1, len(rows))
         if not any(rows):
             fail("the file is empty: expected an AMC header and frames (a frame number line, then one "
-                 "line per bone)", last)
-        fail("no frames: expected a frame number line followed by one line per bone", last)
+                 "line per bone)", max(1, len(rows)))
+        # a header and no frame: a motion of zero frames (what format_amc writes for one)
+        return np.zeros(0, dtype=np.int64), {n: np.zeros((0, len(bones[n].dof))) for n in want}
     close(frame_line)
     F = len(frames)
     channels = {n: np.array(store[n], dtype=np.float64).reshape(F, len(bones[n].dof)) for n in want}
     return np.array(frames, dtype=np.int64), channels
 
 
-def read_amc(path, skeleton: Skeleton, fps: float = 120.0) -> Motion:
+def read_amc(path, skeleton: Skeleton, fps: float = 120.0, truncated: str = "error") -> Motion:
     """Read an Acclaim AMC motion file.
 
     Parameters
@@ -239,6 +317,11 @@ def read_amc(path, skeleton: Skeleton, fps: float = 120.0) -> Motion:
         The clip's skeleton (from :func:`read_asf`): it gives each bone's dofs.
     fps : float
         Frames per second (AMC files do not record it; CMU captured at 120 Hz).
+    truncated : {"error", "drop"}
+        What to do with a file cut off in the middle of its last frame (a copy or
+        download that stopped early): ``"error"`` raises a :class:`ParseError` that says
+        so and how many frames are complete; ``"drop"`` returns the complete frames and
+        warns (:class:`~kinlab.mocap.TruncatedFileWarning`).
 
     Returns
     -------
@@ -251,11 +334,12 @@ def read_amc(path, skeleton: Skeleton, fps: float = 120.0) -> Motion:
     ParseError
         For every malformed file, naming the file, the line and what was expected: a
         bone line with too few or too many values, a value that is not a finite number,
-        an unknown bone, a bone twice in one frame, a frame without a bone, no frames.
+        an unknown bone, a bone twice in one frame, a frame without a bone, an empty
+        file. A file with a header and no frame gives a motion of zero frames.
     OSError
         When the file cannot be read.
     """
-    return parse_amc(Path(path).read_bytes(), skeleton, fps, path)
+    return _parse_amc(Path(path).read_bytes(), skeleton, fps, path, truncated, stacklevel=3)
 
 
 def format_amc(motion: Motion) -> str:
@@ -273,8 +357,14 @@ def format_amc(motion: Motion) -> str:
         raise ValueError(f"channels[{bad!r}] holds NaN or infinity, which an AMC file cannot store")
     head = "".join(h + "\n" for h in motion.header)
     if F == 0:
+        if not head:
+            raise ValueError("a motion with no frames and no header lines would be an empty file, which "
+                             "parse_amc refuses (an empty file is taken for a mistake); give it a header "
+                             "line such as ':FULLY-SPECIFIED'")
         return head
-    frame = "{}\n" + "".join(n + " {!r}" * len(skel.bones[n].dof) + "\n" for n in names)
+    # one str.format template for all frames; braces in a bone name are escaped
+    frame = "{}\n" + "".join(n.replace("{", "{{").replace("}", "}}") + " {!r}" * len(skel.bones[n].dof) + "\n"
+                             for n in names)
     cells = np.empty((F, 1 + values.shape[1]), dtype=object)
     cells[:, 0] = motion.frame_numbers.tolist()
     cells[:, 1:] = values.tolist()

@@ -19,8 +19,8 @@ import re
 from pathlib import Path
 from typing import Dict, List, Optional, Tuple
 
-from .errors import ParseError
-from .skeleton import ALL_DOFS, Bone, Root, Skeleton
+from .errors import ParseError, decode_text
+from .skeleton import ALL_DOFS, Bone, Root, Skeleton, check_bone_name
 
 __all__ = ["read_asf", "parse_asf", "write_asf", "format_asf"]
 
@@ -80,8 +80,28 @@ def _is_comment(s: str) -> bool:
     return s.startswith("#")
 
 
-def parse_asf(text: str, path="<string>") -> Skeleton:
-    """Parse ASF text (see :func:`read_asf`); ``path`` is only used in error messages."""
+def _looks_like_a_file_name(text: str, suffix: str) -> bool:
+    s = text.strip()
+    return bool(s) and "\n" not in s and "\r" not in s and s.lower().endswith(suffix)
+
+
+def parse_asf(text, path="<string>") -> Skeleton:
+    """Parse ASF text (see :func:`read_asf`); ``path`` is only used in error messages.
+
+    ``text`` is the file's content, as ``str`` or as ``bytes`` (UTF-8; undecodable bytes
+    are kept with ``surrogateescape``). A leading byte-order mark is ignored, and bytes
+    starting with a UTF-16 byte-order mark are decoded as UTF-16.
+    """
+    if isinstance(text, (bytes, bytearray, memoryview)):
+        text = decode_text(bytes(text), path, "ASF").decode("utf-8", "surrogateescape")
+    elif not isinstance(text, str):
+        raise TypeError(f"parse_asf takes the text of an ASF file (str or bytes), got {type(text).__name__}; "
+                        "read_asf(path) reads a file")
+    elif text.startswith("\ufeff"):
+        text = text[1:]
+    if _looks_like_a_file_name(text, ".asf"):
+        raise ParseError(f"got the file name {text.strip()!r}, not the file's text: read_asf(path) reads a file",
+                         path, 1)
     r = _Reader(text, path)
     lines = r.lines
     n = len(lines)
@@ -307,6 +327,10 @@ def _parse_bone(r: _Reader, end: int, begin: int, bone_lines: Dict[str, int]) ->
     name = toks[0]
     if name == "root":
         r.fail("a bone may not be called 'root' (the root is the ':root' section)", ln)
+    try:
+        check_bone_name(name)
+    except ValueError as exc:
+        r.fail(str(exc), ln)
     if name in bone_lines:
         r.fail(f"bone {name!r} is defined twice (first on line {bone_lines[name]})", ln)
     bone_lines[name] = ln
@@ -426,8 +450,7 @@ def read_asf(path) -> Skeleton:
     OSError
         When the file cannot be read.
     """
-    data = Path(path).read_bytes()
-    return parse_asf(data.decode("utf-8", "surrogateescape"), path)
+    return parse_asf(Path(path).read_bytes(), path)
 
 
 def _num(v: float) -> str:

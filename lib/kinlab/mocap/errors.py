@@ -1,10 +1,10 @@
-"""The one exception a malformed ASF/AMC file raises."""
+"""The one exception a malformed ASF/AMC file raises, and the warning for a cut-off AMC file."""
 
 from __future__ import annotations
 
 from pathlib import PurePath
 
-__all__ = ["ParseError"]
+__all__ = ["ParseError", "TruncatedFileWarning", "decode_text"]
 
 
 class ParseError(ValueError):
@@ -40,3 +40,28 @@ def display_name(path) -> str:
     if s.startswith("<"):
         return s
     return PurePath(s).name or s
+
+
+class TruncatedFileWarning(UserWarning):
+    """An AMC file ends in the middle of a frame, and ``truncated="drop"`` dropped that frame."""
+
+
+_BOM = b"\xef\xbb\xbf"
+
+
+def decode_text(data: bytes, path, what: str) -> bytes:
+    """The bytes of an ASF/AMC file as UTF-8: a UTF-8 byte-order mark removed, UTF-16 re-encoded.
+
+    Windows Notepad writes a byte-order mark (UTF-8) or, saved as "Unicode", UTF-16 with
+    one. ``what`` ("ASF" or "AMC") and ``path`` are used in the error for UTF-16 that does
+    not decode.
+    """
+    if data.startswith(_BOM):
+        return data[len(_BOM):]
+    if data.startswith((b"\xff\xfe", b"\xfe\xff")):
+        try:
+            return data.decode("utf-16").encode("utf-8", "surrogateescape")
+        except UnicodeError:
+            raise ParseError(f"the file starts with a UTF-16 byte-order mark but is not UTF-16 text; "
+                             f"save the {what} file as UTF-8", path, 1) from None
+    return data

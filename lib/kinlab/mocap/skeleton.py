@@ -22,6 +22,8 @@ __all__ = [
     "Root",
     "Skeleton",
     "Motion",
+    "check_bone_name",
+    "check_header",
 ]
 
 #: Metres per raw CMU ASF/AMC length unit: the CMU FAQ's ``(1.0 / 0.45) * 2.54 / 100``
@@ -51,6 +53,37 @@ def _check_order(order, what):
     if sorted(o) != ["X", "Y", "Z"]:
         raise ValueError(f"{what} must be a permutation of XYZ, got {order!r}")
     return o
+
+
+#: Characters an ASF reader takes as blanks (``_tokens`` in :mod:`kinlab.mocap.asf`).
+_ASF_BLANKS = ",()"
+
+
+def check_bone_name(name) -> str:
+    """Raise ``ValueError`` unless ``name`` is a bone name the ASF and AMC writers can round-trip.
+
+    A name is one word of text: not empty, no blank (space, tab, line break, or ``,``
+    ``(`` ``)``, which the ASF format reads as blanks), not starting with ``#`` (a
+    comment line) or ``:`` (a section keyword), not ``end`` in any case (it would end the
+    ``:hierarchy`` section), and encodable as UTF-8 (lone surrogates are not, except the
+    ``surrogateescape`` ones that undecodable bytes of a file become).
+    """
+    if not isinstance(name, str) or not name:
+        raise ValueError(f"bone name must be a non-empty string, got {name!r}")
+    bad = next((c for c in name if c.isspace() or c in _ASF_BLANKS), None)
+    if bad is not None:
+        raise ValueError(f"bone name {name!r} contains {bad!r}: a name is one word (no blanks, commas or "
+                         "parentheses, which ASF files read as separators)")
+    if name[0] in "#:":
+        what = "a comment" if name[0] == "#" else "a section keyword"
+        raise ValueError(f"bone name {name!r} starts with {name[0]!r}, which ASF and AMC files read as {what}")
+    if name.lower() == "end":
+        raise ValueError(f"bone name {name!r} would end the ':hierarchy' section of an ASF file")
+    try:
+        name.encode("utf-8", "surrogateescape")
+    except UnicodeEncodeError:
+        raise ValueError(f"bone name {name!r} cannot be written as UTF-8") from None
+    return name
 
 
 def euler_seq(axes: str) -> str:
@@ -106,8 +139,7 @@ class Bone:
 
     def __post_init__(self):
         set_ = object.__setattr__
-        if not isinstance(self.name, str) or not self.name or any(c.isspace() for c in self.name):
-            raise ValueError(f"bone name must be a non-empty string without spaces, got {self.name!r}")
+        check_bone_name(self.name)
         set_(self, "direction", _vec3(self.direction, f"direction of bone {self.name!r}"))
         length = float(self.length)
         if not np.isfinite(length) or length < 0:
@@ -380,6 +412,41 @@ def header_degrees(header, skeleton) -> bool:
     return skeleton.degrees
 
 
+#: The line breaks of AMC and ASF files (the readers split at CR, LF and CRLF).
+_LINE_BREAKS = "\n\r"
+
+
+def check_header(header) -> Tuple[str, ...]:
+    """AMC header lines, validated: each starts with ``#`` or ``:``, none holds a line break.
+
+    Returns the lines stripped of surrounding blanks, blank lines dropped (what
+    :func:`~kinlab.mocap.parse_amc` reads back). ``ValueError`` names the first bad line.
+    """
+    if isinstance(header, (str, bytes)):
+        raise TypeError(f"header must be a sequence of lines, got one {type(header).__name__} {header!r}: "
+                        f"write ({header!r},)")
+    out = []
+    for k, h in enumerate(header):
+        if not isinstance(h, str):
+            raise TypeError(f"header line {k} must be a str, got {type(h).__name__} {h!r}")
+        brk = next((c for c in h if c in _LINE_BREAKS), None)
+        if brk is not None:
+            raise ValueError(f"header line {k} {h!r} holds the line break {brk!r}: it would split into lines "
+                             "(and inject frames) in the file; give one line per entry")
+        s = h.strip()
+        if not s:
+            continue
+        if s[0] not in "#:":
+            raise ValueError(f"header line {k} {h!r} must start with '#' (a comment) or ':' (a keyword such as "
+                             "':DEGREES'); any other line would be read as the start of the frames")
+        try:
+            s.encode("utf-8", "surrogateescape")
+        except UnicodeEncodeError:
+            raise ValueError(f"header line {k} {h!r} cannot be written as UTF-8") from None
+        out.append(s)
+    return tuple(out)
+
+
 class Motion:
     """An AMC clip: per-bone channels over frames, exactly as in the file.
 
@@ -397,7 +464,10 @@ class Motion:
     header : sequence of str, optional
         The header lines written before the first frame (comments and keywords such as
         ``:FULLY-SPECIFIED``, ``:DEGREES``). Default: ``:FULLY-SPECIFIED``, ``:DEGREES``
-        (``:RADIANS`` when the skeleton's angles are radians).
+        (``:RADIANS`` when the skeleton's angles are radians). Each line must start with
+        ``#`` or ``:`` and hold no line break (anything else would be read back as a
+        frame); blanks around a line are stripped and blank lines dropped, as the reader
+        does, so a written motion reads back with the same header.
 
     Examples
     --------
@@ -441,6 +511,13 @@ class Motion:
                 F = a.shape[0]
             elif a.shape[0] != F:
                 raise ValueError(f"channels[{k!r}] has {a.shape[0]} frames, channels[{expected[0]!r}] has {F}")
+            finite = np.isfinite(a)
+            if not finite.all():
+                f, d = np.argwhere(~finite)[0]
+                raise ValueError(
+                    f"channels[{k!r}] holds {a[f, d]} at frame index {f}, dof {skeleton.bones[k].dof[d]!r} "
+                    f"({int(np.count_nonzero(~finite))} of its {a.size} values are NaN or infinite): a motion "
+                    "needs finite channels (FK, metrics and AMC files have no meaning for the others)")
             chans[k] = a
         self.channels: Dict[str, np.ndarray] = chans
         if frame_numbers is None:
@@ -456,7 +533,7 @@ class Motion:
         self.frame_numbers = fn
         if header is None:
             header = (":FULLY-SPECIFIED", ":DEGREES" if skeleton.degrees else ":RADIANS")
-        self.header = tuple(str(h) for h in header)
+        self.header = check_header(header)
 
     @classmethod
     def from_arrays(cls, skeleton: Skeleton, channels: Mapping[str, object], frame_numbers=None,
