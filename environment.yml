@@ -22,6 +22,7 @@ dependencies:
   - nbconvert >=7.16,<8
   - nbformat >=5.10,<6
   - nbval >=0.11,<0.12
+  - tqdm >=4.66,<5
   # extra: test
   - pytest >=8.3,<10
   - pytest-xdist >=3.6,<4

@@ -142,10 +142,10 @@ def test_draw_uses_transform_and_primitive_boxes():
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from kinlab.plotting.trees import NODE_STYLES
+    from kinlab.plotting.trees import NODE_STYLES, draw_hierarchy
 
     fig, ax = plt.subplots()
-    pos = planar_chain().draw(ax, labels={"tip": "TIP"})
+    pos = draw_hierarchy(ax, planar_chain(), labels={"tip": "TIP"})
     assert set(pos) == {"base", "mid", "link2", "tip"}
     assert pos["base"][1] > pos["tip"][1]          # root on top
     texts = {t.get_text(): t for t in ax.texts}

@@ -293,13 +293,13 @@ def test_distance_matrix_defaults_and_errors(walk, capsys):
 
 def test_progress_bar_shows_only_for_long_runs(monkeypatch):
     shown = []
+    bar = M.tqdm
 
-    class Spy(M._Progress):
-        def __init__(self, total, label):
-            shown.append(label)
-            super().__init__(total, label)
+    def spy(*args, desc=None, **kwargs):
+        shown.append(desc)
+        return bar(*args, desc=desc, **kwargs)
 
-    monkeypatch.setattr(M, "_Progress", Spy)
+    monkeypatch.setattr(M, "tqdm", spy)
     P = RNG.normal(size=(50, 4, 3))
     M.distance_matrix(P, P, "point_cloud")
     assert shown == []

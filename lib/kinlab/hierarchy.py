@@ -237,25 +237,6 @@ class Node:
     def __repr__(self):
         return f"Node({self.name!r}, children={[c.name for c in self.children]})"
 
-    def draw(self, ax, labels: Optional[Mapping[str, str]] = None, legend: bool = True, **kwargs):
-        """Draw the tree with :func:`kinlab.plotting.draw_tree`: transforms as rounded
-        blue boxes, primitives as square orange boxes (explained by a legend when
-        ``legend``). Returns the node positions."""
-        from .plotting.trees import NODE_STYLES, draw_tree
-
-        lab = {n.name: (n.label or n.name) for n, _ in self.walk()}
-        lab.update(labels or {})
-        kinds = {n.name: n.kind for n, _ in self.walk()}
-        pos = draw_tree(ax, self.name, self.children_map(), labels=lab, kinds=kinds, **kwargs)
-        if legend:
-            from matplotlib.patches import Patch
-
-            handles = [Patch(fc=NODE_STYLES[k]["fc"], ec=NODE_STYLES[k]["ec"], label=text)
-                       for k, text in [("transform", "transformation (inner node)"),
-                                       ("primitive", "geometric primitive (leaf)")]]
-            ax.legend(handles=handles, loc="lower left", fontsize=11, frameon=False)
-        return pos
-
 
 def chain(nodes: Sequence[Node], knobs: Optional[Mapping] = None) -> np.ndarray:
     """The product ``local(n0) @ local(n1) @ ...`` of the local transforms of ``nodes``.

@@ -30,10 +30,10 @@ Distances are sums of squares (``rad^2``, ``units^2``), as in Kovar & Gleicher.
 
 from __future__ import annotations
 
-import sys
 from typing import NamedTuple
 
 import numpy as np
+from tqdm.auto import tqdm
 
 from . import rotations as _R
 from ._array import as_float, check_last
@@ -655,47 +655,6 @@ def _seconds_per_pair(metric, J, k):
     return 1e-8 + 2e-9 * k
 
 
-class _Progress:
-    """An ``ipywidgets.IntProgress`` inside a Jupyter kernel, a text bar on stderr elsewhere."""
-
-    def __init__(self, total, label):
-        self.total = max(int(total), 1)
-        self.label = label
-        self.widget = None
-        self._shown = -1
-        try:
-            from IPython import get_ipython
-
-            ip = get_ipython()
-            if ip is not None and getattr(ip, "kernel", None) is not None:
-                import ipywidgets
-                from IPython.display import display
-
-                self.widget = ipywidgets.IntProgress(value=0, min=0, max=self.total, description=label)
-                display(self.widget)
-        except Exception:  # noqa: BLE001 - no widget: fall back to text
-            self.widget = None
-        self.update(0)
-
-    def update(self, n):
-        if self.widget is not None:
-            self.widget.value = int(n)
-            return
-        pct = int(100 * n / self.total)
-        if pct // 5 != self._shown // 5 or n == self.total:
-            self._shown = pct
-            bar = "#" * (pct // 5)
-            sys.stderr.write(f"\r{self.label} [{bar:<20}] {pct:3d}%")
-            sys.stderr.flush()
-
-    def close(self):
-        if self.widget is not None:
-            self.widget.close()
-        else:
-            sys.stderr.write("\n")
-            sys.stderr.flush()
-
-
 def _window_sum(C, k, v, n_rows, n_cols):
     """``sum_t v_t C[t:t+n_rows, t:t+n_cols]``: the per-frame matrix summed along diagonals."""
     out = v[0] * C[:n_rows, :n_cols]
@@ -803,7 +762,7 @@ def distance_matrix(a, b=None, metric="point_cloud", window=1, progress=None, fr
     window : int
         Frames per window (default 1: single frames).
     progress : bool, optional
-        Show a progress bar (``ipywidgets.IntProgress`` in a notebook, text on stderr
+        Show a progress bar (``tqdm.auto``: a widget in a notebook, text on stderr
         elsewhere). Default: only when the computation is expected to take more than a
         second (decided from the sizes, so the same call behaves the same every time).
     frame_weights : array_like (window,), optional
@@ -844,19 +803,19 @@ def distance_matrix(a, b=None, metric="point_cloud", window=1, progress=None, fr
     rows = int(max(8, min(Na, 2_000_000 // max(Fb * max(J, 4), 1))))
     starts = list(range(0, Na, rows))
     show = (Na * Nb * _seconds_per_pair(metric, J, k) > 1.0) if progress is None else bool(progress)
-    bar = _Progress(len(starts), f"{metric} {Na}x{Nb}") if show else None
+    bar = tqdm(total=len(starts), desc=f"{metric} {Na}x{Nb}", unit="block") if show else None
     D = np.empty((Na, Nb))
     try:
         if metric == "point_cloud":
             _point_cloud_blocks(Pa, Pb, u, v, k, D, starts, rows, bar)
         else:
             pair = _PAIR[metric]
-            for n, r0 in enumerate(starts):          # blocks of rows, each vectorised over all pairs
+            for r0 in starts:          # blocks of rows, each vectorised over all pairs
                 r1 = min(r0 + rows, Na)
                 C = pair(fa[r0:r1 + k - 1], fb, extra)
                 D[r0:r1] = _window_sum(C, k, v, r1 - r0, Nb)
                 if bar:
-                    bar.update(n + 1)
+                    bar.update(1)
     finally:
         if bar:
             bar.close()
@@ -898,7 +857,7 @@ def _point_cloud_blocks(Pa, Pb, u, v, k, D, starts, rows, bar):
     ZXb = np.concatenate([Pb[..., 2] * su, -Pb[..., 0] * su], axis=1)          # (z', -x')
     Ya = Pa[..., 1] * su
     Yb = Pb[..., 1] * su
-    for n, r0 in enumerate(starts):
+    for r0 in starts:
         r1 = min(r0 + rows, Na)
         sl = slice(r0, r1 + k - 1)
         B = _window_sum(XZa[sl] @ XZb.T, k, v, r1 - r0, Nb)     # sum w (x x' + z z')
@@ -911,7 +870,7 @@ def _point_cloud_blocks(Pa, Pb, u, v, k, D, starts, rows, bar):
         np.maximum(blk, 0.0, out=blk)                          # round-off below the true minimum 0
         D[r0:r1] = blk
         if bar:
-            bar.update(n + 1)
+            bar.update(1)
 
 
 # -- transition candidates ------------------------------------------------------------------

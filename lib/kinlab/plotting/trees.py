@@ -4,9 +4,11 @@ from __future__ import annotations
 
 from typing import Mapping, Optional, Sequence
 
+from matplotlib.patches import Patch
+
 from .style import COLORS
 
-__all__ = ["tree_layout", "draw_tree", "NODE_STYLES"]
+__all__ = ["tree_layout", "draw_tree", "draw_hierarchy", "NODE_STYLES"]
 
 #: Box styles by node kind: inner nodes are transforms, leaves primitives (the lecture's tree).
 NODE_STYLES = {
@@ -71,3 +73,38 @@ def draw_tree(ax, root: str, children: Mapping[str, Sequence[str]], labels: Opti
     ax.set_ylim(min(ys) - 0.6 * y_gap, max(ys) + 0.6 * y_gap)
     ax.set_axis_off()
     return P
+
+
+def draw_hierarchy(ax, node, labels: Optional[Mapping[str, str]] = None, legend: bool = True, **kwargs):
+    """Draw a transform tree (:class:`kinlab.hierarchy.Node`) with :func:`draw_tree`.
+
+    Transforms are rounded blue boxes, primitives square orange boxes, explained by a
+    legend when ``legend``. Each node is labelled with its ``label`` (or its name).
+
+    Parameters
+    ----------
+    ax : matplotlib Axes
+    node : kinlab.hierarchy.Node
+        The root of the tree.
+    labels : mapping node name -> text, optional
+        Labels that replace the nodes' own.
+    legend : bool
+        Explain the two box styles in a legend (lower left).
+    **kwargs
+        Passed to :func:`draw_tree` (``fontsize``, ``edge_labels``, ``x_gap``, ``y_gap``).
+
+    Returns
+    -------
+    dict
+        ``{node name: (x, y)}``, the positions of the boxes in data coordinates.
+    """
+    lab = {n.name: (n.label or n.name) for n, _ in node.walk()}
+    lab.update(labels or {})
+    kinds = {n.name: n.kind for n, _ in node.walk()}
+    pos = draw_tree(ax, node.name, node.children_map(), labels=lab, kinds=kinds, **kwargs)
+    if legend:
+        handles = [Patch(fc=NODE_STYLES[k]["fc"], ec=NODE_STYLES[k]["ec"], label=text)
+                   for k, text in [("transform", "transformation (inner node)"),
+                                   ("primitive", "geometric primitive (leaf)")]]
+        ax.legend(handles=handles, loc="lower left", fontsize=11, frameon=False)
+    return pos
