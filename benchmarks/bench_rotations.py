@@ -16,8 +16,8 @@ N = 10**6
 
 def cases():
     rng = np.random.default_rng(0)
-    p = Q.random_unit(N, rng)
-    q = Q.random_unit(N, rng)
+    p = R.random_quaternion(N, rng)
+    q = R.random_quaternion(N, rng)
     t = rng.random(N)
     ang = rng.uniform(-np.pi, np.pi, (N, 3))
     rp, rq = Rotation.from_quat(Q.to_scipy(p)), Rotation.from_quat(Q.to_scipy(q))

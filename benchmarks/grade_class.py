@@ -22,10 +22,10 @@ REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "tests"))
 
 import nbformat  # noqa: E402
-from _grade_sheet import COLUMNS, SHEET, build_sheet  # noqa: E402
-from test_grade_class import CELL_TIMEOUT, CHECK_TIME_LIMIT, make_class  # noqa: E402
 
+from _grade_sheet import COLUMNS, SHEET, build_sheet  # noqa: E402
 from kinlab.tools import grade, student  # noqa: E402
+from test_grade_class import CELL_TIMEOUT, CHECK_TIME_LIMIT, make_class  # noqa: E402
 
 
 def class_table(jobs):

@@ -6,7 +6,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from kinlab import arm
-from kinlab.transforms import rotation_about_point, rotation_2d, transform_points, translation
+from kinlab.transforms import rotation_2d, rotation_about_point, transform_points, translation
 
 angles = st.floats(-2 * np.pi, 2 * np.pi, allow_nan=False)
 coords = st.floats(-5, 5, allow_nan=False)

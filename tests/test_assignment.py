@@ -13,7 +13,8 @@ import nbformat
 import numpy as np
 import pytest
 
-from kinlab import _assignment, heading as H, mocap
+from kinlab import _assignment, mocap
+from kinlab import heading as H
 from kinlab.exercises import yaw as Y
 from kinlab.rotations import euler_from_matrix
 from kinlab.tools import student

@@ -10,7 +10,6 @@ import re
 from pathlib import Path
 
 import nbformat
-
 import numpy as np
 import pytest
 import sympy
@@ -18,7 +17,6 @@ import sympy
 import kinlab.exercises as EX
 from kinlab import rotations
 from kinlab.exercises import _core
-
 from test_assignment import notebook_solutions
 
 

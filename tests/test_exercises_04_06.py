@@ -130,7 +130,7 @@ def test_polar_time_property_against_slerp():
 
     rng = np.random.default_rng(4)
     for _ in range(20):
-        R1 = R.random_matrices((), rng)
+        R1 = R.random_matrix((), rng)
         R2 = R1 @ R.matrix_from_axis_angle(rng.normal(size=3), rng.uniform(0.1, 3.0))
         delta = float(R.angle_between(R1, R2))
         s = float(rng.uniform(0, 1))

@@ -26,9 +26,9 @@ from pathlib import Path
 
 import nbformat
 import pytest
-from _grade_sheet import COLUMNS, EXERCISES, SHEET, build_sheet, cell_of, fill, solutions
 from nbformat.v4 import new_code_cell
 
+from _grade_sheet import COLUMNS, EXERCISES, SHEET, build_sheet, cell_of, fill, solutions
 from kinlab.tools import grade, student
 
 CELL_TIMEOUT = 12          # seconds per cell (the sheet's cells take 1.5 s at most here, 5 s under a load of 10)

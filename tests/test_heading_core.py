@@ -31,7 +31,7 @@ def test_yaw_pitch_roll_example():
 
 @pytest.mark.parametrize("method", H.YAW_METHODS)
 def test_split_yaw_recomposes(method):
-    Ms = R.random_matrices(2000, 3)
+    Ms = R.random_matrix(2000, 3)
     yaw, rest = H.split_yaw(Ms, method)
     assert np.abs(rotation_y(yaw) @ rest - Ms).max() < 1e-14
     if method == "yxz":
@@ -63,14 +63,14 @@ def test_yaw_roll_pitch_is_the_slides_order_and_survives_its_lock():
 
 
 def test_rest_angles_need_no_heading():
-    G = R.random_matrices(200, 6)
+    G = R.random_matrix(200, 6)
     assert np.allclose(H.rest_angles(G), H.rest_angles(H.split_yaw(G)[1]))
     with pytest.raises(ValueError, match="yaw_roll_pitch"):
         H.rest_angles(G, "yzx")
 
 
 def test_swing_twist():
-    q = Q.random_unit(1000, 5)
+    q = R.random_quaternion(1000, 5)
     tw, sw = H.swing_twist(q)
     assert np.allclose(Q.multiply(tw, sw), q)
     assert np.allclose(tw[:, [1, 3]], 0)

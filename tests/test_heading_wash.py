@@ -20,12 +20,11 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
+from _mocap_cases import CLIP_IDS, CLIPS, clip_paths
 from kinlab import heading as H
 from kinlab import mocap
 from kinlab import rotations as R
 from kinlab.transforms import rotation_x, rotation_y, rotation_z
-
-from _mocap_cases import CLIP_IDS, CLIPS, clip_paths
 
 TOL = 1e-9
 SAMPLES = ["walk", "jog"]
@@ -114,7 +113,7 @@ def test_raw_ry_is_not_the_yaw_in_a_motion():
 def test_root_channels_invert_root_transform_for_any_root():
     skel = mocap.sample_skeleton()
     rng = np.random.default_rng(3)
-    Gs = R.random_matrices(300, rng)
+    Gs = R.random_matrix(300, rng)
     Gs[:5] = R.matrix_from_euler([[10, 90, 20], [0, -90, 0], [33, 90, -40], [0, 0, 0], [180, 0, 180]],
                                  "xyz", degrees=True)   # gimbal lock of the root's Rz Ry Rx, and more
     pos = rng.normal(size=(300, 3)) * 20

@@ -30,7 +30,7 @@ def test_slerp_matches_scipy(q1, q2):
 
 
 def test_slerp_endpoints_are_exact():
-    q1, q2 = Q.random_unit(2, 3)
+    q1, q2 = R.random_quaternion(2, 3)
     assert np.array_equal(I.slerp(q1, q2, 0.0), q1)
     end = I.slerp(q1, q2, 1.0)
     assert np.allclose(end, q2, atol=1e-15) or np.allclose(end, -q2, atol=1e-15)
@@ -38,7 +38,7 @@ def test_slerp_endpoints_are_exact():
 
 @pytest.mark.parametrize("angle", [0.0, 1e-15, 1e-12, 2e-9, 1e-6])
 def test_slerp_equal_and_nearly_equal_keys(angle):
-    q1 = Q.random_unit((), 5)
+    q1 = R.random_quaternion((), 5)
     q2 = Q.multiply(qa([0.2, 0.3, -0.9], angle), q1)
     path = I.slerp(q1, q2, TS)
     assert np.all(np.isfinite(path))
@@ -47,7 +47,7 @@ def test_slerp_equal_and_nearly_equal_keys(angle):
 
 
 def test_naive_formula_gives_nan_for_nearly_equal_keys():
-    keys = Q.random_unit(2000, 8)
+    keys = R.random_quaternion(2000, 8)
     near = Q.multiply(Q.exp(np.array([1e-9, 0, 0])), keys)  # 2e-9 rad apart
     naive = I.slerp_naive(keys, near, 0.5)
     assert np.isnan(naive).any(axis=-1).sum() > 100
@@ -56,7 +56,7 @@ def test_naive_formula_gives_nan_for_nearly_equal_keys():
 
 @pytest.mark.parametrize("flip", [1.0, -1.0])
 def test_slerp_opposite_and_nearly_opposite_keys(flip):
-    q1 = Q.random_unit((), 6)
+    q1 = R.random_quaternion((), 6)
     q2 = flip * Q.multiply(qa([1, 0, 0], 1e-10), q1)
     path = I.slerp(q1, -q2, TS)     # nearly opposite quaternions = nearly equal rotations
     assert np.all(np.isfinite(path))
@@ -64,7 +64,7 @@ def test_slerp_opposite_and_nearly_opposite_keys(flip):
 
 
 def test_slerp_is_constant_speed_on_the_shortest_arc():
-    q1, q2 = Q.random_unit(2, 12)
+    q1, q2 = R.random_quaternion(2, 12)
     q2 = -q2 if Q.dot(q1, q2) > 0 else q2      # stored the "long" way
     theta = Q.angle_between(q1, q2)
     path = I.slerp(q1, q2, TS)
@@ -86,7 +86,7 @@ def test_long_way_for_the_errata_example():
 
 
 def test_slerp_exactly_opposite_without_flip_is_defined():
-    q = Q.random_unit((), 1)
+    q = R.random_quaternion((), 1)
     path = I.slerp(q, -q, TS, shortest=False)
     assert np.all(np.isfinite(path)) and np.allclose(Q.norm(path), 1)
 
@@ -110,13 +110,13 @@ def test_nlerp_speed_ratio(rotation_deg, ratio):
 
 
 def test_nlerp_through_zero_is_an_error():
-    q = Q.random_unit((), 2)
+    q = R.random_quaternion((), 2)
     with pytest.raises(ValueError, match="passes through 0"):
         I.nlerp(q, -q, 0.5, shortest=False)
 
 
 def test_lerp_of_quaternions_is_the_chord():
-    q1, q2 = Q.random_unit(2, 4)
+    q1, q2 = R.random_quaternion(2, 4)
     mid = I.lerp(q1, q2, 0.5)
     assert np.allclose(mid, (q1 + q2) / 2)
 
@@ -136,7 +136,7 @@ def test_matrix_lerp_determinant_formula(a, b, t):
 
 
 def test_polar_lerp_midpoint_is_the_geodesic_midpoint():
-    q1, q2 = Q.random_unit(500, 21), Q.random_unit(500, 22)
+    q1, q2 = R.random_quaternion(500, 21), R.random_quaternion(500, 22)
     keep = Q.angle_between(q1, q2) < np.pi - 1e-3
     R1, R2 = R.matrix_from_quaternion(q1[keep]), R.matrix_from_quaternion(q2[keep])
     mid = I.polar_lerp(R1, R2, 0.5)
@@ -174,20 +174,20 @@ def test_axis_angle_interpolation_against_slerp():
 
 
 def test_axis_angle_interpolation_parallel_and_opposite_axes():
-    ax, an = I.interpolate_axis_angle([0, 0, 1], 0.2, [0, 0, 2], 1.2, np.linspace(0, 1, 5))
+    ax, an = I.axis_angle_interpolate_pairs([0, 0, 1], 0.2, [0, 0, 2], 1.2, np.linspace(0, 1, 5))
     assert np.allclose(ax, [0, 0, 1]) and np.allclose(an, np.linspace(0.2, 1.2, 5))
-    ax, an = I.interpolate_axis_angle([0, 0, 1], 0.2, [0, 0, -1], 0.4, np.linspace(0, 1, 5))
+    ax, an = I.axis_angle_interpolate_pairs([0, 0, 1], 0.2, [0, 0, -1], 0.4, np.linspace(0, 1, 5))
     assert np.all(np.isfinite(ax)) and np.allclose(np.linalg.norm(ax, axis=-1), 1)
     assert np.allclose(ax[-1], [0, 0, -1], atol=1e-12)
     # the handout's long-way example: 20 -> 300 deg about the same axis travels 280 deg
     t = np.linspace(0, 1, 1001)
-    ax, an = I.interpolate_axis_angle([0, 0, 1], np.deg2rad(20), [0, 0, 1], np.deg2rad(300), t)
+    ax, an = I.axis_angle_interpolate_pairs([0, 0, 1], np.deg2rad(20), [0, 0, 1], np.deg2rad(300), t)
     path = R.matrix_from_axis_angle(ax, an)
     assert np.isclose(np.rad2deg(R.angle_between(path[:-1], path[1:]).sum()), 280, atol=1e-6)
 
 
 def test_squad_passes_through_keys_and_is_smooth():
-    keys = Q.random_unit(6, 31)
+    keys = R.random_quaternion(6, 31)
     t = np.arange(6.0)
     assert np.all([same_rotation(a, b) for a, b in zip(I.squad(keys, t), keys)])
     jumps_pw, jumps_sq = [], []
@@ -203,7 +203,7 @@ def test_squad_passes_through_keys_and_is_smooth():
 
 
 def test_squad_with_two_keys_is_slerp():
-    q1, q2 = Q.random_unit(2, 40)
+    q1, q2 = R.random_quaternion(2, 40)
     t = np.linspace(0, 1, 9)
     assert np.allclose(R.matrix_from_quaternion(I.squad(np.stack([q1, q2]), t)),
                        R.matrix_from_quaternion(I.slerp(q1, q2, t)), atol=1e-12)
@@ -211,7 +211,7 @@ def test_squad_with_two_keys_is_slerp():
 
 def test_squad_key_validation():
     with pytest.raises(ValueError, match="K >= 2"):
-        I.squad(Q.random_unit(1, 0), 0.0)
+        I.squad(R.random_quaternion(1, 0), 0.0)
 
 
 def test_angular_velocity_of_a_constant_rotation_rate():

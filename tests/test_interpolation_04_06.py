@@ -41,8 +41,8 @@ def test_lerp_non_degenerate_0_to_90():
 
 def test_polar_lerp_midpoint_is_geodesic_midpoint_and_speed_is_not_constant():
     rng = np.random.default_rng(2)
-    R1 = R.random_matrices(200, rng)
-    R2 = R.random_matrices(200, rng)
+    R1 = R.random_matrix(200, rng)
+    R2 = R.random_matrix(200, rng)
     keep = R.angle_between(R1, R2) < np.pi - 0.05
     q1, q2 = R.quaternion_from_matrix(R1[keep]), R.quaternion_from_matrix(R2[keep])
     mid = R.matrix_from_quaternion(I.slerp(q1, q2, 0.5))
@@ -77,14 +77,15 @@ def test_lerp_euler_errata_example():
         I.lerp_euler([0, 0], [1, 1], 0.5, "xyz")
 
 
-def test_interpolate_axis_angle_unit_axis_and_edge_cases():
-    ax, th = I.interpolate_axis_angle([2.0, 0, 0], 0.3, [0, 0, 5.0], 1.3, np.array([0.0, 0.5, 1.0]))
+def test_axis_angle_interpolate_pairs_unit_axis_and_edge_cases():
+    assert I.interpolate_axis_angle is I.axis_angle_interpolate_pairs          # the old name still works
+    ax, th = I.axis_angle_interpolate_pairs([2.0, 0, 0], 0.3, [0, 0, 5.0], 1.3, np.array([0.0, 0.5, 1.0]))
     np.testing.assert_allclose(np.linalg.norm(ax, axis=-1), 1.0)
     np.testing.assert_allclose(ax[1], [np.sqrt(0.5), 0, np.sqrt(0.5)], atol=1e-15)
     np.testing.assert_allclose(th, [0.3, 0.8, 1.3])
-    ax, th = I.interpolate_axis_angle([0, 0, 1.0], 0.3, [0, 0, 1.0], 1.3, 0.5)   # parallel axes
+    ax, th = I.axis_angle_interpolate_pairs([0, 0, 1.0], 0.3, [0, 0, 1.0], 1.3, 0.5)   # parallel axes
     np.testing.assert_allclose(ax, [0, 0, 1.0])
-    ax, _ = I.interpolate_axis_angle([0, 0, 1.0], 0.3, [0, 0, -1.0], 1.3, 0.5)   # opposite axes
+    ax, _ = I.axis_angle_interpolate_pairs([0, 0, 1.0], 0.3, [0, 0, -1.0], 1.3, 0.5)   # opposite axes
     assert np.isfinite(ax).all() and abs(ax @ [0, 0, 1.0]) < 1e-12
 
 
@@ -114,7 +115,7 @@ def test_axis_angle_same_axis_long_way():
     R1, R2 = rotation_z(20 * DEG), rotation_z(300 * DEG)
     t = np.linspace(0, 1, 1001)
     # the lecture's scheme with the angles as given (20 -> 300 deg) goes the long way
-    ax, th = I.interpolate_axis_angle([0, 0, 1.0], 20 * DEG, [0, 0, 1.0], 300 * DEG, t)
+    ax, th = I.axis_angle_interpolate_pairs([0, 0, 1.0], 20 * DEG, [0, 0, 1.0], 300 * DEG, t)
     path = R.matrix_from_axis_angle(ax, th)
     assert abs(np.trapezoid(I.angular_speed(path, t), t) / DEG - 280) < 0.1
     sl = R.matrix_from_quaternion(I.slerp(R.quaternion_from_matrix(R1), R.quaternion_from_matrix(R2), t))

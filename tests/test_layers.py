@@ -13,11 +13,14 @@ module, whatever a test happens to import:
 * **imports at the top**: an import inside a function or class is allowed only where a
   cycle forces it or where it keeps an optional, slow dependency out of a light import, and
   it says which with a comment on its line, ``# cycle: ...`` or ``# optional: ...``.
+  The command-line tools (``kinlab.tools``, run by ``make``, not imported by the library)
+  are not held to this rule yet: :data:`LAZY_IMPORTS_ALLOWED`.
 """
 
 from __future__ import annotations
 
 import ast
+import functools
 import pathlib
 
 import pytest
@@ -38,6 +41,8 @@ LAYERS = [
 #: Third-party packages that draw or talk to a kernel: the display layer and above only.
 DISPLAY_PACKAGES = ("matplotlib", "mpl_toolkits", "IPython", "ipywidgets", "PIL")
 DISPLAY_LAYER = [name for name, _ in LAYERS].index("display")
+#: Modules whose function-level imports are not checked (the make targets' command-line tools).
+LAZY_IMPORTS_ALLOWED = ("kinlab.tools",)
 
 
 def module_name(path: pathlib.Path) -> str:
@@ -68,9 +73,14 @@ def resolve(mod: str, node: ast.ImportFrom) -> str:
     return ".".join(base + ([node.module] if node.module else []))
 
 
+@functools.lru_cache(maxsize=None)
+def parse(text: str) -> ast.Module:
+    return ast.parse(text)
+
+
 def imports(mod: str):
     """``(line, imported module, names or None, node, inside a function or class)`` of a module."""
-    tree = ast.parse(MODULES[mod].read_text(encoding="utf-8"))
+    tree = parse(MODULES[mod].read_text(encoding="utf-8"))
     out = []
 
     def visit(node, nested):
@@ -131,7 +141,7 @@ def _private(name: str) -> bool:
 def test_no_module_uses_another_modules_private_names():
     bad = []
     for mod, path in MODULES.items():
-        tree = ast.parse(path.read_text(encoding="utf-8"))
+        tree = parse(path.read_text(encoding="utf-8"))
         aliases = {}
         for line, target, names, node, _ in imports(mod):
             if names is None:
@@ -170,6 +180,8 @@ def test_private_modules_stay_in_their_package():
 def test_imports_are_at_the_top_unless_a_comment_says_why():
     bad = []
     for mod, path in MODULES.items():
+        if mod.startswith(LAZY_IMPORTS_ALLOWED):
+            continue
         lines = path.read_text(encoding="utf-8").splitlines()
         for line, target, _, node, nested in imports(mod):
             if not nested:

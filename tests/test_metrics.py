@@ -8,13 +8,12 @@ import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
 
+from _mocap_cases import CLIPS, clip_paths
 from kinlab import heading as H
 from kinlab import metrics as M
 from kinlab import mocap
 from kinlab import rotations as R
 from kinlab.transforms import rotation_y
-
-from _mocap_cases import CLIPS, clip_paths
 
 RNG = np.random.default_rng(11)
 
@@ -37,8 +36,8 @@ def _moved(motion, dyaw=1.9, xz=(30.0, -12.0)):
 # -- joint angles --------------------------------------------------------------------------
 
 def test_joint_angles_match_scipy():
-    A = R.random_matrices((50, 7), RNG)
-    B = R.random_matrices((50, 7), RNG)
+    A = R.random_matrix((50, 7), RNG)
+    B = R.random_matrix((50, 7), RNG)
     B[:5] = A[:5]                                         # zero angles
     B[5] = A[5] @ R.matrix_from_axis_angle([0, 0, 1], np.full(7, np.pi - 1e-9))
     ours = M.joint_angles(A, B)

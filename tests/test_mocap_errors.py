@@ -10,8 +10,17 @@ import re
 
 import pytest
 
-from kinlab.mocap import ParseError, format_amc, format_asf, parse_amc, parse_asf, read_amc, read_asf
-from kinlab.mocap import sample_motion, sample_skeleton
+from kinlab.mocap import (
+    ParseError,
+    format_amc,
+    format_asf,
+    parse_amc,
+    parse_asf,
+    read_amc,
+    read_asf,
+    sample_motion,
+    sample_skeleton,
+)
 
 
 def _lines(text):

@@ -16,8 +16,17 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from kinlab.mocap import Motion, ParseError, Skeleton, format_amc, format_asf, parse_amc, parse_asf
-from kinlab.mocap import sample_motion, sample_skeleton
+from kinlab.mocap import (
+    Motion,
+    ParseError,
+    Skeleton,
+    format_amc,
+    format_asf,
+    parse_amc,
+    parse_asf,
+    sample_motion,
+    sample_skeleton,
+)
 
 POOL = [b"", b" ", b"nan", b"inf", b"-inf", b"1e999", b"-", b"+", b".", b"1.2.3", b"1_0", b"0x1f", b"(", b")",
         b",", b"#", b":", b":bonedata", b":hierarchy", b":root", b":units", b"begin", b"end", b"root", b"lfemur",
@@ -121,7 +130,7 @@ def test_fuzz_asf_mutations_of_the_sample():
 def test_fuzz_mutations_of_real_cmu_files(mocap_dir, mocap_more_dir):
     asfs = [(d / n).read_bytes() for d, n in ((mocap_dir, "14.asf"), (mocap_more_dir, "87.asf"))]
     _fuzz(lambda d: parse_asf(d.decode("utf-8", "surrogateescape"), "14.asf"), asfs, 600, seed=3)
-    from kinlab.mocap import read_asf, read_amc
+    from kinlab.mocap import read_amc, read_asf
 
     for asf, amc in ((mocap_dir / "14.asf", mocap_dir / "14_24_f099-120.amc"),
                      (mocap_more_dir / "87.asf", mocap_more_dir / "87_backflip.amc")):

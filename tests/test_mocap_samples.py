@@ -13,8 +13,9 @@ from kinlab.mocap import (
     rest_pose,
     sample_motion,
     sample_skeleton,
+    samples,
+    synth,
 )
-from kinlab.mocap import samples, synth
 
 U = CMU_METRES_PER_UNIT
 CMU_DOFS = {

@@ -17,8 +17,8 @@ from pathlib import Path
 
 import nbformat
 import pytest
-from _grade_sheet import EXERCISES, SHEET, build_sheet, fill, solutions
 
+from _grade_sheet import EXERCISES, SHEET, build_sheet, fill, solutions
 from kinlab.tools import grade, nbgrader_cells, nbgrader_course, student
 
 REPO = Path(__file__).resolve().parents[1]

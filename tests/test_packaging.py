@@ -4,10 +4,10 @@ import hashlib
 import json
 import re
 import subprocess
-import tomllib
 from pathlib import Path
 
 import pytest
+import tomllib
 
 REPO = Path(__file__).resolve().parents[1]
 CONDA_NAMES = {"numpy-quaternion": "quaternion", "jupyterlab-rise": "jupyterlab_rise"}

@@ -10,7 +10,6 @@ import pytest
 matplotlib.use("Agg")
 
 from kinlab import plotting as P  # noqa: E402
-from kinlab import rotations as R  # noqa: E402
 from kinlab.transforms import rotation_y  # noqa: E402
 
 

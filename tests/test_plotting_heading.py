@@ -16,8 +16,8 @@ from matplotlib.animation import FuncAnimation  # noqa: E402
 
 from kinlab import heading as H  # noqa: E402
 from kinlab import mocap  # noqa: E402
-from kinlab import plotting as kp  # noqa: E402
 from kinlab import notebook as nb  # noqa: E402
+from kinlab import plotting as kp  # noqa: E402
 
 U = mocap.CMU_METRES_PER_UNIT
 

@@ -19,7 +19,7 @@ from kinlab import rotations as R
 
 def test_slerp_matches_scipy():
     rng = np.random.default_rng(0)
-    q1, q2 = Q.random_unit(2, rng)
+    q1, q2 = R.random_quaternion(2, rng)
     t = np.linspace(0, 1, 11)
     ref = Slerp([0, 1], Rotation.from_quat(Q.to_scipy(np.stack([q1, q2]))))(t)
     got = Rotation.from_quat(Q.to_scipy(I.slerp(q1, q2, t)))
@@ -28,7 +28,7 @@ def test_slerp_matches_scipy():
 
 @given(st.integers(0, 10_000), st.floats(0, 1))
 def test_slerp_unit_constant_speed_and_endpoints(seed, t):
-    q1, q2 = Q.random_unit(2, seed)
+    q1, q2 = R.random_quaternion(2, seed)
     q = I.slerp(q1, q2, t)
     assert abs(Q.norm(q) - 1) < 1e-12
     total = Q.angle_between(q1, q2)
@@ -52,7 +52,7 @@ def test_slerp_edge_cases_no_nan():
 
 def test_naive_slerp_gives_nan_for_nearly_equal_keys():
     rng = np.random.default_rng(5)
-    q1 = Q.random_unit(200, rng)
+    q1 = R.random_quaternion(200, rng)
     q2 = Q.multiply(q1, Q.exp(np.array([0.0, 0.0, 1e-9])))
     with warnings.catch_warnings():
         warnings.simplefilter("error")  # the teaching function returns NaN quietly
@@ -121,7 +121,7 @@ def test_squad_through_keys_and_unit():
 
 @pytest.mark.parametrize("seed", range(5))
 def test_squad_angular_velocity_continuous_at_keys(seed):
-    keys = Q.random_unit(6, seed)
+    keys = R.random_quaternion(6, seed)
     knots = np.arange(1, 5, dtype=float)
     jumps_squad = np.linalg.norm(I.angular_velocity_jumps(lambda t: I.squad(keys, t), knots, h=1e-6), axis=-1)
     jumps_pw = np.linalg.norm(I.angular_velocity_jumps(lambda t: I.piecewise_slerp(keys, t), knots, h=1e-6), axis=-1)

@@ -6,6 +6,7 @@ import sympy as sp
 from scipy.spatial.transform import Rotation
 
 from kinlab import quaternions as Q
+from kinlab import rotations as R
 from kinlab import symbolic as S
 
 s, a, b, c = sp.symbols("s a b c", real=True)
@@ -18,7 +19,7 @@ def _scipy_matrix(q):
 
 @pytest.mark.parametrize("seed", range(5))
 def test_handout_matrix_is_the_transpose_but_for_one_entry(seed):
-    for q in Q.random_unit(20, rng=seed):
+    for q in R.random_quaternion(20, rng=seed):
         D = np.array(_G(*q), float) - _scipy_matrix(q).T
         expected = np.zeros((3, 3))
         expected[1, 2] = -2 * q[0] * (q[1] - q[3])
@@ -27,7 +28,7 @@ def test_handout_matrix_is_the_transpose_but_for_one_entry(seed):
 
 def test_handout_matrix_is_a_rotation_exactly_when_a_equals_c_or_s_is_zero():
     rng = np.random.default_rng(7)
-    q = Q.random_unit(200, rng=rng)
+    q = R.random_quaternion(200, rng=rng)
     q[:100, 3] = q[:100, 1]                        # a = c
     q[100:, 0] = 0.0                               # s = 0
     q = Q.normalize(q)
@@ -45,7 +46,7 @@ def _tangent_singular_values(q, h=1e-6):
 
 
 def test_quaternion_jacobian_along_the_sphere_is_2_root_2_everywhere():
-    for q in Q.random_unit(30, rng=11):
+    for q in R.random_quaternion(30, rng=11):
         np.testing.assert_allclose(_tangent_singular_values(q), 2 * np.sqrt(2), rtol=1e-6)
     # including at notebook 05's lock of the Euler angles, xyz (0, 90 deg, 0)
     q_lock = Q.from_scipy(Rotation.from_euler("xyz", [0, 90, 0], degrees=True).as_quat())

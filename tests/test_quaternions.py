@@ -8,8 +8,8 @@ from kinlab import rotations as R
 from strategies import any_quat, quat, unit_vec
 
 RNG = np.random.default_rng(7)
-P = Q.random_unit(5000, RNG)
-QQ = Q.random_unit(5000, RNG)
+P = R.random_quaternion(5000, RNG)
+QQ = R.random_quaternion(5000, RNG)
 
 
 def sp(q):
@@ -55,8 +55,8 @@ def test_associative_not_commutative(p, q, r):
 
 
 def test_broadcasting_and_blocks():
-    many = Q.random_unit((3, 7000), 1)
-    one = Q.random_unit((), 2)
+    many = R.random_quaternion((3, 7000), 1)
+    one = R.random_quaternion((), 2)
     out = Q.multiply(one, many)
     assert out.shape == (3, 7000, 4)
     assert np.allclose(out[2, 6999], textbook_product(one, many[2, 6999]))
@@ -123,7 +123,7 @@ def test_angle_between_matches_scipy_and_is_sign_blind():
 
 
 def test_angle_between_tiny_angles_are_accurate():
-    q = Q.random_unit((), 3)
+    q = R.random_quaternion((), 3)
     for a in [1e-6, 1e-9, 1e-12]:
         q2 = Q.multiply(R.quaternion_from_axis_angle([0.3, -0.2, 0.9], a), q)
         assert abs(Q.angle_between(q, q2) - a) < 1e-6 * a + 1e-15  # round-off in q2 itself
@@ -146,9 +146,11 @@ def test_exp_of_zero_is_identity():
     assert np.array_equal(Q.log([1.0, 0, 0, 0]), [0, 0, 0])
 
 
-def test_random_unit_is_seeded_unit_and_uniform():
-    a = Q.random_unit(20000, 11)
-    assert np.array_equal(a, Q.random_unit(20000, 11))
+def test_random_quaternion_is_seeded_unit_and_uniform():
+    a = R.random_quaternion(20000, 11)
+    assert np.array_equal(a, R.random_quaternion(20000, 11))
+    assert np.array_equal(Q.random_unit(50, 3), R.random_quaternion(50, 3))      # the old name still works
+    assert np.all(a[:, 0] >= 0)
     assert np.allclose(Q.norm(a), 1.0)
     # uniform on SO(3): the rotation angle has density (1 - cos t) / pi, mean pi/2 + 2/pi
     angles = 2 * np.arccos(np.clip(a[:, 0], -1, 1))

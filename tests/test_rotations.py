@@ -6,17 +6,18 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.spatial.transform import Rotation
 
+from kinlab import heading
 from kinlab import quaternions as Q
 from kinlab import rotations as R
 from kinlab import transforms as T
-from strategies import angle, angle3, edge_angle, quat, unit_vec
+from strategies import edge_angle, quat, unit_vec
 
 SEQS = R.EULER_SEQUENCES
 TAIT_BRYAN = [s for s in SEQS if s[0].lower() != s[2].lower()]
 PROPER = [s for s in SEQS if s[0].lower() == s[2].lower()]
 RNG = np.random.default_rng(2026)
 ANG = RNG.uniform(-np.pi, np.pi, (4000, 3))
-Qs = Q.random_unit(4000, RNG)
+Qs = R.random_quaternion(4000, RNG)
 Ms = R.matrix_from_quaternion(Qs)
 PRECISION = 1e-9  # the goal: rebuilt rotations within 1e-9 (max abs entry)
 
@@ -241,6 +242,20 @@ def test_nearest_rotation():
         R.nearest_rotation(np.diag([0.0, 1.0, 0.0]))
 
 
-def test_random_matrices_and_wrap():
-    assert R.random_matrices((2, 3), 0).shape == (2, 3, 3, 3)
-    assert np.allclose(R.wrap_angle([np.pi, -np.pi, 3 * np.pi, 0.5]), [-np.pi, -np.pi, -np.pi, 0.5])
+def test_random_matrix_and_wrap():
+    assert R.random_matrix((2, 3), 0).shape == (2, 3, 3, 3)
+    assert np.array_equal(R.random_matrices(4, 1), R.random_matrix(4, 1))          # the old name still works
+    assert np.array_equal(R.random_matrix(4, 1), R.matrix_from_quaternion(R.random_quaternion(4, 1)))
+    # one wrap, to (-pi, pi] (the range of atan2, as SciPy's Euler angles); heading.wrap is the same function
+    assert np.allclose(R.wrap_angle([np.pi, -np.pi, 3 * np.pi, -3 * np.pi, 0.5, 7.0]),
+                       [np.pi, np.pi, np.pi, np.pi, 0.5, 7.0 - 2 * np.pi])
+    assert heading.wrap is R.wrap_angle
+
+
+@given(st.floats(-1e6, 1e6))
+def test_wrap_angle_range_and_exact_inside(a):
+    w = float(R.wrap_angle(a))
+    assert -np.pi < w <= np.pi
+    assert abs(np.sin(w) - np.sin(a)) < 1e-9 and abs(np.cos(w) - np.cos(a)) < 1e-9
+    if -np.pi < a <= np.pi:
+        assert w == a

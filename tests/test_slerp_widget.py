@@ -9,7 +9,6 @@ import pytest
 matplotlib.use("Agg")
 from PIL import Image  # noqa: E402
 
-from kinlab import quaternions as Q  # noqa: E402
 from kinlab import rotations as R  # noqa: E402
 from kinlab.widgets import Explorer, SlerpExplorer, key_quaternion  # noqa: E402
 

@@ -162,7 +162,7 @@ def test_rotate_vector_pure_and_rodrigues():
     w = S.rotate_vector(Qs, v)
     assert sp.simplify(w.s) == 0
     rng = np.random.default_rng(0)
-    q = Q.random_unit((), rng)
+    q = R.random_quaternion((), rng)
     vv = rng.normal(size=3)
     sub = dict(zip(Qs.components + tuple(v), np.concatenate([q, vv])))
     got = np.array([float(c.subs(sub)) for c in w.components[1:]])
@@ -187,7 +187,7 @@ def test_matrix_from_quaternion_derived():
     Rq = S.matrix_from_quaternion(QS)
     assert (Rq - R_EXPECTED).expand() == sp.zeros(3, 3)
     rng = np.random.default_rng(1)
-    for q in Q.random_unit(4, rng):
+    for q in R.random_quaternion(4, rng):
         num = S.numeric(Rq, dict(zip((s, a, b, c), q)))
         np.testing.assert_allclose(num, R.matrix_from_quaternion(q), atol=1e-12)
         gen = S.numeric(S.matrix_from_quaternion(QS, unit=False), dict(zip((s, a, b, c), 3 * q)))

@@ -36,6 +36,7 @@ from typing import Mapping, Tuple
 import numpy as np
 
 from ._array import as_float
+from .hierarchy import Node
 from .transforms import homogeneous, rotation_2d, transform_points, translation
 
 __all__ = [
@@ -86,8 +87,23 @@ r = _frozen([1.25, 1.0])
 e = _frozen([1.25 + FOREARM_LENGTH, 1.0])
 
 
-def _capsule(a, b, ra, rb, n=12):
-    """Outline of a tapered capsule around the segment a-b (radii ra at a, rb at b)."""
+def capsule(a, b, ra, rb, n=12):
+    """Outline of a tapered capsule around the segment from ``a`` to ``b``, for drawing.
+
+    Parameters
+    ----------
+    a, b : array_like, shape (2,)
+        The ends of the segment (the piece's own coordinates).
+    ra, rb : float
+        Radius of the rounded end at ``a`` and at ``b``.
+    n : int
+        Points on each rounded end.
+
+    Returns
+    -------
+    ndarray, shape (2 n, 2)
+        The closed outline (read-only), half circle around ``b`` then half circle around ``a``.
+    """
     a, b = np.asarray(a, float), np.asarray(b, float)
     d = (b - a) / np.linalg.norm(b - a)
     ang0 = np.arctan2(d[1], d[0])
@@ -99,9 +115,9 @@ def _capsule(a, b, ra, rb, n=12):
 
 
 #: Outline of the upper arm B (own coordinates), a capsule around p-q.
-UPPER_ARM = _capsule(p, q, 0.34, 0.28)
+UPPER_ARM = capsule(p, q, 0.34, 0.28)
 #: Outline of the forearm A (own coordinates), a tapered capsule around r-e.
-FOREARM = _capsule(r, e, 0.26, 0.19)
+FOREARM = capsule(r, e, 0.26, 0.19)
 
 
 def _angle(a, name):
@@ -354,8 +370,6 @@ def tree(grouped: bool = False):
     ``T(T) R(u) T(-p)`` above B and an *elbow* node ``T(q) R(v) T(-r)`` above A.
     Knobs are passed as ``{"T": (..., 2), "u": (...), "v": (...)}``.
     """
-    from .hierarchy import Node
-
     A = Node("A", geometry=FOREARM, label="A (forearm)")
     B = Node("B", geometry=UPPER_ARM, label="B (upper arm)")
     if grouped:

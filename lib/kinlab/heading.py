@@ -24,7 +24,8 @@ with the pose. Three definitions are provided (``method=``); use one consistentl
     has a horizontal axis. Undefined when :math:`q_w = q_y = 0` (a half turn about a
     horizontal axis: upside down) and ill-conditioned near it.
 
-Angles are radians; headings are wrapped to ``(-pi, pi]`` by :func:`wrap`. The raw AMC
+Angles are radians; headings are wrapped to ``(-pi, pi]`` by :func:`wrap` (the same
+function as :func:`kinlab.rotations.wrap_angle`). The raw AMC
 ``ry`` is *not* the heading: with CMU's ``M = R_z R_y R_x`` it is the middle Euler angle;
 a pure 150 deg heading is stored as ``(rx, ry, rz) = (180, 30, 180)``.
 
@@ -71,6 +72,7 @@ from .mocap import root_layout as _mocap_root_layout
 from .mocap import root_transform as _mocap_root_transform
 from .mocap.fk import axis_matrix
 from .mocap.skeleton import header_degrees
+from .rotations import wrap_angle as wrap
 from .transforms import rotation_y
 
 __all__ = ["wrap", "YAW_METHODS", "yaw_of", "twist_yaw", "yaw_roll_pitch", "split_yaw", "swing_twist",
@@ -80,22 +82,6 @@ __all__ = ["wrap", "YAW_METHODS", "yaw_of", "twist_yaw", "yaw_roll_pitch", "spli
 
 #: The yaw definitions (see the module docstring).
 YAW_METHODS = ("yxz", "yzx", "swing-twist")
-
-
-def wrap(a):
-    """Wrap angles (radians) to ``(-pi, pi]`` (``atan2(sin a, cos a)``, with -pi sent to pi).
-
-    Parameters
-    ----------
-    a : array_like, shape (...)
-
-    Returns
-    -------
-    ndarray, shape (...)
-    """
-    a = as_float(a)
-    r = np.arctan2(np.sin(a), np.cos(a))
-    return np.where(r <= -np.pi, r + 2 * np.pi, r)
 
 
 def _method(method):
@@ -422,7 +408,7 @@ def root_channels(skeleton, position, rotation, degrees=True):
     ``orientation``) as the three Euler angles of the root's ``order`` (CMU: ``RX RY RZ``,
     ``M = R_z(RZ) R_y(RY) R_x(RX)``), the position minus the root's ``position`` offset,
     each in its column of ``order``. Angles come back wrapped (first and third in
-    ``[-180, 180)``, the middle one in ``[-90, 90]``), so they may differ from the numbers
+    ``(-180, 180]``, the middle one in ``[-90, 90]``), so they may differ from the numbers
     in a file by whole turns or by the other Euler solution; the matrices agree to
     round-off, including at gimbal lock (``|RY| = 90``, where only a combination of
     ``RX`` and ``RZ`` is defined and ``RZ = 0`` is chosen).

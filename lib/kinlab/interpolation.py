@@ -18,7 +18,9 @@ function                    what it is
                             wrong (non-constant) speed
 :func:`lerp_euler`          lerp of Euler angles: a rotation, usually the wrong path
 :func:`piecewise_lerp_euler`  the same through a sequence of keys (what naive keyframing does)
-:func:`axis_angle_interpolate`  the lecture's axis-angle scheme (unit-axis fix): not slerp
+:func:`axis_angle_interpolate`  the lecture's axis-angle scheme (unit-axis fix) between
+                            rotation matrices: not slerp
+:func:`axis_angle_interpolate_pairs`  the same scheme on (axis, angle) pairs
 :func:`lerp`, :func:`nlerp`  lerp of quaternions, and lerp then normalise
 :func:`slerp`               spherical linear interpolation: the geodesic at constant speed
 :func:`slerp_naive`         the slide formula with no guards (NaN for nearly equal keys)
@@ -46,8 +48,8 @@ __all__ = [
     "polar_lerp",
     "lerp_euler",
     "piecewise_lerp_euler",
-    "interpolate_axis_angle",
     "axis_angle_interpolate",
+    "axis_angle_interpolate_pairs",
     "piecewise_slerp",
     "squad_controls",
     "squad",
@@ -100,8 +102,8 @@ def nlerp(q1, q2, t, shortest=True):
         When the chord passes through 0 (only possible with ``shortest=False`` and
         opposite keys): there is no direction to normalise.
     """
-    q1 = _Q.check_unit(_Q._q(q1, "q1"), "q1")
-    q2 = _Q.check_unit(_Q._q(q2, "q2"), "q2")
+    q1 = _Q.check_unit(q1, "q1")
+    q2 = _Q.check_unit(q2, "q2")
     t = as_float(t)
     q2 = _align(q1, q2, shortest)
     c = (1.0 - t)[..., None] * q1 + t[..., None] * q2
@@ -181,8 +183,8 @@ def slerp(q1, q2, t, shortest=True):
     >>> bool(np.allclose(q, qa([0, 0, 1], np.pi / 4)))
     True
     """
-    q1 = _Q.check_unit(_Q._q(q1, "q1"), "q1")
-    q2 = _Q.check_unit(_Q._q(q2, "q2"), "q2")
+    q1 = _Q.check_unit(q1, "q1")
+    q2 = _Q.check_unit(q2, "q2")
     t = as_float(t)
     return blockwise(_slerp_kernel_factory(shortest), [q1, q2, t], [(4,), (4,), ()], (4,))
 
@@ -194,8 +196,8 @@ def slerp_naive(q1, q2, t):
     ``q1 . q2`` rounds to 1 (``sin(theta) = 0``), and goes the long way when
     ``q1 . q2 < 0``. Use :func:`slerp`.
     """
-    q1 = _Q._q(q1, "q1")
-    q2 = _Q._q(q2, "q2")
+    q1 = _Q.as_quaternion(q1, "q1")
+    q2 = _Q.as_quaternion(q2, "q2")
     t = as_float(t)[..., None]
     with np.errstate(invalid="ignore", divide="ignore"):  # NaN quietly (q1 . q2 may round above 1)
         th = np.arccos(np.einsum("...i,...i->...", q1, q2))[..., None]
@@ -274,8 +276,8 @@ def piecewise_lerp_euler(key_angles, t, seq, degrees=False):
     return lerp_euler(E[i], E[i + 1], h, seq, degrees=degrees)
 
 
-def interpolate_axis_angle(axis1, angle1, axis2, angle2, t):
-    r"""The lecture's axis-angle interpolation, with the axis normalised.
+def axis_angle_interpolate_pairs(axis1, angle1, axis2, angle2, t):
+    r"""The lecture's axis-angle interpolation of (axis, angle) pairs, with the axis normalised.
 
     .. math:: B = \frac{A_1\times A_2}{\|A_1\times A_2\|},\quad
               \phi = \arccos\frac{A_1\cdot A_2}{|A_1||A_2|},\quad
@@ -298,8 +300,8 @@ def interpolate_axis_angle(axis1, angle1, axis2, angle2, t):
     axis : ndarray, shape (..., 3)
     angle : ndarray, shape (...)
     """
-    a1 = _R._unit_axis(axis1)
-    a2 = _R._unit_axis(axis2)
+    a1 = _R.unit_axis(axis1)
+    a2 = _R.unit_axis(axis2)
     t = as_float(t)
     B = np.cross(a1, a2)
     Bn = np.sqrt(np.einsum("...i,...i->...", B, B))
@@ -320,7 +322,7 @@ def axis_angle_interpolate(R1, R2, t):
     """The lecture's axis-angle interpolation between rotation matrices.
 
     Both keys are converted with :func:`kinlab.rotations.axis_angle_from_matrix` (angles
-    in [0, pi]) and interpolated by :func:`interpolate_axis_angle`.
+    in [0, pi]) and interpolated by :func:`axis_angle_interpolate_pairs`.
 
     Parameters
     ----------
@@ -333,8 +335,12 @@ def axis_angle_interpolate(R1, R2, t):
     """
     ax1, th1 = _R.axis_angle_from_matrix(R1)
     ax2, th2 = _R.axis_angle_from_matrix(R2)
-    axis, angle = interpolate_axis_angle(ax1, th1, ax2, th2, t)
+    axis, angle = axis_angle_interpolate_pairs(ax1, th1, ax2, th2, t)
     return _R.matrix_from_axis_angle(axis, angle)
+
+
+#: Old name of :func:`axis_angle_interpolate_pairs` (use that).
+interpolate_axis_angle = axis_angle_interpolate_pairs
 
 
 def _aligned_keys(keys):

@@ -37,6 +37,8 @@ from tqdm.auto import tqdm
 
 from . import rotations as _R
 from ._array import as_float, check_last
+from .heading import rest_angles
+from .mocap import CMU_METRES_PER_UNIT, FKResult, Motion, forward_kinematics, local_rotations, root_transform
 from .transforms import rotation_y
 
 __all__ = ["point_cloud_alignment", "point_cloud_distance", "apply_floor_transform",
@@ -161,8 +163,6 @@ def joint_rotations(motion, joints=None):
     joints : sequence of str, optional
         Default :func:`joint_names`.
     """
-    from .mocap import local_rotations
-
     skel = _skeleton_of(motion)
     joints = joint_names(skel) if joints is None else tuple(joints)
     L = local_rotations(skel, motion)
@@ -279,9 +279,6 @@ def root_features(motion):
     -------
     ndarray, shape (F, 3)
     """
-    from .heading import rest_angles
-    from .mocap import FKResult, Motion, root_transform
-
     if isinstance(motion, FKResult):
         pos, G = motion["root"], motion.rotations["root"]
     elif isinstance(motion, Motion):
@@ -317,21 +314,14 @@ def root_distance(fa, fb, weights=None):
     fb = check_last(as_float(fb), (3,), "fb")
     w = _root_weight_vector(weights)
     d = fa - fb
-    d = np.concatenate([d[..., :1], _wrap(d[..., 1:])], axis=-1)
+    d = np.concatenate([d[..., :1], _R.wrap_angle(d[..., 1:])], axis=-1)
     return np.einsum("...k,k->...", d * d, w)
-
-
-def _wrap(a):
-    """Angles to [-pi, pi] (only squares of them are used, so the end point does not matter)."""
-    return a - (2 * np.pi) * np.round(a / (2 * np.pi))
 
 
 # -- point clouds over windows ------------------------------------------------------------------
 
 def _positions(clip, joints=None):
     """``(F, J, 3)`` joint positions of a Motion, an FKResult or an array."""
-    from .mocap import FKResult, Motion, forward_kinematics
-
     if isinstance(clip, Motion):
         clip = forward_kinematics(clip.skeleton, clip)
     if isinstance(clip, FKResult):
@@ -418,14 +408,10 @@ def intervals(mask, min_length=1):
 
 
 def _scale(scale):
-    from .mocap import CMU_METRES_PER_UNIT
-
     return CMU_METRES_PER_UNIT if scale is None else float(scale)
 
 
 def _fk_of(clip, what):
-    from .mocap import FKResult, Motion, forward_kinematics
-
     if isinstance(clip, Motion):
         clip = forward_kinematics(clip.skeleton, clip)
     if not isinstance(clip, FKResult):
@@ -677,7 +663,7 @@ def _pair_joint_angles(fa, fb, w):
 
 def _pair_root(fa, fb, w):
     d = fa[:, None, :] - fb[None, :, :]
-    d[..., 1:] = _wrap(d[..., 1:])
+    d[..., 1:] = _R.wrap_angle(d[..., 1:])
     return np.einsum("abk,k->ab", d * d, w)
 
 
@@ -687,8 +673,6 @@ def _pair_contacts(fa, fb, _):
 
 def _frame_features(clip, metric, options):
     """Per-frame features of one clip and the pair kernel's extra argument."""
-    from .mocap import Motion
-
     if metric in ("joint_angles", "weighted_joint_angles"):
         if not isinstance(clip, Motion):
             raise TypeError(f"the {metric!r} metric needs Motions, got {type(clip).__name__}")

@@ -8,7 +8,15 @@ rounded LaTeX (:func:`show_matrix`).
 
 from __future__ import annotations
 
+import importlib
+import importlib.metadata as md
+import platform
+
 import numpy as np
+from IPython.display import Markdown, Math, display
+from packaging.requirements import Requirement
+
+from .plotting.style import use_style
 
 __all__ = ["setup", "fmt", "deg", "roundoff", "matrix_latex", "show_matrix", "table", "versions",
            "check_environment", "uses_your"]
@@ -22,11 +30,9 @@ def setup(sympy=False):
     ``sympy=True``, sympy's MathJax printing (LaTeX text rather than PNG images).
     """
     np.set_printoptions(precision=6, suppress=True, legacy="1.25")
-    from .plotting.style import use_style
-
     use_style()
     if sympy:
-        import sympy as sp
+        import sympy as sp  # optional: about 1 s, only for notebooks that use sympy
 
         sp.init_printing(use_latex="mathjax")
 
@@ -80,16 +86,12 @@ def matrix_latex(M, digits=4):
 
 def show_matrix(M, name=None, digits=4):
     """Display a numeric matrix as LaTeX (``name = [...]``)."""
-    from IPython.display import Math, display
-
     body = matrix_latex(M, digits)
     display(Math((f"{name} = " if name else "") + body))
 
 
 def table(rows, headers):
     """Display rows as a Markdown table (compared as text by nbval)."""
-    from IPython.display import Markdown, display
-
     head = "| " + " | ".join(map(str, headers)) + " |"
     sep = "|" + "|".join("---" for _ in headers) + "|"
     body = ["| " + " | ".join(map(str, r)) + " |" for r in rows]
@@ -134,9 +136,6 @@ class uses_your:
 
 def versions():
     """Versions of the stack, as a dict (for the environment check cell)."""
-    import importlib.metadata as md
-    import platform
-
     out = {"python": platform.python_version()}
     for pkg in ["kinlab", "numpy", "sympy", "matplotlib", "ipywidgets", "jupyterlab", "ipykernel", "nbval"]:
         try:
@@ -153,11 +152,6 @@ def check_environment():
     outside the ranges in kinlab's metadata, or an ipywidgets without its front-end
     package.
     """
-    import importlib
-    import importlib.metadata as md
-
-    from packaging.requirements import Requirement
-
     problems = []
     for req in md.requires("kinlab") or []:
         if "extra ==" in req:

@@ -49,12 +49,13 @@ __all__ = [
     "rotate",
     "canonical",
     "angle_between",
+    "as_quaternion",
+    "as_rotation",
     "check_unit",
     "is_unit",
     "exp",
     "log",
     "power",
-    "random_unit",
     "to_scipy",
     "from_scipy",
 ]
@@ -179,6 +180,41 @@ def _rotation_input(q, normalize, name="q"):
         return globals()["normalize"](q)
     check_unit(q, name)
     return q
+
+
+def as_quaternion(q, name="q"):
+    """Quaternions as a float64 array, checked for the shape ``(..., 4)`` (no norm check).
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+    name : str
+        The argument's name, for the error message.
+
+    Returns
+    -------
+    ndarray, shape (..., 4)
+    """
+    return _q(q, name)
+
+
+def as_rotation(q, normalize=False, name="q"):
+    """Quaternions used as rotations: checked unit (:func:`check_unit`), or normalised.
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+    normalize : bool
+        Accept any non-zero quaternion and return ``q / |q|``; otherwise ``ValueError``
+        unless ``q`` is unit to within :data:`UNIT_TOLERANCE` (and ``q`` is returned as given).
+    name : str
+        The argument's name, for the error message.
+
+    Returns
+    -------
+    ndarray, shape (..., 4)
+    """
+    return _rotation_input(q, normalize, name)
 
 
 def _rotate_kernel(q, v):
@@ -324,27 +360,22 @@ def power(q, t, normalize=False):
 
 
 def random_unit(shape=(), rng=None):
-    """Uniformly distributed unit quaternions (Shoemake's subgroup algorithm), ``s >= 0``.
+    """Old name of :func:`kinlab.rotations.random_quaternion`: use that.
 
     Parameters
     ----------
     shape : int or tuple
         Leading shape of the result.
     rng : numpy.random.Generator or int, optional
-        Generator or seed (seeded runs give the same rotations every time).
+        Generator or seed.
 
     Returns
     -------
     ndarray, shape (*shape, 4)
     """
-    rng = np.random.default_rng(rng)
-    shape = (shape,) if np.isscalar(shape) else tuple(shape)
-    u1, u2, u3 = rng.random((3,) + shape)
-    a, b = np.sqrt(1.0 - u1), np.sqrt(u1)
-    q = np.stack(
-        [a * np.sin(2 * np.pi * u2), a * np.cos(2 * np.pi * u2),
-         b * np.sin(2 * np.pi * u3), b * np.cos(2 * np.pi * u3)], axis=-1)
-    return canonical(q)
+    from .rotations import random_quaternion  # cycle: rotations imports quaternions
+
+    return random_quaternion(shape, rng)
 
 
 def to_scipy(q):

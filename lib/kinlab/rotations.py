@@ -4,8 +4,13 @@ Conventions (stated once; every docstring below follows them)
 -------------------------------------------------------------
 * Column vectors, right-handed axes, active rotations: ``v' = R @ v``; in ``R2 @ R1``
   the rotation ``R1`` acts first.
-* Quaternions are ``[s, x, y, z]`` (scalar first). Functions returning a quaternion
-  return the sign with ``s >= 0`` (see :func:`kinlab.quaternions.canonical`).
+* Quaternions are ``[s, x, y, z]`` (scalar first). ``q`` and ``-q`` are the same rotation;
+  each function that returns a quaternion says which sign. :func:`quaternion_from_matrix`,
+  :func:`quaternion_from_euler` and :func:`random_quaternion` return the canonical sign,
+  ``s >= 0`` (:func:`kinlab.quaternions.canonical`). :func:`quaternion_from_axis_angle`
+  and :func:`quaternion_from_rotation_vector` return the formula's sign,
+  ``s = cos(angle / 2)``, which is negative for angles beyond ``pi``: the angle and the
+  angle plus a full turn give ``q`` and ``-q`` (the double cover).
 * Angles are radians unless an argument says ``degrees=True``.
 * **Euler sequences** use SciPy's spelling. Three letters from ``x, y, z`` with no axis
   repeated back to back: 6 Tait-Bryan orders (``"xyz"``, ...) and 6 proper Euler orders
@@ -23,8 +28,9 @@ Conventions (stated once; every docstring below follows them)
   matrix: rotations about moving axes equal rotations about fixed axes taken in the
   reverse order. (The handout's equation ``R_x R_y R_z = R_z R_y R_x`` is not this
   statement and is false; see notebook 05.)
-* Ranges returned by :func:`euler_from_matrix`: first and third angle in ``[-pi, pi)``,
-  middle angle in ``[-pi/2, pi/2]`` (Tait-Bryan) or ``[0, pi]`` (proper Euler), as SciPy.
+* Ranges returned by :func:`euler_from_matrix`: first and third angle in ``(-pi, pi]``
+  (:func:`wrap_angle`, the range of ``atan2``), middle angle in ``[-pi/2, pi/2]``
+  (Tait-Bryan) or ``[0, pi]`` (proper Euler), as SciPy.
 * **Gimbal lock.** When the middle angle is at ``+-pi/2`` (Tait-Bryan) or ``0, pi``
   (proper Euler), the first and third axes line up and only a combination of the first
   and third angles is defined. :func:`euler_from_matrix` then sets the **third angle to
@@ -76,12 +82,14 @@ __all__ = [
     "rotation_vector_from_matrix",
     "quaternion_from_rotation_vector",
     "rotation_vector_from_quaternion",
+    "unit_axis",
     "angle_between",
     "orthonormality_error",
     "is_rotation_matrix",
     "check_rotation_matrix",
     "nearest_rotation",
-    "random_matrices",
+    "random_quaternion",
+    "random_matrix",
     "wrap_angle",
 ]
 
@@ -107,9 +115,25 @@ class GimbalLockWarning(UserWarning):
 
 
 def wrap_angle(a):
-    """Wrap angles (radians) to ``[-pi, pi)``."""
+    """Wrap angles (radians) to ``(-pi, pi]``, the range of ``atan2``: kinlab's one angle wrap.
+
+    Angles already in the range come back unchanged, bit for bit; the others move by whole
+    turns (``-pi`` becomes ``pi``). Euler angles (:func:`euler_from_matrix`), headings
+    (:mod:`kinlab.heading`, where it is also ``wrap``) and angle differences all use it.
+
+    Parameters
+    ----------
+    a : array_like, shape (...)
+        Angles in radians.
+
+    Returns
+    -------
+    ndarray, shape (...)
+        In ``(-pi, pi]``, equal to ``a`` modulo ``2 pi``.
+    """
     a = as_float(a)
-    return (a + np.pi) % (2 * np.pi) - np.pi
+    inside = (a > -np.pi) & (a <= np.pi)
+    return np.where(inside, a, np.pi - np.mod(np.pi - a, 2 * np.pi))
 
 
 def parse_euler_sequence(seq):
@@ -312,7 +336,7 @@ def euler_from_matrix(R, seq, degrees=False, warn=True, check=True):
     Returns
     -------
     ndarray, shape (..., 3)
-        First and third angle in ``[-pi, pi)``; middle angle in ``[-pi/2, pi/2]``
+        First and third angle in ``(-pi, pi]``; middle angle in ``[-pi/2, pi/2]``
         (Tait-Bryan) or ``[0, pi]`` (proper Euler). At gimbal lock the third angle is 0.
         ``matrix_from_euler(euler_from_matrix(R, seq), seq)`` equals ``R`` to round-off
         everywhere, at and near the lock included.
@@ -395,6 +419,28 @@ def _unit_axis(axis, angle=None):
                                    & (np.broadcast_to(as_float(angle), np.broadcast_shapes(zero.shape, np.shape(angle))) != 0)):
             raise ValueError("axis has zero length: a rotation axis needs a direction")
     return axis / np.where(zero, 1.0, n)[..., None]
+
+
+def unit_axis(axis, angle=None):
+    """Rotation axes scaled to unit length.
+
+    Parameters
+    ----------
+    axis : array_like, shape (..., 3)
+    angle : array_like, shape (...), optional
+        The angles that go with the axes: a zero axis is accepted where its angle is 0
+        (no rotation needs no direction) and returned as zeros.
+
+    Returns
+    -------
+    ndarray, shape (..., 3)
+
+    Raises
+    ------
+    ValueError
+        For a zero axis (with a non-zero angle, when ``angle`` is given).
+    """
+    return _unit_axis(axis, angle)
 
 
 def matrix_from_axis_angle(axis, angle):
@@ -569,7 +615,7 @@ def axis_angle_from_quaternion(q, normalize=False):
     angle : ndarray, shape (...)
         In ``[0, pi]``.
     """
-    q = _Q._rotation_input(q, normalize)
+    q = _Q.as_rotation(q, normalize)
     q = q / _Q.norm(q)[..., None]
     # a half turn computed in floating point has |s| ~ 1e-17 of either sign; treat it
     # as exactly 0 so the documented choice of axis sign applies
@@ -594,13 +640,26 @@ def axis_angle_from_matrix(R, check=True):
 
 
 def quaternion_from_rotation_vector(r):
-    """Unit quaternions of rotation vectors ``r = angle * axis`` ``(..., 3)`` (the exponential map)."""
+    """Unit quaternions of rotation vectors ``r = angle * axis`` (the exponential map).
+
+    ``exp(r / 2) = [cos(|r| / 2), sin(|r| / 2) r / |r|]``: the formula's sign, so ``s < 0``
+    for ``|r| > pi`` (as :func:`quaternion_from_axis_angle`).
+
+    Parameters
+    ----------
+    r : array_like, shape (..., 3)
+        Rotation vectors (radians).
+
+    Returns
+    -------
+    ndarray, shape (..., 4)
+    """
     return _Q.exp(check_last(as_float(r), (3,), "r") / 2.0)
 
 
 def rotation_vector_from_quaternion(q, normalize=False):
     """Rotation vectors ``angle * axis`` with angle in ``[0, pi]``, shape ``(..., 3)``."""
-    q = _Q._rotation_input(q, normalize)
+    q = _Q.as_rotation(q, normalize)
     return 2.0 * _Q.log(_Q.canonical(q / _Q.norm(q)[..., None]))
 
 
@@ -701,6 +760,50 @@ def nearest_rotation(M):
     return U @ Vt
 
 
-def random_matrices(shape=(), rng=None):
-    """Uniformly distributed random rotation matrices ``(*shape, 3, 3)`` (seedable)."""
-    return matrix_from_quaternion(_Q.random_unit(shape, rng))
+def random_quaternion(shape=(), rng=None):
+    """Uniformly distributed random rotations as unit quaternions, ``s >= 0`` (seedable).
+
+    Shoemake's subgroup algorithm: three uniform numbers per rotation.
+
+    Parameters
+    ----------
+    shape : int or tuple
+        Leading shape of the result.
+    rng : numpy.random.Generator or int, optional
+        Generator or seed (seeded runs give the same rotations every time).
+
+    Returns
+    -------
+    ndarray, shape (*shape, 4)
+    """
+    rng = np.random.default_rng(rng)
+    shape = (shape,) if np.isscalar(shape) else tuple(shape)
+    u1, u2, u3 = rng.random((3,) + shape)
+    a, b = np.sqrt(1.0 - u1), np.sqrt(u1)
+    q = np.stack(
+        [a * np.sin(2 * np.pi * u2), a * np.cos(2 * np.pi * u2),
+         b * np.sin(2 * np.pi * u3), b * np.cos(2 * np.pi * u3)], axis=-1)
+    return _Q.canonical(q)
+
+
+def random_matrix(shape=(), rng=None):
+    """Uniformly distributed random rotation matrices (seedable).
+
+    The matrices of :func:`random_quaternion` with the same ``shape`` and ``rng``.
+
+    Parameters
+    ----------
+    shape : int or tuple
+        Leading shape of the result.
+    rng : numpy.random.Generator or int, optional
+        Generator or seed.
+
+    Returns
+    -------
+    ndarray, shape (*shape, 3, 3)
+    """
+    return matrix_from_quaternion(random_quaternion(shape, rng))
+
+
+#: Old name of :func:`random_matrix` (use that).
+random_matrices = random_matrix

@@ -2,10 +2,14 @@
 
 from __future__ import annotations
 
+import contextlib
 import functools
 import html
 import inspect
+import json
+import os
 import signal
+import sys
 import threading
 from dataclasses import dataclass, field
 from typing import Any, Callable, Optional, Sequence
@@ -47,6 +51,22 @@ def _show(x) -> str:
     except Exception:  # noqa: BLE001 - a message must never crash
         r = repr(x)
         return r if len(r) <= 80 else r[:77] + "..."
+
+
+def show(x) -> str:
+    """A short text of any value for a checker's message: rounded numbers, long arrays cut.
+
+    Parameters
+    ----------
+    x : object
+        What a student's function returned (or one of its arguments).
+
+    Returns
+    -------
+    str
+        Never raises: falls back to a shortened ``repr``.
+    """
+    return _show(x)
 
 
 def _show_unsafe(x) -> str:
@@ -219,8 +239,6 @@ class _TimedOut(BaseException):
 
 def _time_limit(seconds):
     """Context manager: raise :class:`_TimedOut` after ``seconds`` (main thread, Unix only)."""
-    import contextlib
-
     usable = (seconds and hasattr(signal, "setitimer") and threading.current_thread() is threading.main_thread())
     if not usable:
         return contextlib.nullcontext()
@@ -486,8 +504,6 @@ class CheckFailed(AssertionError):
 
 def grading_settings(environ=None) -> dict:
     """What grading mode the environment asks for: ``{"record": path or None, "raise": bool}``."""
-    import os
-
     env = os.environ if environ is None else environ
     flag = env.get(GRADING_RAISE_ENV, "").strip().lower() not in ("", "0", "false", "no")
     return {"record": env.get(GRADING_ENV) or None,
@@ -499,8 +515,6 @@ _grading_depth = 0
 
 
 def _record(checker: str, module: str, result: CheckResult) -> None:
-    import json
-
     path = _GRADING["record"]
     if not path:
         return
@@ -590,8 +604,6 @@ class _GradingFinder:
     PREFIX = "kinlab.exercises."
 
     def find_spec(self, fullname, path, target=None):
-        import sys
-
         if not fullname.startswith(self.PREFIX) or fullname == __name__:
             return None
         for finder in sys.meta_path:
@@ -606,9 +618,6 @@ class _GradingFinder:
 
 
 def _start_grading() -> None:
-    import os
-    import sys
-
     global TIME_LIMIT
     limit = os.environ.get(GRADING_TIME_LIMIT_ENV)
     if limit:

@@ -31,7 +31,7 @@ f = np.array([0.5 + HAND_LENGTH, 0.5])
 s.setflags(write=False)
 f.setflags(write=False)
 #: Outline of the hand C (own coordinates), for drawing.
-HAND = _arm._capsule(s, f, 0.17, 0.12)
+HAND = _arm.capsule(s, f, 0.17, 0.12)
 
 ARGS = ("T", "u", "v", "w")
 

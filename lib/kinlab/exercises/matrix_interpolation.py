@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..interpolation import lerp_matrices, polar_lerp
-from ..rotations import angle_between, matrix_from_axis_angle, nearest_rotation, random_matrices
+from ..rotations import angle_between, matrix_from_axis_angle, nearest_rotation, random_matrix
 from ..transforms import rotation_y
 from ._core import Case, compare_allclose, make_checker, not_numbers
 
@@ -23,13 +23,13 @@ def _nearest_reference(M):
 def _nearest_random(rng):
     cases = []
     for _ in range(4):  # lerp midpoints of random pairs less than 180 deg apart
-        R1 = random_matrices((), rng)
+        R1 = random_matrix((), rng)
         R2 = R1 @ matrix_from_axis_angle(rng.normal(size=3), rng.uniform(0.2, 2.8))
         t = rng.uniform(0.1, 0.9)
         cases.append(Case(lerp_matrices(R1, R2, t), label="a lerp of two rotations"))
     for _ in range(3):  # a rotation times a stretch
         S = np.diag(rng.uniform(0.3, 3.0, 3))
-        cases.append(Case(random_matrices((), rng) @ S @ random_matrices((), rng).T @ random_matrices((), rng),
+        cases.append(Case(random_matrix((), rng) @ S @ random_matrix((), rng).T @ random_matrix((), rng),
                           label="a rotation times a stretch"))
     return cases
 

@@ -15,7 +15,8 @@ from __future__ import annotations
 import numpy as np
 
 from ..metrics import apply_floor_transform, point_cloud_alignment, point_cloud_distance
-from ..rotations import angle_between, matrix_from_axis_angle, random_matrices
+from ..mocap import CMU_METRES_PER_UNIT, cmu_clip, forward_kinematics
+from ..rotations import angle_between, matrix_from_axis_angle, random_matrix
 from ..transforms import rotation_y
 from ._core import Case, close, compare_allclose, make_checker
 
@@ -55,14 +56,14 @@ def _geo_hints(case, expected, got):
 
 
 def _geo_random(rng):
-    A = random_matrices((4, 5), rng)
-    B = random_matrices((4, 5), rng)
+    A = random_matrix((4, 5), rng)
+    B = random_matrix((4, 5), rng)
     small = A @ matrix_from_axis_angle(rng.normal(size=(4, 5, 3)), rng.uniform(0, 1e-3, (4, 5)))
     return [Case(A, B, label="random rotations, 4 x 5 joints"), Case(A, small, label="tiny differences")]
 
 
 def _equal_pairs():
-    R = random_matrices(40, np.random.default_rng(7))
+    R = random_matrix(40, np.random.default_rng(7))
     return Case(R, R.copy(), label="equal rotations: the angle is 0")
 
 
@@ -148,8 +149,6 @@ def _velocity_cases():
            Case(A, _moved(_window(rng, 8, 6), 2.6, -4.0, 2.0), 120.0,
                 label="another window, facing the other way (the alignment turns by more than 90 deg)")]
     try:                                             # real capture: a walk against a run (metres)
-        from ..mocap import CMU_METRES_PER_UNIT, cmu_clip, forward_kinematics
-
         walk = forward_kinematics(*cmu_clip("07_05"))
         run = forward_kinematics(*cmu_clip("09_06"))
         for i, j in ((100, 40), (300, 90)):

@@ -39,7 +39,7 @@ def _product_hints(case, expected, got):
 
 def _product_cases(rng):
     cases = [Case(*rng.normal(size=(2, 4)), label="random, not unit") for _ in range(4)]
-    cases += [Case(*_Q.random_unit(2, rng), label="random unit") for _ in range(4)]
+    cases += [Case(*_R.random_quaternion(2, rng), label="random unit") for _ in range(4)]
     return cases
 
 
@@ -88,7 +88,7 @@ def _rotate_hints(case, expected, got):
 
 
 def _rotate_cases(rng):
-    qs = _Q.random_unit(6, rng)
+    qs = _R.random_quaternion(6, rng)
     vs = rng.normal(size=(6, 3))
     scale = rng.uniform(0.3, 3.0, 6)
     return [Case(k * q, v, label="random" if abs(k - 1) < 1e-12 else "random, not unit")

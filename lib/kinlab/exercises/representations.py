@@ -79,7 +79,7 @@ def _axis_angle_hints(case, expected, got):
 
 
 def _random_axis_angle(rng):
-    return [Case(q, label="random") for q in _Q.random_unit(6, rng) * rng.choice([-1.0, 1.0], (6, 1))]
+    return [Case(q, label="random") for q in _R.random_quaternion(6, rng) * rng.choice([-1.0, 1.0], (6, 1))]
 
 
 check_axis_angle_from_quaternion = make_checker(
@@ -113,7 +113,7 @@ def _lerp_angle_hints(case, expected, got):
         return None
     if compare_angles((1 - t) * a + t * b, g) is None:
         return ("you lerped the raw numbers. Angles wrap: from 170 deg to -170 deg is 20 deg through"
-                " 180, not 340 deg through 0. Wrap the difference b - a to [-pi, pi) first.")
+                " 180, not 340 deg through 0. Wrap the difference b - a to (-pi, pi] first.")
     return None
 
 
@@ -141,7 +141,7 @@ check_lerp_angle = make_checker(
     name="lerp_angle",
     arg_names=("a", "b", "t"),
     compare=compare_angles,
-    hint="a + t * wrap(b - a), with wrap taking the difference to [-pi, pi).",
+    hint="a + t * wrap(b - a), with wrap taking the difference to (-pi, pi].",
     hints=_lerp_angle_hints,
     doc="Check lerp_angle(a, b, t) -> the angle t of the way from a to b the short way round (radians).",
 )

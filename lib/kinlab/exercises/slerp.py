@@ -41,7 +41,7 @@ def _slerp_hints(case, expected, got):
 
 
 def _random_cases(rng):
-    k = _Q.random_unit((6, 2), rng)
+    k = _R.random_quaternion((6, 2), rng)
     return [Case(a, b, float(t), label="random") for (a, b), t in zip(k, rng.random(6))]
 
 

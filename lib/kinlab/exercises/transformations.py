@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..rotations import random_matrices
+from ..rotations import random_matrix
 from ..transforms import homogeneous, invert_rigid, rotation_2d, rotation_about_point, translation
 from ._core import Case, make_checker
 
@@ -73,7 +73,7 @@ check_rotation_about_pivot = make_checker(
 
 def _random_rigid(rng, n):
     if n == 3:
-        R = random_matrices((), rng)
+        R = random_matrix((), rng)
     else:
         R = rotation_2d(rng.uniform(-np.pi, np.pi))
     return homogeneous(R, rng.uniform(-3, 3, n))

@@ -47,9 +47,9 @@ import numpy as np
 
 from .. import mocap
 from ..heading import WashedMotion, rotate_xz
-from ..rotations import GimbalLockWarning, euler_from_matrix, matrix_from_euler, random_matrices
+from ..rotations import GimbalLockWarning, euler_from_matrix, matrix_from_euler, random_matrix
 from ..transforms import rotation_x, rotation_y, rotation_z
-from ._core import Case, CheckResult, _show, call_student, check_function, close, not_numbers, refuse_kinlab
+from ._core import Case, CheckResult, call_student, check_function, close, not_numbers, refuse_kinlab, show
 
 __all__ = ["check_heading_of", "check_yaw_roll_pitch", "check_wash_clip", "check_reanimate_root",
            "check_root_channels", "check_write_reanimated", "check_splice_clips"]
@@ -128,8 +128,8 @@ def _heading_property(M, psi, atol=TOL):
         k = np.unravel_index(np.argmax(bad), bad.shape) if bad.ndim else ()
         forward = np.einsum("...ij,j->...i", M, [0.0, 0.0, 1.0])[k]
         return (f"got psi = {_deg(psi[k])}; turning M back by it leaves the body's forward axis pointing along "
-                f"{_show(f[k])} instead of straight ahead (0, y, +z)" + (f" at index {k}" if k else "") +
-                f"\n(the body's forward axis M[:, 2] is {_show(forward)})")
+                f"{show(f[k])} instead of straight ahead (0, y, +z)" + (f" at index {k}" if k else "") +
+                f"\n(the body's forward axis M[:, 2] is {show(forward)})")
     return None
 
 
@@ -170,7 +170,7 @@ def _heading_cases():
     _, G = mocap.root_transform(_clips()[4][1].skeleton, _clips()[4][1])
     out.append(Case(G[::50], label="a stack of frames: shape (6, 3, 3) -> (6,)"))
     rng = np.random.default_rng(101)
-    out += [Case(M, label="a random rotation") for M in random_matrices(6, rng)
+    out += [Case(M, label="a random rotation") for M in random_matrix(6, rng)
             if abs(M[1, 2]) < 0.99]
     return out
 
@@ -194,7 +194,7 @@ def _arrays(got, parts, what):
     if got is None:
         return None, not_numbers(None)
     if not isinstance(got, (tuple, list)) or len(got) != len(parts):
-        return None, f"return {what}, got {_show(got)}"
+        return None, f"return {what}, got {show(got)}"
     out = []
     for (name, shape), g in zip(parts, got):
         why = not_numbers(g)
@@ -259,7 +259,7 @@ def _yrp_cases():
            Case(rotation_y(_D(10)) @ rotation_z(_D(90 - 1e-4)) @ rotation_x(_D(5)), label="1e-4 deg from the lock")]
     _, G = mocap.root_transform(_clips()[1][1].skeleton, _clips()[1][1])
     out.append(Case(G[::20], label="frames of the real run: a stack (8, 3, 3)"))
-    out += [Case(M, label="a random rotation") for M in random_matrices(6, np.random.default_rng(102))]
+    out += [Case(M, label="a random rotation") for M in random_matrix(6, np.random.default_rng(102))]
     return out
 
 
@@ -279,7 +279,7 @@ def _frames_of(W):
         return not_numbers(None)
     if not isinstance(W, WashedMotion):
         return (f"return a kinlab.heading.WashedMotion(motion, start_yaw, start_xz, delta_yaw, delta_xz, height, "
-                f"rest), got {_show(W)}")
+                f"rest), got {show(W)}")
     return None
 
 
@@ -308,11 +308,11 @@ def _explains(pos, G, W, what="the clip"):
         if side.max() > 1e-8 or np.any(W.rest[:, 2, 2] <= 0):
             k = int(np.argmax(side + (W.rest[:, 2, 2] <= 0)))
             return (f"rest still holds some heading: its forward axis rest[:, 2] should point straight ahead "
-                    f"(x = 0, z > 0), frame {k} has {_show(W.rest[k, :, 2])}")
+                    f"(x = 0, z > 0), frame {k} has {show(W.rest[k, :, 2])}")
     if np.abs(Hf[0] - rotation_y(W.start_yaw)).max() > 1e-8:
         return f"start_yaw = {_deg(W.start_yaw)} is not the heading of the first frame"
     if np.abs(W.start_xz - pos[0, [0, 2]]).max() > TOL * max(1.0, np.abs(pos).max()):
-        return f"start_xz = {_show(W.start_xz)} is not the first frame's floor position {_show(pos[0, [0, 2]])}"
+        return f"start_xz = {show(W.start_xz)} is not the first frame's floor position {show(pos[0, [0, 2]])}"
     if np.abs(W.height - pos[:, 1]).max() > 1e-9 * max(1.0, np.abs(pos).max()):
         return "height is not the root's world y of every frame"
     if F < 2:
@@ -334,8 +334,8 @@ def _explains(pos, G, W, what="the clip"):
     dev = np.abs(world - step).max(axis=1)
     if dev.max() > 1e-8 * max(1.0, np.abs(step).max()):
         k = int(np.argmax(dev))
-        return (f"delta_xz[{k}] = {_show(W.delta_xz[k])} turned out of frame {k}'s heading frame gives the step "
-                f"{_show(world[k])}, but the root moved by {_show(step[k])}")
+        return (f"delta_xz[{k}] = {show(W.delta_xz[k])} turned out of frame {k}'s heading frame gives the step "
+                f"{show(world[k])}, but the root moved by {show(step[k])}")
     return None
 
 
@@ -429,7 +429,7 @@ def _rigid_check(motion, root, start_yaw, start_xz, what):
         return f"{what}: the first frame faces {_deg(got)}, not the requested start_yaw {_deg(start_yaw)}"
     target0 = np.array([start_xz[0], pos[0, 1], start_xz[1]])
     if np.abs(pos2[0] - target0).max() > TOL * max(1.0, np.abs(target0).max()):
-        return f"{what}: the first frame's root is at {_show(pos2[0])}, expected {_show(target0)} (start_xz, same height)"
+        return f"{what}: the first frame's root is at {show(pos2[0])}, expected {show(target0)} (start_xz, same height)"
     fk = _fk(motion)
     fk2 = _fk(motion, root=(pos2, G2))
     rigid = (fk.positions - pos[0]) @ A.T + target0
@@ -555,7 +555,7 @@ def _channels_verify(case, got):
         return f"expected shape ({F}, 6): one row per frame, the six values in the order {' '.join(skel.root.order)}"
     if not np.all(np.isfinite(a)):
         k = int(np.argmax(~np.all(np.isfinite(a), axis=1)))
-        return f"row {k} contains NaN or infinity: {_show(a[k])}"
+        return f"row {k} contains NaN or infinity: {show(a[k])}"
     ch = {n: np.zeros((F, len(skel.bones[n].dof))) for n in skel.dof_bones}
     ch["root"] = a
     pos2, G2 = mocap.root_transform(skel, mocap.Motion(skel, ch))
@@ -564,7 +564,7 @@ def _channels_verify(case, got):
         k = int(np.argmax(e_rot + e_pos))
         return (f"reading your values back as the AMC root (order {' '.join(skel.root.order)}, M = Rz Ry Rx, "
                 f"degrees) gives a rotation off by {e_rot[k]:.3g} and a position off by {e_pos[k]:.3g} at frame {k}: "
-                f"your row {_show(a[k])}")
+                f"your row {show(a[k])}")
     return None
 
 
@@ -604,7 +604,7 @@ def _channels_cases():
     other = _skeleton_with_order(skel, ("RX", "RY", "RZ", "TX", "TY", "TZ"))
     out.append(Case(other, pos[::40], G[::40], label="a root whose order line is RX RY RZ TX TY TZ"))
     rng = np.random.default_rng(103)
-    out.append(Case(skel, rng.normal(size=(8, 3)) * 20, random_matrices(8, rng), label="random rotations"))
+    out.append(Case(skel, rng.normal(size=(8, 3)) * 20, random_matrix(8, rng), label="random rotations"))
     return out
 
 
@@ -643,7 +643,7 @@ def check_write_reanimated(write_reanimated):
             if got is None:
                 why = not_numbers(None)
             elif not isinstance(got, (tuple, list)) or len(got) != 2:
-                why = f"return a pair (the motion read back, the largest FK error), got {_show(got)}"
+                why = f"return a pair (the motion read back, the largest FK error), got {show(got)}"
             elif not path.is_file():
                 why = "no file was written at the path given"
             if why is None:
@@ -667,7 +667,7 @@ def check_write_reanimated(write_reanimated):
                 if why is None:
                     nope = not_numbers(e_got)
                     if nope or np.ndim(e_got) != 0:
-                        why = f"the error must be one number: {nope or _show(e_got)}"
+                        why = f"the error must be one number: {nope or show(e_got)}"
                     else:
                         pos, G = mocap.root_transform(motion.skeleton, motion)
                         pb, Gb = mocap.root_transform(back.skeleton, back)
@@ -719,7 +719,7 @@ def check_splice_clips(splice_clips, wash_clip=None):
         if got is None:
             why = not_numbers(None)
         elif not isinstance(got, mocap.Motion):
-            why = f"return a kinlab.mocap.Motion, got {_show(got)}"
+            why = f"return a kinlab.mocap.Motion, got {show(got)}"
         elif got.num_frames != Fa + Fb:
             why = f"expected {Fa} + {Fb} = {Fa + Fb} frames, got {got.num_frames}"
         elif not np.array_equal(got.frame_numbers, a.frame_numbers[0] + np.arange(Fa + Fb)):
@@ -746,7 +746,7 @@ def check_splice_clips(splice_clips, wash_clip=None):
                 k = int(np.argmax(ey + exz))
                 part = "the join" if k == Fa - 1 else ("clip a" if k < Fa - 1 else "clip b")
                 why = (f"the deltas at frame {k} -> {k + 1} ({part}) are turn {_deg(S.delta_yaw[k])}, step "
-                       f"{_show(S.delta_xz[k])}; expected turn {_deg(want_yaw[k])}, step {_show(want_xz[k])}")
+                       f"{show(S.delta_xz[k])}; expected turn {_deg(want_yaw[k])}, step {show(want_xz[k])}")
                 if k == Fa - 1:
                     hint = ("b must continue from a's last frame by b's own first step: start b's re-animation at a's "
                             "last heading plus b's first delta yaw, and a's last position plus that first step "

@@ -24,6 +24,7 @@ from typing import Dict, Optional, Tuple
 import numpy as np
 
 from ..rotations import matrix_from_euler
+from ..transforms import rotation_y
 from .skeleton import ROTATION_DOFS, TRANSLATION_DOFS, Motion, Skeleton, euler_seq
 
 __all__ = [
@@ -297,8 +298,6 @@ class FKResult(Mapping):
         -------
         FKResult
         """
-        from ..transforms import rotation_y
-
         d = np.asarray(offset, dtype=np.float64)
         if d.shape != (2,):
             raise ValueError(f"offset must be a floor shift (dx, dz), got shape {d.shape}")

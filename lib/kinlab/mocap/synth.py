@@ -47,10 +47,12 @@ from typing import Callable, Dict, Tuple
 
 import numpy as np
 
+from ..ik import two_bone_ik
 from ..rotations import euler_from_matrix
 from ..transforms import rotation_x, rotation_y, rotation_z
 from .amc import format_amc
 from .asf import format_asf, parse_asf
+from .fk import axis_matrix
 from .skeleton import CMU_METRES_PER_UNIT, Bone, Motion, Root, Skeleton
 
 __all__ = [
@@ -528,9 +530,6 @@ def synthesize(skel: Skeleton, gait: Gait, duration: float, heading: Callable[[n
     (:func:`kinlab.ik.two_bone_ik`, knees towards the toes); the arms and spine swing by
     the phase. ``start`` is the hip centre's (x, z) at the first frame, in metres.
     """
-    from .fk import axis_matrix
-    from ..ik import two_bone_ik
-
     F = int(round(duration * fps)) + 1
     t = np.arange(F) / fps
     path = _Path(gait, heading, t[-1], start, fps)

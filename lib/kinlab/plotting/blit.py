@@ -14,7 +14,13 @@ Show the result with ``IPython.display.Image(data=png, format="png")``.
 
 from __future__ import annotations
 
+import io
 from typing import Sequence, Union
+
+import numpy as np
+from PIL import Image
+
+from .style import freeze_layout
 
 __all__ = ["BlitRecorder", "apng_bytes", "record_apng"]
 
@@ -43,8 +49,6 @@ class BlitRecorder:
         self._background = None
 
     def _capture(self):
-        from .style import freeze_layout
-
         canvas = self.figure.canvas
         freeze_layout(self.figure)                   # lay out with everything visible, then keep it
         hidden = [a for a in self.dynamic if a.get_visible()]
@@ -73,8 +77,6 @@ class BlitRecorder:
 
     def frame(self):
         """The figure as it is now, as a PIL RGB image (background restored, dynamic artists drawn)."""
-        from PIL import Image
-
         self.draw()
         canvas = self.figure.canvas
         w, h = canvas.get_width_height(physical=True)
@@ -82,8 +84,6 @@ class BlitRecorder:
 
     def png(self, compress_level=1) -> bytes:
         """The figure as it is now, as PNG bytes (a fast zlib level: what a widget shows)."""
-        import io
-
         buf = io.BytesIO()
         self.frame().save(buf, format="png", compress_level=compress_level)
         return buf.getvalue()
@@ -112,11 +112,6 @@ def apng_bytes(frames: Sequence, duration: Union[float, Sequence[float]] = 100, 
     bytes
         The APNG file.
     """
-    import io
-
-    import numpy as np
-    from PIL import Image
-
     frames = list(frames)
     if not frames:
         raise ValueError("apng_bytes needs at least one frame")

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+from matplotlib.patches import Wedge
 
 from .style import COLORS
 
@@ -64,8 +65,6 @@ def draw_chain(ax, points, **kwargs):
 
 def draw_reach(ax, l1, l2, base=(0.0, 0.0), color=COLORS["green"], alpha=0.12, label="reachable"):
     """Shade the ring a two-link arm can reach: ``|l1 - l2| <= distance <= l1 + l2``."""
-    from matplotlib.patches import Wedge
-
     ring = Wedge(tuple(base), l1 + l2, 0, 360, width=(l1 + l2) - abs(l1 - l2), facecolor=color, alpha=alpha,
                  edgecolor=color, lw=1.0, label=label, zorder=1)
     ax.add_patch(ring)

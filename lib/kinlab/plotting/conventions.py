@@ -9,6 +9,7 @@ angle, labelled). Angles in degrees at this edge, as in the widgets.
 
 from __future__ import annotations
 
+import matplotlib.pyplot as plt
 import numpy as np
 
 from .. import transforms as _T
@@ -48,8 +49,6 @@ def turned_frame_figure(angle_deg=30.0, size=(12.0, 5.4)):
     """
     a = np.deg2rad(angle_deg)
     R = _T.rotation_z(a)
-    import matplotlib.pyplot as plt
-
     use_style()
     fig = plt.figure(figsize=size)
     ax3 = fig.add_subplot(1, 2, 1, projection="3d")

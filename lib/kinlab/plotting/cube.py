@@ -10,8 +10,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from .spatial import FrameArtist, MeshArtist
-from .style import COLORS
+from .blit import record_apng
+from .spatial import FrameArtist, MeshArtist, setup_3d
+from .style import COLORS, METHOD_COLORS, widget_figure
 
 __all__ = ["cube_mesh", "cube_edges", "LinearMapArtist", "draw_linear_map", "lerp_timeline", "LerpCollapseAnimation",
            "lerp_collapse_animation"]
@@ -82,8 +83,6 @@ class LinearMapArtist:
 
 def draw_linear_map(ax, M=np.eye(3), size=1.0, title=None, lim=0.8, view=(18, 30), zoom=1.2, **kwargs):
     """Set up equal 3-D axes on ``ax`` and draw a :class:`LinearMapArtist` of ``M``."""
-    from .spatial import setup_3d
-
     setup_3d(ax, lim=lim * size, title=title, view=view)
     ax.set_box_aspect((1, 1, 1), zoom=zoom)
     return LinearMapArtist(ax, M, size, **kwargs)
@@ -133,8 +132,6 @@ class LerpCollapseAnimation:
     """
 
     def __init__(self, R1, R2, t=None, size=(6.4, 3.5), dpi=100, interval=150, view=(18, 30), labels=None):
-        from .style import METHOD_COLORS, widget_figure
-
         self.R1 = np.asarray(R1, dtype=float)
         self.R2 = np.asarray(R2, dtype=float)
         if self.R1.shape != (3, 3) or self.R2.shape != (3, 3):
@@ -149,8 +146,6 @@ class LerpCollapseAnimation:
         self.figure = fig
         gs = fig.add_gridspec(1, 2, width_ratios=(1.2, 1.0))
         ax3 = fig.add_subplot(gs[0, 0], projection="3d")
-        from .spatial import setup_3d
-
         setup_3d(ax3, lim=0.8, view=view)
         ax3.set_box_aspect((1, 1, 1), zoom=1.1)
         self.cube = LinearMapArtist(ax3, M[0])
@@ -191,8 +186,6 @@ class LerpCollapseAnimation:
     def png(self):
         """The animation as an animated PNG (bytes; it loops). Show it with
         ``IPython.display.Image(data=anim.png(), format="png")``."""
-        from .blit import record_apng
-
         return record_apng(self.figure, self._frame, len(self.t), self._moving(), duration=self.interval, colors=160)
 
 

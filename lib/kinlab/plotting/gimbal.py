@@ -23,11 +23,14 @@ Angles are radians here (the widget converts its degree sliders).
 
 from __future__ import annotations
 
+import matplotlib.pyplot as plt
 import numpy as np
 
-from ..rotations import elementary_rotation, matrix_from_euler, parse_euler_sequence
-from .spatial import airplane_mesh, draw_mesh
-from .style import COLORS
+from ..rotations import axis_angle_from_matrix, elementary_rotation, matrix_from_euler, parse_euler_sequence
+from .blit import record_apng
+from .spatial import airplane_mesh, draw_frame, draw_mesh, setup_3d
+from .style import COLORS, use_style, widget_figure
+from .style import COLORS as C
 
 __all__ = [
     "RING_COLORS",
@@ -335,8 +338,6 @@ class GimbalSweepAnimation:
 
     def __init__(self, seq="xyz", middles=(np.pi / 2, np.pi / 4), sweep=np.deg2rad(80.0), base=(0.0, 0.0),
                  n=12, size=(6.6, 3.9), dpi=100, interval=170, angle_names=("α", "β", "γ")):
-        from .style import widget_figure
-
         parse_euler_sequence(seq)
         self.seq = seq
         self.names = tuple(angle_names)
@@ -407,8 +408,6 @@ class GimbalSweepAnimation:
     def png(self):
         """The animation as an animated PNG (bytes; it loops). Show it with
         ``IPython.display.Image(data=anim.png(), format="png")``."""
-        from .blit import record_apng
-
         return record_apng(self.figure, self._set_frame, self.n_frames, self._moving(), duration=self.interval, colors=160)
 
 
@@ -459,11 +458,6 @@ def plot_lock_nudges(seq="xyz", base=(0.0, 90.0, 0.0), nudge=30.0, size=(13.0, 4
         The world rotation of each panel (angle in rad, ``>= 0``; axis ``None`` when the
         object does not move).
     """
-    from ..rotations import axis_angle_from_matrix
-    from .spatial import draw_frame, setup_3d
-    from .style import COLORS as C
-    from .style import use_style
-
     base_r = np.deg2rad(np.asarray(base, float))
     d = np.deg2rad(nudge)
     M0 = matrix_from_euler(base_r, seq)
@@ -472,8 +466,6 @@ def plot_lock_nudges(seq="xyz", base=(0.0, 90.0, 0.0), nudge=30.0, size=(13.0, 4
     a, _, c = angle_names
     cases = [(f"{a} + {nudge:g}°", [d, 0, 0]), (f"{c} + {nudge:g}°", [0, 0, d]),
              (f"{a} and {c} + {nudge:g}°", [d, 0, d])]
-    import matplotlib.pyplot as plt
-
     use_style()
     fig = plt.figure(figsize=size, layout="none")     # constrained layout cuts the titles of 3-D axes
     fig.subplots_adjust(left=0.0, right=1.0, bottom=0.0, top=0.84 if title else 0.9, wspace=0.0)

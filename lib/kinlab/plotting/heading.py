@@ -10,8 +10,12 @@ about +y from +z towards +x; an arrow along ``(sin psi, cos psi)`` points where 
 
 from __future__ import annotations
 
+import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.animation import FuncAnimation
 
+from .. import heading as H
+from ..mocap import CMU_METRES_PER_UNIT
 from .skeleton import draw_skeleton, draw_trajectory, setup_skeleton_axes
 from .style import COLORS, legend_outside, use_style
 
@@ -245,9 +249,6 @@ def animate_two_clips(fk_a, fk_b, frames, labels=("before", "after"), scale=1.0,
     matplotlib.animation.FuncAnimation
         Its figure is closed (show it with :func:`kinlab.plotting.animation_png`).
     """
-    import matplotlib.pyplot as plt
-    from matplotlib.animation import FuncAnimation
-
     use_style()
     frames = list(frames)
     A, B = fk_a.positions * scale, fk_b.positions * scale
@@ -312,11 +313,6 @@ def wash_overview(motion, wash_fn=None, reanimate_fn=None, start_yaw=None, start
     report : kinlab.heading.WashReport
         ``print(report)`` gives the numbers (turn, raw RY vs yaw, round-trip errors).
     """
-    import matplotlib.pyplot as plt
-
-    from .. import heading as H
-    from ..mocap import CMU_METRES_PER_UNIT
-
     use_style()
     scale = CMU_METRES_PER_UNIT if scale is None else scale
     rep = H.wash_report(motion, wash_fn, reanimate_fn, start_yaw, start_xz)

@@ -13,14 +13,20 @@ from __future__ import annotations
 
 from typing import Dict, Mapping, Optional, Sequence
 
+import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
+from matplotlib.lines import Line2D
+from matplotlib.patches import Rectangle
 
 from .. import interpolation as _I
 from .. import quaternions as _Q
 from .. import rotations as _R
+from .blit import BlitRecorder, apng_bytes
 from .chains import ChainArtist
-from .spatial import draw_mesh, draw_sphere, setup_3d
-from .style import COLORS, METHOD_COLORS
+from .spatial import draw_frame, draw_mesh, draw_sphere, setup_3d
+from .style import ANIMATION_DPI, COLORS, METHOD_COLORS, subplots, use_style
 
 __all__ = [
     "CirclePictureArtist",
@@ -243,8 +249,6 @@ class InterpolationPathsArtist:
     def legend_handles(self, t=None):
         """Legend entries: each method (line and its evenly spaced dots), the keys, and the
         big dots of the current ``t``."""
-        from matplotlib.lines import Line2D
-
         out = []
         for m in self.methods:
             ln, tk = self.lines[m], self.tick_pts[m]
@@ -395,8 +399,6 @@ def pose_grid(paths: Mapping[str, np.ndarray], mesh, column_titles: Optional[Seq
     -------
     fig, axes (rows x C array), artists (same shape, :class:`~kinlab.plotting.spatial.MeshArtist`)
     """
-    from .style import subplots
-
     names = list(paths)
     C = len(next(iter(paths.values())))
     size = size or (2.2 * C, 2.3 * len(names) + 0.3)
@@ -409,8 +411,6 @@ def pose_grid(paths: Mapping[str, np.ndarray], mesh, column_titles: Optional[Seq
             setup_3d(ax, lim=lim, view=view, labels=("", "", ""))
             ax.grid(False)
             if world_axes:
-                from .spatial import draw_frame
-
                 fr = draw_frame(ax, np.eye(3), length=0.95 * lim, lw=1.0, alpha=0.45)
                 for txt in fr.texts:
                     txt.set_fontsize(10)
@@ -461,13 +461,6 @@ class PoseAnimation:
     def __init__(self, paths: Mapping[str, np.ndarray], mesh, marker=(1.0, 0.0, 0.0), t=None, size=None,
                  dpi=None, interval=100, lim=1.05, view=(22, 35), key_R=None, titles=None, colors=None,
                  zoom=1.0):
-        from matplotlib.backends.backend_agg import FigureCanvasAgg
-        from matplotlib.figure import Figure
-
-        from .blit import BlitRecorder
-        from .spatial import draw_frame
-        from .style import ANIMATION_DPI, use_style
-
         use_style()
         self.names = list(paths)
         self.paths = {k: np.asarray(v, float) for k, v in paths.items()}
@@ -532,8 +525,6 @@ class PoseAnimation:
 
     def png(self, colors=256) -> bytes:
         """The whole animation as an animated PNG (loops forever), frames sharing one palette."""
-        from .blit import apng_bytes
-
         return apng_bytes([self.frame(f) for f in range(self.n_frames)], self.interval, colors=colors)
 
     def _repr_png_(self):
@@ -643,8 +634,6 @@ def draw_chain_strobe(ax, frames, every=10, color=COLORS["blue"], keys: Optional
 
 def draw_floor(ax, y=0.0, xlim=(-1.0, 1.0), depth=0.15, label="floor"):
     """A hatched floor below ``y`` (everything under it is inside the floor)."""
-    from matplotlib.patches import Rectangle
-
     r = Rectangle((xlim[0], y - depth), xlim[1] - xlim[0], depth, facecolor="#e8e0d0", edgecolor="#8a7a5a",
                   hatch="//", lw=1.2, zorder=0, label=label)
     ax.add_patch(r)
@@ -654,8 +643,6 @@ def draw_floor(ax, y=0.0, xlim=(-1.0, 1.0), depth=0.15, label="floor"):
 
 def draw_wall(ax, x=1.0, ylim=(-1.0, 1.0), depth=0.15, label="wall"):
     """A hatched wall beyond ``x`` (everything at larger x is inside the wall)."""
-    from matplotlib.patches import Rectangle
-
     r = Rectangle((x, ylim[0]), depth, ylim[1] - ylim[0], facecolor="#e4e4ec", edgecolor="#6a6a8a",
                   hatch="\\\\", lw=1.2, zorder=0, label=label)
     ax.add_patch(r)
@@ -701,10 +688,6 @@ def keyed_chain_figure(points, t, curves, kind="floor", at=0.0, keys=None, limit
     -------
     fig, (ax_chain, ax_curves)
     """
-    import matplotlib.pyplot as plt
-
-    from .style import use_style
-
     use_style()
     points = np.asarray(points, float)
     F = len(points)

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .style import COLORS
+from .style import COLORS, legend_outside
 
 __all__ = ["plot_distance_matrix", "plot_contacts"]
 
@@ -39,8 +39,6 @@ def plot_distance_matrix(ax, D, title="Distance matrix", label="distance", candi
     -------
     matplotlib.image.AxesImage
     """
-    from .style import legend_outside
-
     D = np.asarray(D, dtype=float)
     f = 1.0 / fps if fps else 1.0
     unit = "s" if fps else "frame"

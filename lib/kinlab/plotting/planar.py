@@ -12,10 +12,18 @@ from __future__ import annotations
 
 from typing import Optional, Sequence
 
+import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.animation import FuncAnimation
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.colors import to_rgba
+from matplotlib.figure import Figure
+from matplotlib.lines import Line2D
+from matplotlib.patches import Circle, FancyArrowPatch, Patch, Polygon
 
 from .. import arm as _arm
 from ..transforms import transform_points, transform_vectors, translation
+from .blit import BlitRecorder, apng_bytes
 from .style import AXIS_COLORS, COLORS, freeze_layout, use_style
 
 __all__ = [
@@ -85,14 +93,10 @@ class PolygonArtist:
 
     def __init__(self, ax, points, color=COLORS["blue"], alpha=0.55, label=None, lw=2.0, ls="-",
                  zorder=2, fill=True):
-        from matplotlib.patches import Polygon
-
         P = np.asarray(points, float)
         self.patch = Polygon(P, closed=True, facecolor=color if fill else "none", edgecolor=color,
                              alpha=None, lw=lw, ls=ls, zorder=zorder, label=label)
         if fill:
-            from matplotlib.colors import to_rgba
-
             self.patch.set_facecolor(to_rgba(color, alpha))
         ax.add_patch(self.patch)
 
@@ -139,8 +143,6 @@ class ArrowArtist:
 
     def __init__(self, ax, tail, vector, color=COLORS["black"], lw=2.5, ls="-", label=None, zorder=4,
                  head=18):
-        from matplotlib.patches import FancyArrowPatch
-
         t = np.asarray(tail, float)
         self.patch = FancyArrowPatch(t, t + np.asarray(vector, float), arrowstyle="-|>", mutation_scale=head,
                                      color=color, lw=lw, ls=ls, zorder=zorder, label=label,
@@ -320,8 +322,6 @@ def arm_steps_figure(T, u, v, ncols=4, size=(15.0, 8.4)):
     matrix in the title and the accumulated matrices of A and B in a box. The eighth
     panel is the key. Returns ``(fig, axes, steps)``.
     """
-    import matplotlib.pyplot as plt
-
     use_style()
     steps = _arm.construction_steps(T, u, v)
     MA, MB = _arm.cumulative_matrices(steps)
@@ -346,9 +346,6 @@ def arm_steps_figure(T, u, v, ncols=4, size=(15.0, 8.4)):
         ax.text(0.03, 0.97, f"A: {_product_label(labA)}\nB: {_product_label(labB)}", transform=ax.transAxes,
                 ha="left", va="top", fontsize=11, bbox=dict(fc="white", ec=COLORS["grey"], alpha=0.9))
     key = axes[len(steps)]
-    from matplotlib.lines import Line2D
-    from matplotlib.patches import Patch
-
     handles = [Patch(fc=ARM_COLORS["A"], alpha=0.6, label="A (forearm)"),
                Patch(fc=ARM_COLORS["B"], alpha=0.6, label="B (upper arm)"),
                Patch(fc="none", ec=ARM_COLORS["ghost"], ls="--", label="pose before the step"),
@@ -440,9 +437,6 @@ def _arm_steps_schedule(n_steps, frames_per_step, hold):
 
 
 def _arm_steps_figure(T, u, v, size, dpi):
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from matplotlib.figure import Figure
-
     use_style()
     fig = Figure(figsize=size, dpi=dpi, layout="constrained")
     FigureCanvasAgg(fig)
@@ -458,8 +452,6 @@ def arm_steps_animation(T, u, v, frames_per_step=3, hold=1, size=(7.0, 5.2), dpi
     ``anim.scene``. For a notebook, :func:`arm_steps_png` is much faster (it redraws only
     the arm).
     """
-    from matplotlib.animation import FuncAnimation
-
     fig, scene = _arm_steps_figure(T, u, v, size, dpi)
     xs = [1.0] * hold
     for k in range(1, len(scene.steps)):
@@ -495,8 +487,6 @@ def arm_steps_png(T, u, v, frames_per_step=4, step_ms=180, hold_ms=1200, size=(7
     bytes
         The APNG; show it with ``IPython.display.Image(data=png, format="png")``.
     """
-    from .blit import BlitRecorder, apng_bytes
-
     fig, scene = _arm_steps_figure(T, u, v, size, dpi)
     scene.show(7.0)                     # lay out with the longest texts in place
     rec = BlitRecorder(fig, scene.dynamic)
@@ -524,8 +514,6 @@ def arm_poses_figure(poses, titles, ncols=3, size=None, limits=None, ghost=None,
     Each panel marks an elbow gap, when there is one, with a dotted line and its length.
     Returns ``(fig, axes, artists)``.
     """
-    import matplotlib.pyplot as plt
-
     use_style()
     n = len(poses)
     nrows, ncols = _grid(n, ncols)
@@ -561,10 +549,6 @@ def arm_overlay_figure(M_A, M_B, highlight=None, wall_x=None, target=None, title
     ``wall_x`` draws a wall filling ``x >= wall_x``; ``target`` marks a point (e.g. a hip).
     Returns ``(fig, ax)``.
     """
-    import matplotlib.pyplot as plt
-    from matplotlib.colors import to_rgba
-    from matplotlib.patches import Polygon
-
     use_style()
     M_A, M_B = np.asarray(M_A, float), np.asarray(M_B, float)
     A, B = _arm.pose_pieces(M_A, M_B)
@@ -601,9 +585,6 @@ def workspace_figure(T=(0.0, 0.0), n=41, example=None, size=(11.0, 6.6)):
     ``example = [(u1, v1), (u2, v2), ...]`` draws those poses on top (e.g. the two
     elbow solutions that reach the same point). Returns ``(fig, ax)``.
     """
-    import matplotlib.pyplot as plt
-    from matplotlib.patches import Circle
-
     use_style()
     T = np.asarray(T, float)
     g = np.linspace(-np.pi, np.pi, n)
@@ -633,8 +614,6 @@ def _draw_shape_sequence(ax, shape, matrices, marks, color, names=None, numbers=
     order as a number (with the matrix just applied when ``names`` are given); the
     result is drawn solid. Returns the product.
     """
-    from matplotlib.colors import to_rgba
-
     shape = np.asarray(shape, float)
     n = len(matrices)
     PolygonArtist(ax, shape, color=COLORS["grey"], alpha=0.15, ls="--", lw=1.5, zorder=2, label="start")
@@ -688,8 +667,6 @@ def shape_steps_figure(shape, sequences, titles, marks=None, ncols=3, size=None,
 
     Returns ``(fig, axes, finals)`` with ``finals[k]`` the product of panel ``k``.
     """
-    import matplotlib.pyplot as plt
-
     use_style()
     n = len(sequences)
     nrows, ncols = _grid(n, ncols)
@@ -738,8 +715,6 @@ def points_directions_figure(M, point, direction, size=(12.5, 5.2)):
     (w = 1), which picks up the translation. Returns ``(fig, axes, values)`` with the
     transformed point and both versions of the direction.
     """
-    import matplotlib.pyplot as plt
-
     use_style()
     M = np.asarray(M, float)
     P = np.asarray(point, float)
@@ -762,8 +737,6 @@ def points_directions_figure(M, point, direction, size=(12.5, 5.2)):
     setup_2d(axes[0], (lo[0], hi[0]), (lo[1], hi[1]), title="before")
     setup_2d(axes[1], (lo[0], hi[0]), (lo[1], hi[1]), title="after M (rotate, then translate)", ylabel="")
     for ax in axes:
-        from matplotlib.lines import Line2D
-
         h, lab = ax.get_legend_handles_labels()
         h = [Line2D([], [], color=x.get_edgecolor(), ls=x.get_linestyle(), lw=2.5)
              if not isinstance(x, Line2D) else x for x in h]

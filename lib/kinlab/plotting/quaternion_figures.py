@@ -9,12 +9,15 @@ numbers, and leaves ``plt.show()`` to the cell.
 
 from __future__ import annotations
 
-from typing import Mapping, Sequence
+from typing import Mapping
 
+import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.lines import Line2D
 
-from .keyframes import draw_interpolation_paths
-from .style import COLORS, METHOD_COLORS, legend_outside, use_style
+from .keyframes import draw_interpolation_paths, draw_key_sequence
+from .spatial import draw_path, draw_sphere, setup_3d, sphere_path
+from .style import AXIS_COLORS, COLORS, METHOD_COLORS, legend_outside, use_style
 
 __all__ = ["slerp_paths_figure", "double_cover_figure", "singular_values_figure", "nlerp_slerp_profiles_figure",
            "keyed_paths_figure", "angular_velocity_figure"]
@@ -38,8 +41,6 @@ def slerp_paths_figure(q1, q2, t=0.5, panels=((True, "with the shortest-path fli
         ``artists[k]`` is the :class:`~kinlab.plotting.InterpolationPathsArtist` of panel
         ``k`` (``dot``, ``flipped``, ``travel``, ``points``).
     """
-    import matplotlib.pyplot as plt
-
     use_style()
     fig = plt.figure(figsize=size)
     axes, arts = [], []
@@ -69,8 +70,6 @@ def double_cover_figure(theta, q_path, R_path, size=(12.0, 4.4)):
     -------
     fig, ax
     """
-    import matplotlib.pyplot as plt
-
     use_style()
     fig, ax = plt.subplots(figsize=size)
     deg = np.rad2deg(np.asarray(theta, float))
@@ -107,8 +106,6 @@ def singular_values_figure(beta, curves: Mapping[str, np.ndarray], colors: Mappi
     -------
     fig, ax
     """
-    import matplotlib.pyplot as plt
-
     use_style()
     fig, ax = plt.subplots(figsize=size)
     palette = [COLORS[c] for c in ("purple", "blue", "green", "orange", "vermillion")]
@@ -141,8 +138,6 @@ def nlerp_slerp_profiles_figure(t, angles: Mapping, speeds: Mapping, styles: Map
     -------
     fig, (ax_angle, ax_speed)
     """
-    import matplotlib.pyplot as plt
-
     use_style()
     fig, (ax_a, ax_w) = plt.subplots(1, 2, figsize=size)
     labels = list(dict.fromkeys(lab for _, lab in angles))
@@ -176,12 +171,6 @@ def keyed_paths_figure(t, paths_R: Mapping, keys_R, speeds: Mapping, colors: Map
     -------
     fig, (ax3d, ax_speed)
     """
-    import matplotlib.pyplot as plt
-    from matplotlib.lines import Line2D
-
-    from .keyframes import draw_key_sequence
-    from .spatial import draw_path, draw_sphere, setup_3d, sphere_path
-
     use_style()
     styles = styles or {}
     fig = plt.figure(figsize=size)
@@ -215,10 +204,6 @@ def angular_velocity_figure(t, omegas: Mapping, key_times=None, size=(13.0, 4.8)
     -------
     fig, axes
     """
-    import matplotlib.pyplot as plt
-
-    from .style import AXIS_COLORS
-
     use_style()
     fig, axes = plt.subplots(1, len(omegas), figsize=size, sharey=True, squeeze=False)
     axes = axes[0]

@@ -14,10 +14,16 @@ from __future__ import annotations
 
 from typing import Optional, Sequence
 
+import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.animation import FuncAnimation
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.lines import Line2D
+from matplotlib.ticker import MultipleLocator
+from mpl_toolkits.mplot3d.art3d import Line3DCollection
 
 from .spatial import draw_path, setup_3d
-from .style import ANIMATION_DPI, COLORS, freeze_layout, legend_outside
+from .style import ANIMATION_DPI, COLORS, freeze_layout, legend_outside, use_style
 
 __all__ = [
     "PLOT_AXES",
@@ -79,8 +85,6 @@ class SkeletonArtist:
 
     def __init__(self, ax, names, parents, sides, positions, lw=3.0, joints=True, alpha=1.0,
                  colors=None, head=True, axlim_clip=False):
-        from mpl_toolkits.mplot3d.art3d import Line3DCollection
-
         self.ax = ax
         self.names = tuple(names)
         self.parents = np.asarray(parents)
@@ -148,8 +152,6 @@ class FloorArtist:
     """
 
     def __init__(self, ax, centre=(0.0, 0.0), half=1.0, spacing=0.25, color=COLORS["grey"], lw=0.8, alpha=0.5):
-        from mpl_toolkits.mplot3d.art3d import Line3DCollection
-
         hx, hz = np.broadcast_to(np.asarray(half, dtype=float), (2,))
         self.half = (float(hx), float(hz))
         self.spacing = float(spacing)
@@ -241,8 +243,6 @@ def setup_skeleton_axes(ax, points, margin=0.1, floor=True, spacing=None, units=
     for axis, pad in ((ax.xaxis, 12), (ax.yaxis, 12), (ax.zaxis, 16)):   # labels clear of the tick labels
         axis.labelpad = pad if ticks else 2
     if ticks:
-        from matplotlib.ticker import MultipleLocator
-
         step = nice_step(2 * float(half.max()) / 3.2)      # 3 or 4 labels on the longest axis
         for axis in (ax.xaxis, ax.yaxis, ax.zaxis):        # the same step on all: short axes get few
             axis.set_major_locator(MultipleLocator(step))
@@ -281,8 +281,6 @@ def skeleton_legend(ax, extra=(), where="corner", **kwargs):
         ``"below"``, ``"right"``: outside the axes (:func:`kinlab.plotting.legend_outside`);
         ``None``: matplotlib's ``loc="best"``.
     """
-    from matplotlib.lines import Line2D
-
     handles = [Line2D([], [], color=SIDE_COLORS[s], lw=3, label=f"{s} side" if s != "centre" else "spine, head")
                for s in ("left", "right", "centre")]
     handles += list(extra)
@@ -345,11 +343,6 @@ def animate_skeleton(fk, frames=None, scale=1.0, size=(6.0, 5.4), dpi=ANIMATION_
         computed once (the frames move artists, not labels), which halves the time per
         frame.
     """
-    import matplotlib.pyplot as plt
-    from matplotlib.animation import FuncAnimation
-
-    from .style import use_style
-
     use_style()
     frames = list(range(0, fk.num_frames, 4)) if frames is None else list(frames)
     P = fk.positions * scale
@@ -391,8 +384,6 @@ def animate_skeleton(fk, frames=None, scale=1.0, size=(6.0, 5.4), dpi=ANIMATION_
         return []
 
     step(0)
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-
     FigureCanvasAgg(fig)
     freeze_layout(fig)
     anim = FuncAnimation(fig, step, frames=len(frames), interval=1000.0 * (frames[1] - frames[0] if len(frames) > 1

@@ -8,6 +8,7 @@ re-plot.
 from __future__ import annotations
 
 import numpy as np
+from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
 from .style import AXIS_COLORS, COLORS
 
@@ -158,8 +159,6 @@ class MeshArtist:
 
     def __init__(self, ax, faces, colors=None, R=np.eye(3), origin=(0, 0, 0), alpha=0.95,
                  edgecolor="k", lw=0.5):
-        from mpl_toolkits.mplot3d.art3d import Poly3DCollection
-
         self.faces = [np.asarray(f, float) for f in faces]
         self.coll = Poly3DCollection(self._posed(R, origin), facecolors=colors or COLORS["blue"],
                                      edgecolors=edgecolor, linewidths=lw, alpha=alpha)

@@ -19,6 +19,10 @@ from __future__ import annotations
 import re
 
 import matplotlib as mpl
+import matplotlib.pyplot as plt
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
+from PIL import Image
 
 __all__ = ["COLORS", "AXIS_COLORS", "METHOD_COLORS", "use_style", "subplots", "widget_figure", "animation_html",
            "animation_png", "legend_outside", "freeze_layout", "offline_player_html", "ANIMATION_DPI"]
@@ -89,17 +93,12 @@ def subplots(nrows=1, ncols=1, size=None, **kwargs):
     Use it for static figures in notebooks (shown by the inline backend at the end
     of the cell).
     """
-    import matplotlib.pyplot as plt
-
     use_style()
     return plt.subplots(nrows, ncols, figsize=size, **kwargs)
 
 
 def widget_figure(size=(7.0, 4.5), dpi=100):
     """A figure outside pyplot, drawn with Agg, for widgets (never shown inline twice)."""
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from matplotlib.figure import Figure
-
     use_style()
     fig = Figure(figsize=size, dpi=dpi, layout="constrained")
     FigureCanvasAgg(fig)
@@ -214,10 +213,7 @@ def animation_png(anim, fps=None):
     bytes
         The APNG file.
     """
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from PIL import Image
-
-    from .blit import BlitRecorder, apng_bytes
+    from .blit import BlitRecorder, apng_bytes  # cycle: blit imports style (freeze_layout)
 
     fig = anim._fig
     fps = fps or 1000.0 / getattr(anim, "_interval", 200)

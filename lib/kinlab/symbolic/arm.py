@@ -18,6 +18,7 @@ from types import SimpleNamespace
 
 import sympy as sp
 
+from .. import arm
 from .matrices import homogeneous, rotation_2d, translation
 
 __all__ = [
@@ -118,8 +119,6 @@ def step_matrices(T=None, u=None, v=None, p=None, q=None, r=None):
 
 def arm_point_values():
     """``{px: ..., ..., ry: ...}``: the numeric points of :mod:`kinlab.arm` as exact rationals."""
-    from .. import arm
-
     vals = {}
     for name in ("p", "q", "r"):
         pt = getattr(arm, name)

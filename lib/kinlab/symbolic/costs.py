@@ -17,7 +17,7 @@ from typing import Dict, Iterable, List
 
 import sympy as sp
 
-from .quaternion import Quat, cross3, quaternion_symbols
+from .quaternion import cross3, quaternion_symbols
 
 __all__ = [
     "operation_counts",

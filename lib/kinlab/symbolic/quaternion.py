@@ -36,6 +36,7 @@ from functools import lru_cache
 from typing import Dict, Tuple
 
 import sympy as sp
+from sympy.algebras.quaternion import Quaternion
 
 __all__ = [
     "UNITS",
@@ -510,8 +511,6 @@ def slerp_weights(u, omega):
 
 def to_sympy(q):
     """The same quaternion as a ``sympy.algebras.Quaternion`` (for cross-checks)."""
-    from sympy.algebras.quaternion import Quaternion
-
     return Quaternion(*_as_quat(q).components)
 
 

@@ -17,6 +17,7 @@ from __future__ import annotations
 import html
 
 import numpy as np
+from matplotlib.patches import Circle
 
 from .. import arm as _arm
 from ..plotting.blit import BlitRecorder
@@ -78,8 +79,6 @@ class ArmExplorer(_Blitted):
     T_RANGE = 1.5
 
     def __init__(self, T=(0.0, 0.0), u=30.0, v=45.0, size=(7.4, 6.2), dpi=100, reach=True):
-        from matplotlib.patches import Circle
-
         fig = widget_figure(size=size, dpi=dpi)
         ax = fig.add_subplot()
         lim = _arm.UPPER_LENGTH + _arm.FOREARM_LENGTH + self.T_RANGE + 0.4

@@ -4,15 +4,16 @@ from __future__ import annotations
 
 import io
 import time
-from typing import Dict, Optional
+from typing import Dict
+
+import ipywidgets as w
+from IPython.display import display
 
 __all__ = ["Explorer", "angle_slider", "float_slider"]
 
 
 def angle_slider(description, value=0.0, min=-180.0, max=180.0, step=1.0, **kwargs):
     """A slider in degrees (widgets show degrees; the library works in radians)."""
-    import ipywidgets as w
-
     return w.FloatSlider(value=value, min=min, max=max, step=step, description=description,
                          readout_format=".0f", continuous_update=True,
                          style={"description_width": "initial"}, **kwargs)
@@ -20,8 +21,6 @@ def angle_slider(description, value=0.0, min=-180.0, max=180.0, step=1.0, **kwar
 
 def float_slider(description, value=0.0, min=0.0, max=1.0, step=0.01, fmt=".2f", **kwargs):
     """A plain float slider with the workbook's defaults."""
-    import ipywidgets as w
-
     return w.FloatSlider(value=value, min=min, max=max, step=step, description=description,
                          readout_format=fmt, continuous_update=True,
                          style={"description_width": "initial"}, **kwargs)
@@ -103,8 +102,6 @@ class Explorer:
     def widget(self):
         """The ipywidgets layout: controls on top, figure, read-out below."""
         if self._box is None:
-            import ipywidgets as w
-
             self._image = w.Image(value=self.png(), format="png", layout=w.Layout(max_width="100%"))
             rows = list(self.controls.values())
             grid = w.GridBox(rows, layout=w.Layout(
@@ -117,6 +114,4 @@ class Explorer:
         return self._box
 
     def _ipython_display_(self):
-        from IPython.display import display
-
         display(self.widget())

@@ -10,6 +10,7 @@ for proper Euler orders) the inner and outer rings turn red: their axes line up 
 
 from __future__ import annotations
 
+import ipywidgets as w
 import numpy as np
 
 from ..plotting.gimbal import draw_gimbal, gimbal_factors
@@ -60,8 +61,6 @@ class GimbalExplorer(Explorer):
     """
 
     def __init__(self, seq="xyz", angles=(0.0, 0.0, 0.0), warn=10.0, size=(5.2, 5.0), dpi=90):
-        import ipywidgets as w
-
         parse_euler_sequence(seq)
         fig = widget_figure(size=size, dpi=dpi)
         ax = fig.add_subplot(projection="3d")

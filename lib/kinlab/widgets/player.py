@@ -2,8 +2,26 @@
 
 from __future__ import annotations
 
+import ipywidgets as w
 import numpy as np
+from matplotlib.ticker import MultipleLocator
 
+from ..ik import planar_chain_points, two_link
+from ..mocap import forward_kinematics
+from ..plotting import (
+    COLORS,
+    SIDE_COLORS,
+    animate_skeleton,
+    draw_chain,
+    draw_reach,
+    draw_skeleton,
+    draw_target,
+    draw_trajectory,
+    setup_plane,
+    setup_skeleton_axes,
+    to_plot,
+    widget_figure,
+)
 from ..plotting.style import freeze_layout
 from .base import Explorer, float_slider
 
@@ -45,11 +63,6 @@ class MocapPlayer(Explorer):
 
     def __init__(self, motion, fk=None, scale=1.0, units="ASF units", half=None, trails=("ltoes", "rtoes"),
                  step=2, size=(5.6, 5.0), view=(12, -60)):
-        import ipywidgets as w
-
-        from ..mocap import forward_kinematics
-        from ..plotting import SIDE_COLORS, draw_skeleton, draw_trajectory, setup_skeleton_axes, widget_figure
-
         self.motion = motion
         self.fk = forward_kinematics(motion.skeleton, motion) if fk is None else fk
         self.scale = float(scale)
@@ -90,8 +103,6 @@ class MocapPlayer(Explorer):
         return np.array([[r[0] - h, 0.0, r[2] - h], [r[0] + h, 2 * h, r[2] + h]])
 
     def update(self, frame=0):
-        from ..plotting import to_plot
-
         k = int(np.clip(frame, 0, self.num_frames - 1))
         self.stick.update(self.P[k])
         Q = to_plot(self._window(k))
@@ -128,8 +139,6 @@ class MocapPlayer(Explorer):
         -------
         matplotlib.animation.FuncAnimation
         """
-        from ..plotting import animate_skeleton
-
         frames = range(0, self.num_frames, 8) if frames is None else frames
         return animate_skeleton(self.fk, frames=frames, scale=self.scale, size=size, units=self.units,
                                 trails=self.trail_names, follow=self.half, view=self.view, ticks=False,
@@ -137,8 +146,6 @@ class MocapPlayer(Explorer):
                                 title=(f"{title}\n" if title else "") + f"floor grid {self.spacing:g} {self.units}")
 
     def widget(self):
-        import ipywidgets as w
-
         fresh = self._box is None
         box = super().widget()
         if fresh:
@@ -163,25 +170,17 @@ class TwoLinkIKExplorer(Explorer):
     """
 
     def __init__(self, l1=2.0, l2=1.5, target=(2.0, 1.5), lim=4.0, size=(5.2, 5.2)):
-        import ipywidgets as w
-
-        from ..plotting import COLORS, draw_chain, draw_reach, draw_target, setup_plane, widget_figure
-
         self.l1, self.l2 = float(l1), float(l2)
         fig = widget_figure(size)
         ax = fig.add_subplot()
         setup_plane(ax, lim, title=f"Two-link IK, l1 = {self.l1:g}, l2 = {self.l2:g}")
         draw_reach(ax, self.l1, self.l2)
-        from ..ik import planar_chain_points
-
         start = planar_chain_points([self.l1, self.l2], [0.0, 0.0])
         self.other = draw_chain(ax, start, color=COLORS["grey"], lw=3, alpha=0.5, ls="--", end=False,
                                 label="other solution")
         self.arm = draw_chain(ax, start, color=COLORS["blue"], label="arm")
         self.target = draw_target(ax, target)
         ax.legend(loc="lower left", fontsize=10)
-        from matplotlib.ticker import MultipleLocator
-
         for axis in (ax.xaxis, ax.yaxis):  # five labelled ticks per axis: each label costs a redraw
             axis.set_major_locator(MultipleLocator(_nice(lim / 2)))
         controls = {
@@ -193,8 +192,6 @@ class TwoLinkIKExplorer(Explorer):
         freeze_layout(fig)
 
     def update(self, x=2.0, y=1.5, elbow="down"):
-        from ..ik import planar_chain_points, two_link
-
         sol = two_link([x, y], self.l1, self.l2, warn=False)
         L = [self.l1, self.l2]
         mine = sol.solution(elbow)

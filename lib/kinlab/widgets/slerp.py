@@ -12,6 +12,7 @@ the long way round.
 
 from __future__ import annotations
 
+import ipywidgets as w
 import numpy as np
 
 from .. import interpolation as _I
@@ -51,8 +52,6 @@ class SlerpExplorer(Explorer):
 
     def __init__(self, angle1=30.0, azimuth1=0.0, elevation1=60.0, angle2=150.0, azimuth2=30.0,
                  elevation2=40.0, t=0.5, no_flip=False, samples=61, size=(10.5, 5.2), dpi=90):
-        import ipywidgets as w
-
         self.samples = np.linspace(0.0, 1.0, samples)
         fig = widget_figure(size=size, dpi=dpi)
         gs = fig.add_gridspec(2, 2, width_ratios=[1.25, 1.0], height_ratios=[1.6, 1.0])
