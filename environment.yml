@@ -26,5 +26,6 @@ dependencies:
   - nbclient >=0.10,<0.12
   - nbconvert >=7.16,<8
   - packaging >=24
+  - tqdm >=4.66,<5
   - pip:
       - -e .

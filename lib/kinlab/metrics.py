@@ -30,13 +30,15 @@ Distances are sums of squares (``rad^2``, ``units^2``), as in Kovar & Gleicher.
 
 from __future__ import annotations
 
-import sys
 from typing import NamedTuple
 
 import numpy as np
+from tqdm.auto import tqdm
 
 from . import rotations as _R
 from ._array import as_float, check_last
+from .heading import rest_angles
+from .mocap import CMU_METRES_PER_UNIT, FKResult, Motion, forward_kinematics, local_rotations, root_transform
 from .transforms import rotation_y
 
 __all__ = ["point_cloud_alignment", "point_cloud_distance", "apply_floor_transform",
@@ -161,8 +163,6 @@ def joint_rotations(motion, joints=None):
     joints : sequence of str, optional
         Default :func:`joint_names`.
     """
-    from .mocap import local_rotations
-
     skel = _skeleton_of(motion)
     joints = joint_names(skel) if joints is None else tuple(joints)
     L = local_rotations(skel, motion)
@@ -279,9 +279,6 @@ def root_features(motion):
     -------
     ndarray, shape (F, 3)
     """
-    from .heading import rest_angles
-    from .mocap import FKResult, Motion, root_transform
-
     if isinstance(motion, FKResult):
         pos, G = motion["root"], motion.rotations["root"]
     elif isinstance(motion, Motion):
@@ -317,21 +314,14 @@ def root_distance(fa, fb, weights=None):
     fb = check_last(as_float(fb), (3,), "fb")
     w = _root_weight_vector(weights)
     d = fa - fb
-    d = np.concatenate([d[..., :1], _wrap(d[..., 1:])], axis=-1)
+    d = np.concatenate([d[..., :1], _R.wrap_angle(d[..., 1:])], axis=-1)
     return np.einsum("...k,k->...", d * d, w)
-
-
-def _wrap(a):
-    """Angles to [-pi, pi] (only squares of them are used, so the end point does not matter)."""
-    return a - (2 * np.pi) * np.round(a / (2 * np.pi))
 
 
 # -- point clouds over windows ------------------------------------------------------------------
 
 def _positions(clip, joints=None):
     """``(F, J, 3)`` joint positions of a Motion, an FKResult or an array."""
-    from .mocap import FKResult, Motion, forward_kinematics
-
     if isinstance(clip, Motion):
         clip = forward_kinematics(clip.skeleton, clip)
     if isinstance(clip, FKResult):
@@ -418,14 +408,10 @@ def intervals(mask, min_length=1):
 
 
 def _scale(scale):
-    from .mocap import CMU_METRES_PER_UNIT
-
     return CMU_METRES_PER_UNIT if scale is None else float(scale)
 
 
 def _fk_of(clip, what):
-    from .mocap import FKResult, Motion, forward_kinematics
-
     if isinstance(clip, Motion):
         clip = forward_kinematics(clip.skeleton, clip)
     if not isinstance(clip, FKResult):
@@ -655,47 +641,6 @@ def _seconds_per_pair(metric, J, k):
     return 1e-8 + 2e-9 * k
 
 
-class _Progress:
-    """An ``ipywidgets.IntProgress`` inside a Jupyter kernel, a text bar on stderr elsewhere."""
-
-    def __init__(self, total, label):
-        self.total = max(int(total), 1)
-        self.label = label
-        self.widget = None
-        self._shown = -1
-        try:
-            from IPython import get_ipython
-
-            ip = get_ipython()
-            if ip is not None and getattr(ip, "kernel", None) is not None:
-                import ipywidgets
-                from IPython.display import display
-
-                self.widget = ipywidgets.IntProgress(value=0, min=0, max=self.total, description=label)
-                display(self.widget)
-        except Exception:  # noqa: BLE001 - no widget: fall back to text
-            self.widget = None
-        self.update(0)
-
-    def update(self, n):
-        if self.widget is not None:
-            self.widget.value = int(n)
-            return
-        pct = int(100 * n / self.total)
-        if pct // 5 != self._shown // 5 or n == self.total:
-            self._shown = pct
-            bar = "#" * (pct // 5)
-            sys.stderr.write(f"\r{self.label} [{bar:<20}] {pct:3d}%")
-            sys.stderr.flush()
-
-    def close(self):
-        if self.widget is not None:
-            self.widget.close()
-        else:
-            sys.stderr.write("\n")
-            sys.stderr.flush()
-
-
 def _window_sum(C, k, v, n_rows, n_cols):
     """``sum_t v_t C[t:t+n_rows, t:t+n_cols]``: the per-frame matrix summed along diagonals."""
     out = v[0] * C[:n_rows, :n_cols]
@@ -718,7 +663,7 @@ def _pair_joint_angles(fa, fb, w):
 
 def _pair_root(fa, fb, w):
     d = fa[:, None, :] - fb[None, :, :]
-    d[..., 1:] = _wrap(d[..., 1:])
+    d[..., 1:] = _R.wrap_angle(d[..., 1:])
     return np.einsum("abk,k->ab", d * d, w)
 
 
@@ -728,8 +673,6 @@ def _pair_contacts(fa, fb, _):
 
 def _frame_features(clip, metric, options):
     """Per-frame features of one clip and the pair kernel's extra argument."""
-    from .mocap import Motion
-
     if metric in ("joint_angles", "weighted_joint_angles"):
         if not isinstance(clip, Motion):
             raise TypeError(f"the {metric!r} metric needs Motions, got {type(clip).__name__}")
@@ -803,7 +746,7 @@ def distance_matrix(a, b=None, metric="point_cloud", window=1, progress=None, fr
     window : int
         Frames per window (default 1: single frames).
     progress : bool, optional
-        Show a progress bar (``ipywidgets.IntProgress`` in a notebook, text on stderr
+        Show a progress bar (``tqdm.auto``: a widget in a notebook, text on stderr
         elsewhere). Default: only when the computation is expected to take more than a
         second (decided from the sizes, so the same call behaves the same every time).
     frame_weights : array_like (window,), optional
@@ -844,19 +787,19 @@ def distance_matrix(a, b=None, metric="point_cloud", window=1, progress=None, fr
     rows = int(max(8, min(Na, 2_000_000 // max(Fb * max(J, 4), 1))))
     starts = list(range(0, Na, rows))
     show = (Na * Nb * _seconds_per_pair(metric, J, k) > 1.0) if progress is None else bool(progress)
-    bar = _Progress(len(starts), f"{metric} {Na}x{Nb}") if show else None
+    bar = tqdm(total=len(starts), desc=f"{metric} {Na}x{Nb}", unit="block") if show else None
     D = np.empty((Na, Nb))
     try:
         if metric == "point_cloud":
             _point_cloud_blocks(Pa, Pb, u, v, k, D, starts, rows, bar)
         else:
             pair = _PAIR[metric]
-            for n, r0 in enumerate(starts):          # blocks of rows, each vectorised over all pairs
+            for r0 in starts:          # blocks of rows, each vectorised over all pairs
                 r1 = min(r0 + rows, Na)
                 C = pair(fa[r0:r1 + k - 1], fb, extra)
                 D[r0:r1] = _window_sum(C, k, v, r1 - r0, Nb)
                 if bar:
-                    bar.update(n + 1)
+                    bar.update(1)
     finally:
         if bar:
             bar.close()
@@ -898,7 +841,7 @@ def _point_cloud_blocks(Pa, Pb, u, v, k, D, starts, rows, bar):
     ZXb = np.concatenate([Pb[..., 2] * su, -Pb[..., 0] * su], axis=1)          # (z', -x')
     Ya = Pa[..., 1] * su
     Yb = Pb[..., 1] * su
-    for n, r0 in enumerate(starts):
+    for r0 in starts:
         r1 = min(r0 + rows, Na)
         sl = slice(r0, r1 + k - 1)
         B = _window_sum(XZa[sl] @ XZb.T, k, v, r1 - r0, Nb)     # sum w (x x' + z z')
@@ -911,7 +854,7 @@ def _point_cloud_blocks(Pa, Pb, u, v, k, D, starts, rows, bar):
         np.maximum(blk, 0.0, out=blk)                          # round-off below the true minimum 0
         D[r0:r1] = blk
         if bar:
-            bar.update(n + 1)
+            bar.update(1)
 
 
 # -- transition candidates ------------------------------------------------------------------
