@@ -2,9 +2,10 @@
 
 One test (or a few) per bullet of the issue, in its order: AMC round trip of a clip with no
 frames, byte-order marks, Motion headers, bone names the writers cannot round-trip, NaN
-channels, a cut-off AMC file, quaternions of extreme size, non-rotations given to the
-geodesic angle, and the small ones (``elementary_rotation``, ``parse_asf`` of bytes, NaN
-times in ``squad``, times that do not increase in ``angular_velocity``).
+channels, a cut-off AMC file, quaternions of extreme size (and NaN ones), non-rotations
+given to the geodesic angle, the joint-angle metrics and the heading, and the small ones
+(``elementary_rotation``, ``parse_asf`` of bytes, NaN times in ``squad``, times that do not
+increase in ``angular_velocity``).
 """
 
 from __future__ import annotations
@@ -16,6 +17,7 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
+from kinlab import heading as H
 from kinlab import interpolation as I
 from kinlab import metrics as M
 from kinlab import mocap
@@ -249,8 +251,22 @@ def test_nonfinite_quaternions_are_refused_where_normalize_is_asked(bad):
               lambda q: Q.rotate(q, [1.0, 0, 0], normalize=True), lambda q: Q.log(q, normalize=True)):
         with pytest.raises(ValueError, match="NaN or infinity"):
             f(bad)
-    with pytest.raises(ValueError, match="not a unit quaternion"):
-        R.matrix_from_quaternion(bad)
+    with pytest.raises(ValueError, match="not a unit quaternion: it holds NaN or infinity"):
+        R.matrix_from_quaternion(bad)                                  # says NaN, not "|q| = nan, off by nan"
+    with pytest.raises(ValueError, match="keys is not a unit quaternion: it holds NaN or infinity"):
+        Q.check_unit(bad, "keys")
+
+
+def test_a_nan_quaternion_never_gives_a_nan_matrix():
+    for normalize in (False, True):
+        with pytest.raises(ValueError, match="NaN or infinity"):
+            R.matrix_from_quaternion([np.nan, 0, 0, 0], normalize=normalize)
+    many = np.tile([1.0, 0, 0, 0], (5000, 1))                          # the blockwise path: one bad row
+    many[4321, 2] = np.nan
+    with pytest.raises(ValueError, match=r"1 of 5000; the first at index \(4321,\)"):
+        R.matrix_from_quaternion(many)
+    with pytest.raises(ValueError, match=r"1 of 5000; the first at index \(4321,\)"):
+        R.matrix_from_quaternion(many, normalize=True)
 
 
 @given(st.floats(-300, 300), st.lists(st.floats(-1, 1, allow_nan=False), min_size=4, max_size=4))
@@ -282,6 +298,77 @@ def test_angle_between_still_measures_rotations_and_can_skip_the_check():
     A = R.matrix_from_axis_angle([0, 0, 1], 0.3)
     assert np.isclose(R.angle_between(np.eye(3), A), 0.3)
     assert R.angle_between(np.diag([1.0, 1.0, -1.0]), np.eye(3), check=False) == 0.0  # the old answer, on request
+
+
+def test_a_nan_matrix_is_called_nan_not_a_bad_determinant():
+    with pytest.raises(ValueError, match=r"R1 is not a rotation matrix: it holds NaN or infinity \(1 of 2 matrices\)"):
+        R.angle_between(np.stack([np.eye(3), np.full((3, 3), np.nan)]), np.eye(3))
+
+
+# -- non-rotations in the joint-angle metrics and the heading -------------------------------------
+
+_NOT_ROTATIONS = [np.diag([1.0, 1.0, -1.0]), -np.eye(3), 2 * np.eye(3), np.diag([1.0, 0.5, 1.0]),
+                  R.matrix_from_axis_angle([0, 1, 0], 0.4) + 1e-4, np.full((3, 3), np.inf)]
+
+
+@pytest.mark.parametrize("M_", _NOT_ROTATIONS)
+def test_joint_angle_metrics_refuse_non_rotations_and_name_the_argument(M_):
+    skel = mocap.sample_skeleton()
+    J = len(M.joint_names(skel))
+    good = np.tile(np.eye(3), (J, 1, 1))
+    bad = good.copy()
+    bad[J // 2] = M_
+    for f in (M.joint_angles, M.joint_angle_distance,
+              lambda a, b: M.weighted_joint_angle_distance(a, b, skel)):
+        with pytest.raises(ValueError, match="Ra is not a rotation matrix"):
+            f(bad, good)
+        with pytest.raises(ValueError, match="Rb is not a rotation matrix"):
+            f(np.stack([good, good]), np.stack([good, bad]))
+
+
+@pytest.mark.parametrize("M_", _NOT_ROTATIONS)
+@pytest.mark.parametrize("method", ["yxz", "yzx", "swing-twist"])
+def test_yaw_of_refuses_non_rotations(M_, method):
+    with pytest.raises(ValueError, match="R is not a rotation matrix"):
+        H.yaw_of(M_, method)
+    with pytest.raises(ValueError, match=r"R is not a rotation matrix.*\(1 of 3 matrices"):
+        H.yaw_of(np.stack([np.eye(3), M_, np.eye(3)]), method)
+
+
+def test_the_checks_can_be_skipped_and_give_the_old_numbers():
+    flip = np.diag([1.0, 1.0, -1.0])          # a mirror: "plausible" numbers that are no angle
+    assert M.joint_angles(flip[None], np.eye(3)[None], check=False)[0] == 0.0
+    assert M.joint_angle_distance(flip[None], np.eye(3)[None], check=False) == 0.0
+    assert M.weighted_joint_angle_distance(flip[None], np.eye(3)[None], mocap.sample_skeleton(), "uniform",
+                                           joints=["lfemur"], check=False) == 0.0
+    assert abs(H.yaw_of(flip, check=False)) == np.pi
+
+
+def test_rotations_with_round_off_and_real_clips_are_never_refused():
+    G = R.matrix_from_axis_angle([0.3, 1.0, -0.2], 2.0)
+    noisy = G + 1e-9 * np.random.default_rng(0).standard_normal((3, 3))   # far inside the 1e-6 tolerance
+    assert np.isclose(H.yaw_of(noisy), H.yaw_of(G, check=False))
+    assert np.isclose(M.joint_angles(noisy[None], G[None])[0], 0.0, atol=1e-8)
+    skel, motion = mocap.cmu_clip("07_05")
+    _, root = mocap.root_transform(skel, motion)
+    assert H.yaw_of(root).shape == (motion.num_frames,)
+    Ra = M.joint_rotations(motion)
+    assert np.all(np.isfinite(M.joint_angle_distance(Ra[:-1], Ra[1:])))
+    assert H.wash(motion).num_frames == motion.num_frames
+
+
+def test_real_cmu_clips_in_shared_pass_the_checks(mocap_dir, mocap_more_dir):
+    for d in (mocap_dir, mocap_more_dir):
+        for amc in sorted(d.glob("*.amc")):
+            asf = d / (amc.name.split("_")[0] + ".asf")
+            skel = mocap.read_asf(asf)
+            motion = mocap.read_amc(amc, skel)
+            _, root = mocap.root_transform(skel, motion)
+            for method in ("yxz", "yzx", "swing-twist"):
+                H.yaw_of(root, method)
+            Ra = M.joint_rotations(motion)
+            M.weighted_joint_angle_distance(Ra[:-1], Ra[1:], skel)
+            H.split_yaw(root)
 
 
 # -- the small ones ------------------------------------------------------------------------------

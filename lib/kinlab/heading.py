@@ -113,7 +113,7 @@ def twist_yaw(R):
 
 
 @assignment(10, 1, "the heading of a root matrix")
-def yaw_of(R, method="yxz"):
+def yaw_of(R, method="yxz", check=True):
     """Heading angle about +y of rotation matrices ``(..., 3, 3)``; shape ``(...)``.
 
     Parameters
@@ -122,6 +122,11 @@ def yaw_of(R, method="yxz"):
         Root rotations (world from body).
     method : {"yxz", "yzx", "swing-twist"}
         The yaw definition (module docstring).
+    check : bool
+        Refuse matrices that are not rotations (``ValueError``, see
+        :func:`kinlab.rotations.check_rotation_matrix`; its tolerance, 1e-6, passes
+        the round-off of matrices built from AMC channels): a reflection or a scaled
+        matrix would give a plausible angle that is no heading. ``False`` skips the test.
 
     Returns
     -------
@@ -130,6 +135,8 @@ def yaw_of(R, method="yxz"):
     """
     method = _method(method)
     R = check_last(as_float(R), (3, 3), "R")
+    if check:
+        _R.check_rotation_matrix(R)
     if method == "yxz":
         return np.arctan2(R[..., 0, 2], R[..., 2, 2])
     if method == "yzx":

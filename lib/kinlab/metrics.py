@@ -172,28 +172,55 @@ def joint_rotations(motion, joints=None):
     return np.stack([L[n] for n in joints], axis=1)
 
 
-def joint_angles(Ra, Rb):
+def joint_angles(Ra, Rb, check=True):
     r"""Per-joint geodesic angle :math:`\angle(R_a^\mathsf{T} R_b) \in [0, \pi]`, shape ``(..., J)``.
 
-    ``Ra``, ``Rb`` are rotation stacks ``(..., J, 3, 3)`` (for example two frames of
-    :func:`joint_rotations`); leading dimensions broadcast. The angle is the size of the
-    one rotation that takes one joint orientation to the other, whatever the Euler
-    angles that made them: unlike differences of AMC numbers, it does not jump at
-    +-180 deg and does not depend on the dof order.
+    The angle is the size of the one rotation that takes one joint orientation to the
+    other, whatever the Euler angles that made them: unlike differences of AMC numbers,
+    it does not jump at +-180 deg and does not depend on the dof order.
+
+    Parameters
+    ----------
+    Ra, Rb : array_like, shape (..., J, 3, 3)
+        Rotation stacks (for example two frames of :func:`joint_rotations`); leading
+        dimensions broadcast.
+    check : bool
+        Refuse matrices that are not rotations (``ValueError``, see
+        :func:`kinlab.rotations.check_rotation_matrix`; the tolerance, 1e-6, passes
+        rotations built by forward kinematics): for a reflection such as
+        ``diag(1, 1, -1)`` the formula gives a number that is no angle. ``False`` skips
+        the test (for stacks known to be rotations, a little faster).
+
+    Returns
+    -------
+    ndarray, shape (..., J)
+        Radians in ``[0, pi]``.
     """
-    return _R.angle_between(Ra, Rb)
+    Ra = check_last(as_float(Ra), (3, 3), "Ra")
+    Rb = check_last(as_float(Rb), (3, 3), "Rb")
+    if check:
+        _R.check_rotation_matrix(Ra, name="Ra")
+        _R.check_rotation_matrix(Rb, name="Rb")
+    return _R.angle_between(Ra, Rb, check=False)
 
 
-def joint_angle_distance(Ra, Rb, weights=None):
+def joint_angle_distance(Ra, Rb, weights=None, check=True):
     r"""Sum of squared joint angles, :math:`\sum_j w_j\,\theta_j^2` (``rad^2``), shape ``(...)``.
 
     Parameters
     ----------
     Ra, Rb : array_like, shape (..., J, 3, 3)
+        Rotation stacks; leading dimensions broadcast.
     weights : array_like, shape (J,), optional
         Default 1 for every joint (see :func:`joint_weights` for other choices).
+    check : bool
+        Refuse matrices that are not rotations, as :func:`joint_angles`.
+
+    Returns
+    -------
+    ndarray, shape (...)
     """
-    th = joint_angles(Ra, Rb)
+    th = joint_angles(Ra, Rb, check=check)
     w = _joint_weight_vector(weights, th.shape[-1])
     return np.einsum("...j,j->...", th * th, w)
 
@@ -252,9 +279,24 @@ def joint_weights(skeleton, scheme="subtree", joints=None):
     return w / w.mean()
 
 
-def weighted_joint_angle_distance(Ra, Rb, skeleton, scheme="subtree", joints=None):
-    """:func:`joint_angle_distance` with the weights of :func:`joint_weights` (``rad^2``)."""
-    return joint_angle_distance(Ra, Rb, joint_weights(skeleton, scheme, joints))
+def weighted_joint_angle_distance(Ra, Rb, skeleton, scheme="subtree", joints=None, check=True):
+    """:func:`joint_angle_distance` with the weights of :func:`joint_weights` (``rad^2``).
+
+    Parameters
+    ----------
+    Ra, Rb : array_like, shape (..., J, 3, 3)
+        Rotation stacks of the joints ``joints`` (default :func:`joint_names`), in that order.
+    skeleton : Skeleton
+    scheme : {"subtree", "length", "uniform"}
+    joints : sequence of str, optional
+    check : bool
+        Refuse matrices that are not rotations, as :func:`joint_angles`.
+
+    Returns
+    -------
+    ndarray, shape (...)
+    """
+    return joint_angle_distance(Ra, Rb, joint_weights(skeleton, scheme, joints), check=check)
 
 
 # -- root height, roll, pitch -----------------------------------------------------------------

@@ -159,14 +159,21 @@ def norm(q):
     return m * np.sqrt(n2)
 
 
-def _refuse_nonfinite(q, what):
+def _nonfinite(q):
+    """``None`` if every quaternion is finite, else ``(where, first bad one)`` for a message."""
     bad = ~np.all(np.isfinite(q), axis=-1)
-    if np.any(bad):
-        k = int(np.argmax(bad.ravel()))
-        where = "" if q.ndim == 1 else f" ({int(np.count_nonzero(bad))} of {bad.size}; the first at index " \
-            f"{np.unravel_index(k, bad.shape)})"
-        raise ValueError(f"cannot {what} a quaternion holding NaN or infinity{where}: "
-                         f"{q.reshape(-1, 4)[k].tolist()}")
+    if not np.any(bad):
+        return None
+    k = int(np.argmax(bad.ravel()))
+    index = tuple(int(i) for i in np.unravel_index(k, bad.shape))
+    where = "" if q.ndim == 1 else f" ({int(np.count_nonzero(bad))} of {bad.size}; the first at index {index})"
+    return where, q.reshape(-1, 4)[k].tolist()
+
+
+def _refuse_nonfinite(q, what):
+    found = _nonfinite(q)
+    if found:
+        raise ValueError(f"cannot {what} a quaternion holding NaN or infinity{found[0]}: {found[1]}")
 
 
 def normalize(q):
@@ -204,9 +211,27 @@ def dot(p, q):
 def check_unit(q, name="q", tol=UNIT_TOLERANCE):
     """Raise ``ValueError`` unless every quaternion in ``q`` is unit to within ``tol``.
 
-    The message gives the norm of the worst one and how to fix it.
+    The message gives the norm of the worst one and how to fix it; a quaternion holding
+    NaN or infinity is named as such (its norm would say nothing).
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+    name : str
+        What to call ``q`` in the message.
+    tol : float
+        Largest accepted ``| |q| - 1 |``.
+
+    Returns
+    -------
+    ndarray, shape (..., 4)
+        ``q`` as a float array.
     """
     q = _q(q, name)
+    found = _nonfinite(q)
+    if found:
+        raise ValueError(f"{name} is not a unit quaternion: it holds NaN or infinity{found[0]}: {found[1]};"
+                         " find where the non-finite value came from.")
     n = norm(q)
     bad = np.abs(n - 1.0) > tol
     if np.any(bad | ~np.isfinite(n)):

@@ -726,9 +726,28 @@ def is_rotation_matrix(R, tol=1e-6):
 def check_rotation_matrix(R, tol=1e-6, name="R"):
     """Raise ``ValueError`` unless every matrix in ``R`` is a rotation (see :func:`is_rotation_matrix`).
 
-    The message gives the worst orthonormality error and determinant, and the fix.
+    The message gives the worst orthonormality error and determinant, and the fix; a
+    matrix holding NaN or infinity is named as such.
+
+    Parameters
+    ----------
+    R : array_like, shape (..., 3, 3)
+    tol : float
+        Largest accepted entry of ``|R^T R - I|``.
+    name : str
+        What to call ``R`` in the message.
+
+    Returns
+    -------
+    ndarray, shape (..., 3, 3)
+        ``R`` as a float array.
     """
     R = check_last(as_float(R), (3, 3), name)
+    nonfinite = ~np.all(np.isfinite(R), axis=(-1, -2))
+    if np.any(nonfinite):
+        where = "" if R.ndim == 2 else f" ({int(np.count_nonzero(nonfinite))} of {nonfinite.size} matrices)"
+        raise ValueError(f"{name} is not a rotation matrix: it holds NaN or infinity{where};"
+                         " find where the non-finite value came from.")
     err = orthonormality_error(R)
     det = np.linalg.det(R)
     bad = ~((err <= tol) & (det > 0))
