@@ -275,7 +275,10 @@ def test_fuzz_mutations_of_real_cmu_amc_files(request, where, asf, amc):
     d = request.getfixturevalue(where)
     skel = read_asf(d / asf)
     seed = _amc_seed(read_amc(d / amc, skel), 6)
-    raw = b"\n".join((d / amc).read_bytes().split(b"\n")[: 4 + 30 * 6])   # the file's own bytes (CRLF or LF)
+    lines = (d / amc).read_bytes().split(b"\n")                    # the file's own bytes (CRLF or LF)
+    starts = [k for k, ln in enumerate(lines) if ln.strip().isdigit()]
+    raw = b"\n".join(lines[:starts[6]]) + b"\n"                      # its header and first six frames, complete
+    assert parse_amc(raw, skel, path=amc).num_frames == 6
     _fuzz(_parse_amc(skel, amc), amc, _amc_round_trip, [seed, raw], 100)
 
 
