@@ -200,11 +200,13 @@ def test_amc_empty_file(files):
                 "the file is empty", name="x.amc")
 
 
-def test_amc_no_frames(files):
+def test_amc_no_frames_is_a_motion_of_zero_frames(files):
+    """A header and no frame is what format_amc writes for an empty motion: it reads back, not an error."""
     asf, _, _, asf_name, _ = files
     skel = parse_asf(asf, asf_name)
-    _expect(lambda t: parse_amc(t, skel, path="x.amc"), "# header only\n:FULLY-SPECIFIED\n:DEGREES\n", 3,
-            "no frames: expected a frame number line", name="x.amc")
+    m = parse_amc("# header only\n:FULLY-SPECIFIED\n:DEGREES\n", skel, path="x.amc")
+    assert m.num_frames == 0 and m.header == ("# header only", ":FULLY-SPECIFIED", ":DEGREES")
+    assert all(m.channels[n].shape == (0, len(skel.bones[n].dof)) for n in skel.dof_bones)
 
 
 def test_amc_read_names_the_file(tmp_path):
