@@ -16,7 +16,7 @@ export MPLBACKEND := Agg
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
 
 .PHONY: lab test unit nbval bench notebooks student slides html figures vendor test-browser browser-deps git-filter \
-        clean help grade grade-env nbgrader-course
+        clean help grade grade-env nbgrader-course lint
 
 help:
 	@sed -n '2,5p' Makefile
@@ -118,6 +118,15 @@ unit: $(STAMP) $(GRADE_STAMP)
 nbval: $(STAMP)
 	$(BIN)/python -m pytest -n $(JOBS) --dist loadscope \
 	    --nbval --nbval-current-env --nbval-sanitize-with tests/nbval_sanitize.cfg notebooks
+
+# Lint (run by .ci/run): ruff over the code and the tests, and numpydoc's validation of every public
+# docstring of the library (Parameters, Returns, known sections in order; config in pyproject.toml).
+# A docscrape warning (a section underline of the wrong length) counts as an error.
+DOC_FILES := $(sort $(filter-out lib/kinlab/tools/%,$(shell find lib/kinlab -name '*.py')))
+lint: $(STAMP)
+	$(BIN)/ruff check lib tests benchmarks browser_tests
+	$(BIN)/python -W error::UserWarning -m numpydoc lint $(DOC_FILES)
+	@echo "lint: ruff and numpydoc clean"
 
 # Re-execute every notebook in place: a fresh kernel, run all, a cell timeout, then drop
 # volatile metadata. The only way committed outputs are (re)generated.

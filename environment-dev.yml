@@ -17,8 +17,10 @@ dependencies:
   - tomli >=2.0
   # extra: bench
   - quaternion >=2024.0,<2026
-  # extra: dev (the notebook git filter, `make notebooks`)
+  # extra: dev (the notebook git filter, `make notebooks`, `make lint`)
   - nbstripout >=0.8,<0.10
+  - ruff >=0.15,<0.20
+  - numpydoc >=1.8,<2
   # extra: browser (the browser tests also need Debian's chromium or another Chromium)
   - playwright >=1.50,<2
   # extra: site (MathJax for the offline static pages of `make html` / `make slides`)
