@@ -1,5 +1,6 @@
 """Student edition and slide metadata (issue: classroom features)."""
 
+import ast
 import copy
 import json
 import re
@@ -77,7 +78,9 @@ def test_student_edition_runs_top_to_bottom(path, student_edition):
     client.execute(env=dict(os.environ, PYTHONPATH=str(student_edition / "lib")))   # raises if a cell fails
     outputs = json.dumps([c.outputs for c in snb.cells if c.cell_type == "code"])
     assert outputs.count("not implemented yet") >= n
-    assert f"kinlab from {student_edition / 'lib' / 'kinlab'}" in outputs, "the kernel used the instructor's kinlab"
+    # the print may arrive as several stream chunks ("kinlab from", " /path..."): join them
+    printed = "".join(o.get("text", "") for o in snb.cells[-1].outputs)
+    assert f"kinlab from {student_edition / 'lib' / 'kinlab'}" in printed, "the kernel used the instructor's kinlab"
 
 
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.name)
@@ -135,6 +138,32 @@ TIME_LINE = re.compile(r"^\*\*Time:\*\* about .+ in lecture.*, .+ (for self-stud
 def test_first_cell_says_how_long_it_takes(path):
     nb = nbformat.read(path, as_version=4)
     assert TIME_LINE.search(nb.cells[0].source), "the first cell needs a line '**Time:** about N min in lecture, ...'"
+
+
+def _kinlab_imports(path):
+    """``{(module, name it is bound to)}`` for every ``from kinlab import ...`` / ``import kinlab.x as y``."""
+    found = set()
+    for cell in nbformat.read(path, as_version=4).cells:
+        if cell.cell_type != "code":
+            continue
+        code = "\n".join(line for line in cell.source.splitlines() if not line.lstrip().startswith(("%", "!")))
+        for node in ast.walk(ast.parse(code)):
+            if isinstance(node, ast.ImportFrom) and node.module == "kinlab":
+                found |= {(f"kinlab.{a.name}", a.asname or a.name) for a in node.names}
+            elif isinstance(node, ast.Import):
+                found |= {(a.name, a.asname or a.name) for a in node.names if a.name.startswith("kinlab.")}
+    return found
+
+
+def test_notebooks_import_kinlab_one_way():
+    """Each kinlab module has one name in every notebook (``rotations as R`` everywhere, never ``rot``)."""
+    names = {}
+    for path in NOTEBOOKS:
+        for module, name in _kinlab_imports(path):
+            names.setdefault(module, {}).setdefault(name, []).append(path.name)
+    assert names, "no notebook imports kinlab"
+    mixed = {m: n for m, n in names.items() if len(n) > 1}
+    assert not mixed, f"a kinlab module under several names: {mixed}"
 
 
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.name)
