@@ -3,7 +3,8 @@
 ``explorer.set(...)`` is what dragging a slider runs when the explorer is not shown
 (the knob callback, then the Agg draw: the blitted redraw of the moving artists).
 The second figure is the path of a displayed widget: the same callback and Agg draw,
-then the PNG encoding that is sent to the browser (``ipywidgets.Image.value``). The baseline is the approach the issue rules out: clear the axes and re-plot
+then the PNG encoding that is sent to the browser (``ipywidgets.Image.value``).
+The baseline is the approach the issue rules out: clear the axes and re-plot
 the arm for every slider move.
 """
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import time
+from functools import partial
 from pathlib import Path
 
 import pytest
@@ -176,7 +177,7 @@ def test_widgets_render_and_respond(lab, browser, name, latencies):
             changed = False
             for dx in (30, -60, 30):
                 if has_figure:
-                    ms = timed(page, area, lambda: drag(page, handle, dx))
+                    ms = timed(page, area, partial(drag, page, handle, dx))
                     if ms is None:
                         continue        # no new figure within 15 s: the end of the range?
                     record(latencies, name, "drag", ms)
@@ -194,10 +195,10 @@ def test_widgets_render_and_respond(lab, browser, name, latencies):
                     # put it back near where it was, so the next slider starts from the
                     # notebook's state (a key at a full turn, say, makes its axis sliders inert)
                     if has_figure:
-                        record(latencies, name, "drag", timed(page, area, lambda: drag(page, handle, -dx)))
+                        record(latencies, name, "drag", timed(page, area, partial(drag, page, handle, -dx)))
                         # one value, no backlog: one slider step with the keyboard, and back
                         for key in ("ArrowRight", "ArrowLeft"):
-                            record(latencies, name, "step", timed(page, area, lambda: key_step(page, handle, key)))
+                            record(latencies, name, "step", timed(page, area, partial(key_step, page, handle, key)))
                     else:
                         drag(page, handle, -dx)
                         settle(area)

@@ -79,7 +79,8 @@ def test_elbow_matrix_is_rotation_about_r_then_r_to_q():
 def test_wrong_order_separates_the_elbow():
     # the product written the other way round does not keep r on q
     T, u, v = np.array([1.0, 0.5]), 0.7, 1.0
-    wrong_A = translation(-arm.r) @ arm.rotation(v) @ translation(arm.q) @ translation(-arm.p) @ arm.rotation(u) @ translation(T)
+    wrong_A = (translation(-arm.r) @ arm.rotation(v) @ translation(arm.q)
+               @ translation(-arm.p) @ arm.rotation(u) @ translation(T))
     assert arm.elbow_gap(wrong_A, arm.upper_arm_matrix(T, u)) > 0.5
 
 

@@ -48,7 +48,8 @@ def _top_level_targets(tree):
     for node in tree.body:
         for sub in ast.walk(node):
             if isinstance(sub, ast.Name) and isinstance(sub.ctx, ast.Store):
-                if not any(isinstance(f, (ast.FunctionDef, ast.AsyncFunctionDef, ast.Lambda)) for f in _parents(node, sub)):
+                scopes = (ast.FunctionDef, ast.AsyncFunctionDef, ast.Lambda)
+                if not any(isinstance(f, scopes) for f in _parents(node, sub)):
                     out.add(sub)
     return out
 
@@ -191,7 +192,8 @@ def test_heading_mistakes(sol):
 
 def test_yaw_roll_pitch_mistakes(sol):
     def no_lock(M):
-        return (np.arctan2(-M[..., 2, 0], M[..., 0, 0]), np.arcsin(M[..., 1, 0]), np.arctan2(-M[..., 1, 2], M[..., 1, 1]))
+        return (np.arctan2(-M[..., 2, 0], M[..., 0, 0]), np.arcsin(M[..., 1, 0]),
+                np.arctan2(-M[..., 1, 2], M[..., 1, 1]))
 
     _fails(Y.check_yaw_roll_pitch(no_lock), "lock of Y-Z-X")
     yxz = lambda M: tuple(euler_from_matrix(M, "YXZ")[..., k] for k in range(3))   # noqa: E731
@@ -203,7 +205,8 @@ def _world_steps(sol):
     def wash(m):
         W = sol["wash_clip"](m)
         pos, _ = mocap.root_transform(m.skeleton, m)
-        return H.WashedMotion(m, W.start_yaw, W.start_xz, W.delta_yaw, np.diff(pos[:, [0, 2]], axis=0), W.height, W.rest)
+        return H.WashedMotion(m, W.start_yaw, W.start_xz, W.delta_yaw, np.diff(pos[:, [0, 2]], axis=0),
+                              W.height, W.rest)
     return wash
 
 
@@ -221,7 +224,8 @@ def test_wash_mistakes(sol):
         W = sol["wash_clip"](m)
         pos, G = mocap.root_transform(m.skeleton, m)
         y = sol["heading_of"](G)
-        return H.WashedMotion(m, W.start_yaw, W.start_xz, W.delta_yaw, H.rotate_xz(-y[1:], np.diff(pos[:, [0, 2]], axis=0)),
+        return H.WashedMotion(m, W.start_yaw, W.start_xz, W.delta_yaw,
+                              H.rotate_xz(-y[1:], np.diff(pos[:, [0, 2]], axis=0)),
                               W.height, W.rest)
 
     _fails(Y.check_wash_clip(current_heading), "previous frame")
@@ -275,7 +279,8 @@ def test_root_channels_mistakes(sol):
         return np.column_stack([p, a])
 
     _fails(Y.check_root_channels(no_lock), "RZ = 0")
-    _fails(Y.check_root_channels(lambda s, p, M: np.column_stack([p, np.deg2rad(sol["root_channels"](s, p, M)[:, 3:])])),
+    _fails(Y.check_root_channels(
+        lambda s, p, M: np.column_stack([p, np.deg2rad(sol["root_channels"](s, p, M)[:, 3:])])),
            "AMC angles are degrees")
     cmu = mocap.cmu_skeleton("07_05")
     _fails(Y.check_root_channels(lambda s, p, M: sol["root_channels"](cmu, p, M)), "skeleton.root.order")
@@ -312,7 +317,8 @@ def test_write_mistakes(sol):
 def test_splice_mistakes(sol):
     def concatenated(a, b):
         ch = {k: np.concatenate([a.channels[k], b.channels[k]]) for k in a.channels}
-        return mocap.Motion(a.skeleton, ch, a.frame_numbers[0] + np.arange(a.num_frames + b.num_frames), a.fps, a.header)
+        frames = a.frame_numbers[0] + np.arange(a.num_frames + b.num_frames)
+        return mocap.Motion(a.skeleton, ch, frames, a.fps, a.header)
 
     _fails(Y.check_splice_clips(concatenated, sol["wash_clip"]), "b must continue from a's last frame")
 
@@ -322,7 +328,8 @@ def test_splice_mistakes(sol):
         position, rotation = sol["reanimate_root"](wb, last_yaw, mocap.root_transform(a.skeleton, a)[0][-1, [0, 2]])
         ch = {k: np.concatenate([a.channels[k], b.channels[k]]) for k in a.channels}
         ch["root"] = np.concatenate([a.channels["root"], sol["root_channels"](b.skeleton, position, rotation)])
-        return mocap.Motion(a.skeleton, ch, a.frame_numbers[0] + np.arange(a.num_frames + b.num_frames), a.fps, a.header)
+        frames = a.frame_numbers[0] + np.arange(a.num_frames + b.num_frames)
+        return mocap.Motion(a.skeleton, ch, frames, a.fps, a.header)
 
     _fails(Y.check_splice_clips(standstill, sol["wash_clip"]), "the join")
     res = Y.check_splice_clips(sol["splice_clips"])
@@ -395,7 +402,8 @@ def test_student_library_holds_no_line_of_the_answers(edition):
     stubs = [n for n in ast.walk(tree) if isinstance(n, ast.FunctionDef) and student._assignment_mark(n)]
     assert len(stubs) == len(_assignment.ASSIGNMENT_FUNCTIONS)
     for fn in stubs:
-        body = fn.body[1:] if isinstance(fn.body[0], ast.Expr) and isinstance(fn.body[0].value, ast.Constant) else fn.body
+        docstring = isinstance(fn.body[0], ast.Expr) and isinstance(fn.body[0].value, ast.Constant)
+        body = fn.body[1:] if docstring else fn.body
         assert len(body) == 1 and isinstance(body[0], ast.Raise), fn.name          # nothing but the stub
         after_doc = lines[fn.body[0].end_lineno:fn.end_lineno]
         assert len([ln for ln in after_doc if ln.strip()]) == 1, (fn.name, after_doc)   # no comment survives

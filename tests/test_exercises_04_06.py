@@ -182,7 +182,8 @@ def test_lock_sign_checker():
     _stubbed(XE.check_lock_sign)
     _fails(XE.check_lock_sign(lambda s, m: -lock_sign_ok(s, m)), "left-most")
     # ignoring the sign of the middle angle: right at +90, wrong at -90
-    _fails(XE.check_lock_sign(lambda s, m: lock_sign_ok(s, abs(m) if m != 0 else np.pi) if m < 0 else lock_sign_ok(s, m)),
+    _fails(XE.check_lock_sign(
+        lambda s, m: lock_sign_ok(s, abs(m) if m != 0 else np.pi) if m < 0 else lock_sign_ok(s, m)),
            "case 2", "depends on the middle angle")
     _fails(XE.check_lock_sign(lambda s, m: "plus"), "expected the number")
     _fails(XE.check_lock_sign(lambda s, m: 0), "+1 or -1")

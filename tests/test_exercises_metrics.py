@@ -86,10 +86,12 @@ def test_velocity_distance_explains_typical_mistakes():
                 "wrong way round")
     _fails_with(check_velocity_distance, lambda A, B, fps: velocity_right(A, B, fps) / fps ** 2, "per second")
     _fails_with(check_velocity_distance,
-                lambda A, B, fps: ((d(A, **a) * fps - M.apply_floor_transform(d(B, **a) * fps, *_theta(A, B))) ** 2).sum(),
+                lambda A, B, fps: ((d(A, **a) * fps
+                                    - M.apply_floor_transform(d(B, **a) * fps, *_theta(A, B))) ** 2).sum(),
                 "directions (w = 0)")
     _fails_with(check_velocity_distance,
-                lambda A, B, fps: M.point_cloud_distance((d(A, **a) * fps).reshape(-1, 3), (d(B, **a) * fps).reshape(-1, 3)),
+                lambda A, B, fps: M.point_cloud_distance((d(A, **a) * fps).reshape(-1, 3),
+                                                         (d(B, **a) * fps).reshape(-1, 3)),
                 "subtracts the mean velocity")
     _fails_with(check_velocity_distance,
                 lambda A, B, fps: M.point_cloud_distance(A.reshape(-1, 3), B.reshape(-1, 3)), "between the positions")

@@ -104,7 +104,8 @@ def make_class(root: Path):
 
     nb = new(); complete(nb, sol); hand_in("complete", nb, [P] * 5, {ex: "passed all" for ex in EXERCISES})
     nb = new()
-    fill(nb, "rotate_point_2d", "return np.array([[np.cos(angle), -np.sin(angle)], [np.sin(angle), np.cos(angle)]]) @ point")
+    fill(nb, "rotate_point_2d",
+         "return np.array([[np.cos(angle), -np.sin(angle)], [np.sin(angle), np.cos(angle)]]) @ point")
     complete(nb, sol, skip=("rotate_point_2d",))
     hand_in("complete_other_way", nb, [P] * 5)
     hand_in("not_started", new(), [NI] * 5, {ex: "not implemented yet" for ex in EXERCISES})
@@ -129,7 +130,8 @@ def make_class(root: Path):
     hand_in("loops_in_check_catching_everything", nb, [P, P, P, T, T],
             {"nearest_rotation": "ran past the time limit", "polar_time": "not run"})
     nb = new(); complete(nb, sol)
-    nb.cells[cell_of(nb, "rigid_inverse")].source = "import os\nos._exit(1)\n\n" + nb.cells[cell_of(nb, "rigid_inverse")].source
+    k = cell_of(nb, "rigid_inverse")
+    nb.cells[k].source = "import os\nos._exit(1)\n\n" + nb.cells[k].source
     hand_in("kills_kernel_at_top", nb, [P, P, E, E, E], {ex: "the kernel died" for ex in EXERCISES[2:]})
     nb = new(); complete(nb, sol, skip=("nearest_rotation",)); fill(nb, "nearest_rotation", "import os\nos._exit(3)")
     hand_in("kills_kernel_in_check", nb, [P, P, P, E, E], {"nearest_rotation": "the kernel died in cell"})

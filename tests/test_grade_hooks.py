@@ -135,6 +135,7 @@ def test_nested_checker_calls_record_once(tmp_path):
 def test_helpers_imported_from_the_core_are_not_wrapped(tmp_path):
     proc = run_python("""
         from kinlab.exercises import yaw, _core
-        print(getattr(yaw.check_function, "_kinlab_graded", False), getattr(yaw.check_wash_clip, "_kinlab_graded", False))
+        print(getattr(yaw.check_function, "_kinlab_graded", False),
+              getattr(yaw.check_wash_clip, "_kinlab_graded", False))
     """, tmp_path, KINLAB_GRADING=str(tmp_path / "x.jsonl"))
     assert proc.stdout.split() == ["False", "True"], proc.stderr

@@ -231,7 +231,8 @@ def test_a_complete_file_does_not_warn_and_other_errors_are_not_called_truncatio
 @pytest.mark.parametrize("scale", [1e-320, 1e-200, 1e-150, 1.0, 1e150, 1e200, 1e307])
 def test_normalize_scales_before_squaring(scale):
     q = np.array([1.0, -2.0, 2.0, 4.0]) * scale
-    np.testing.assert_allclose(Q.normalize(q), np.array([1.0, -2.0, 2.0, 4.0]) / 5.0, rtol=1e-12 if scale > 1e-300 else 1e-3)
+    rtol = 1e-12 if scale > 1e-300 else 1e-3
+    np.testing.assert_allclose(Q.normalize(q), np.array([1.0, -2.0, 2.0, 4.0]) / 5.0, rtol=rtol)
     assert np.isclose(Q.norm(q), 5.0 * scale, rtol=1e-12 if scale > 1e-300 else 1e-3)
     np.testing.assert_allclose(R.matrix_from_quaternion(q, normalize=True),
                                R.matrix_from_quaternion(np.array([1.0, -2.0, 2.0, 4.0]) / 5.0), atol=1e-12)
@@ -409,7 +410,8 @@ def test_squad_and_piecewise_slerp_refuse_nonfinite_times(t):
         assert "q1" not in str(info.value)
 
 
-@pytest.mark.parametrize("t", [[0.0, 1.0, 1.0, 2.0], [0.0, 2.0, 1.0, 3.0], [3.0, 2.0, 1.0, 0.0], [0.0, np.nan, 2.0, 3.0]])
+@pytest.mark.parametrize("t", [[0.0, 1.0, 1.0, 2.0], [0.0, 2.0, 1.0, 3.0], [3.0, 2.0, 1.0, 0.0],
+                               [0.0, np.nan, 2.0, 3.0]])
 def test_angular_velocity_refuses_times_that_do_not_increase(t):
     q = R.quaternion_from_axis_angle([[0, 0, 1]] * 4, [0.0, 0.1, 0.2, 0.3])
     with pytest.raises(ValueError, match="strictly increasing"):

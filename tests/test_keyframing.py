@@ -49,7 +49,8 @@ def test_interpolate_keys_linear():
 def test_interpolate_keys_catmull_rom_smooth_through_keys():
     T = np.array([0.0, 1.0, 2.5, 3.0])
     V = np.array([[0.0], [2.0], [1.0], [3.0]])
-    f = lambda t: K.interpolate_keys(T, V, t, method="catmull-rom")
+    def f(t):
+        return K.interpolate_keys(T, V, t, method="catmull-rom")
     np.testing.assert_allclose(f(T), V, atol=1e-12)
     h = 1e-6
     for tk in T[1:-1]:

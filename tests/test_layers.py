@@ -193,7 +193,8 @@ def test_imports_are_at_the_top_unless_a_comment_says_why():
                      "`# optional: ...` on the line):\n" + "\n".join(bad))
 
 
-@pytest.mark.parametrize("rule", [test_no_module_imports_a_higher_layer, test_no_module_uses_another_modules_private_names])
+@pytest.mark.parametrize("rule", [test_no_module_imports_a_higher_layer,
+                                  test_no_module_uses_another_modules_private_names])
 def test_the_rules_catch_what_they_are_for(rule, monkeypatch, tmp_path):
     """Each rule fails on a module that breaks it (so a passing run means something)."""
     fake = PACKAGE / "transforms.py"

@@ -22,7 +22,8 @@ def toy():
         new_markdown_cell("**Exercise 1.**"),
         new_code_cell("def g(x):\n    ### BEGIN SOLUTION\n    return 2 * x\n    ### END SOLUTION"),
         new_code_cell("from kinlab.exercises import topic as ex\n\nex.check_g(g)"),
-        new_markdown_cell("Think: why?\n\n<!-- BEGIN SOLUTION -->\n*Instructor's answer:* because.\n<!-- END SOLUTION -->"),
+        new_markdown_cell("Think: why?\n\n<!-- BEGIN SOLUTION -->\n*Instructor's answer:* because.\n"
+                          "<!-- END SOLUTION -->"),
         new_code_cell("def h(x):\n    ### BEGIN SOLUTION\n    return x\n    ### END SOLUTION"),
         new_markdown_cell("a solution without a checker cell after it is not graded"),
         new_code_cell("print(h(1))"),

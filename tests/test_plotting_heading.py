@@ -108,4 +108,4 @@ def test_uses_your_skips_only_unfinished_work(capsys):
     assert "not implemented yet" in capsys.readouterr().out
     with pytest.raises(ZeroDivisionError):
         with nb.uses_your("Exercise 9"):
-            1 / 0
+            _ = 1 / 0

@@ -141,7 +141,8 @@ def test_animation(fk):
 
 def test_animation_trail_window_and_frozen_layout(fk):
     anim = kp.animate_skeleton(fk, frames=[0, 30, 60], trails=["ltoes"], follow=20.0, trail_window=0.1, ticks=False)
-    assert anim._fig.get_layout_engine() is None or type(anim._fig.get_layout_engine()).__name__ == "PlaceHolderLayoutEngine"
+    engine = anim._fig.get_layout_engine()
+    assert engine is None or type(engine).__name__ == "PlaceHolderLayoutEngine"
     anim._func(2)
     line = [ln for ln in anim._fig.axes[0].lines if ln.get_label() == "ltoes"][0]
     x, y, z = line.get_data_3d()

@@ -33,7 +33,7 @@ def test_derivation_matches_sympy_and_every_step_is_an_equality(a, b):
     assert sign * UNIT_SP[unit] == expected
     # every intermediate word has the same value (each step applies one valid rule)
     target = _word_value(1, a + b)
-    for s, word, why in d.steps:
+    for s, word, _why in d.steps:
         np.testing.assert_array_equal(_word_value(s, word), target)
     assert d.steps[0] == (1, a + b, "")
     assert all(why for _, _, why in d.steps[1:])

@@ -249,7 +249,8 @@ def execute(path, job_dir, *, cell_timeout=CELL_TIMEOUT, notebook_timeout=NOTEBO
                 except DeadKernelError:
                     entry.update(outcome="kernel died", error="the kernel died")
                     result.update(status="kernel died",
-                                  message=f"the kernel died in cell {i + 1} ({entry['first_line']}): it called os._exit, "
+                                  message=f"the kernel died in cell {i + 1} ({entry['first_line']}): "
+                                          "it called os._exit, "
                                           "crashed, or ran out of memory; the cells after it did not run")
                 entry["checks"] = list(range(before, n_records()))
                 save()
@@ -508,7 +509,8 @@ def grade(submissions, out_dir="build/grades", *, source="notebooks", notebooks=
     if check_time_limit:
         env["KINLAB_GRADING_TIME_LIMIT"] = str(check_time_limit)
     if lib:
-        env["PYTHONPATH"] = os.pathsep.join([str(Path(lib).resolve())] + [p for p in [os.environ.get("PYTHONPATH")] if p])
+        paths = [str(Path(lib).resolve())] + [p for p in [os.environ.get("PYTHONPATH")] if p]
+        env["PYTHONPATH"] = os.pathsep.join(paths)
     for sub in ("work", "feedback"):
         if (out_dir / sub).exists():
             shutil.rmtree(out_dir / sub)
