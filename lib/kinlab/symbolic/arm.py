@@ -37,7 +37,11 @@ __all__ = [
 def arm_symbols():
     """Real symbols of the arm: knobs ``Tx, Ty, u, v`` and points ``px, py, qx, qy, rx, ry``.
 
-    Returns a namespace with those attributes and the tuples ``T, p, q, r``.
+    Returns
+    -------
+    types.SimpleNamespace
+        Attributes ``Tx, Ty, u, v, px, py, qx, qy, rx, ry`` (real ``sympy.Symbol``) and
+        the tuples ``T = (Tx, Ty)``, ``p``, ``q``, ``r``.
     """
     Tx, Ty, u, v = sp.symbols("T_x T_y u v", real=True)
     px, py, qx, qy, rx, ry = sp.symbols("p_x p_y q_x q_y r_x r_y", real=True)
@@ -49,12 +53,34 @@ _S = arm_symbols()
 
 
 def point(x):
-    """The homogeneous column ``(x, y, 1)`` of a 2-D point."""
+    """The homogeneous column ``(x, y, 1)`` of a 2-D point.
+
+    Parameters
+    ----------
+    x : sequence of 2 sympy.Expr or float
+        The point ``(x, y)``.
+
+    Returns
+    -------
+    sympy.Matrix, shape (3, 1)
+        ``(x, y, 1)``.
+    """
     return sp.Matrix([x[0], x[1], 1])
 
 
 def rotation_2d_h(a):
-    """Homogeneous 2-D rotation ``R(a)`` (3x3)."""
+    """Homogeneous 2-D rotation ``R(a)`` (3x3).
+
+    Parameters
+    ----------
+    a : sympy.Expr or float
+        Angle in radians, counter-clockwise.
+
+    Returns
+    -------
+    sympy.Matrix, shape (3, 3)
+        The rotation about the origin in homogeneous coordinates.
+    """
     return homogeneous(rotation_2d(a))
 
 
@@ -63,7 +89,22 @@ def _neg(x):
 
 
 def upper_arm_matrix(T=None, u=None, p=None):
-    r""":math:`M_B = T(\mathbf T)\,R(u)\,T(-\mathbf p)` (symbols by default)."""
+    r""":math:`M_B = T(\mathbf T)\,R(u)\,T(-\mathbf p)` (symbols by default).
+
+    Parameters
+    ----------
+    T : sequence of 2 sympy.Expr or float, optional
+        Translation of the upper arm (shoulder position); symbols ``(T_x, T_y)`` if omitted.
+    u : sympy.Expr or float, optional
+        Shoulder angle in radians; symbol ``u`` if omitted.
+    p : sequence of 2 sympy.Expr or float, optional
+        Shoulder pivot in the upper arm B's coordinates; symbols ``(p_x, p_y)`` if omitted.
+
+    Returns
+    -------
+    sympy.Matrix, shape (3, 3)
+        The homogeneous matrix of the upper arm B (B's coordinates to world).
+    """
     T = _S.T if T is None else tuple(T)
     u = _S.u if u is None else u
     p = _S.p if p is None else tuple(p)
@@ -71,7 +112,22 @@ def upper_arm_matrix(T=None, u=None, p=None):
 
 
 def elbow_matrix(v=None, q=None, r=None):
-    r""":math:`T(\mathbf q)\,R(v)\,T(-\mathbf r)`: A placed in B's coordinates."""
+    r""":math:`T(\mathbf q)\,R(v)\,T(-\mathbf r)`: A placed in B's coordinates.
+
+    Parameters
+    ----------
+    v : sympy.Expr or float, optional
+        Elbow angle in radians; symbol ``v`` if omitted.
+    q : sequence of 2 sympy.Expr or float, optional
+        Elbow point in B's coordinates; symbols ``(q_x, q_y)`` if omitted.
+    r : sequence of 2 sympy.Expr or float, optional
+        Elbow point in the forearm A's coordinates; symbols ``(r_x, r_y)`` if omitted.
+
+    Returns
+    -------
+    sympy.Matrix, shape (3, 3)
+        The homogeneous matrix from the forearm A's coordinates to B's.
+    """
     v = _S.v if v is None else v
     q = _S.q if q is None else tuple(q)
     r = _S.r if r is None else tuple(r)
@@ -79,7 +135,28 @@ def elbow_matrix(v=None, q=None, r=None):
 
 
 def forearm_matrix(T=None, u=None, v=None, p=None, q=None, r=None):
-    r""":math:`M_A = M_B\,T(\mathbf q)\,R(v)\,T(-\mathbf r)` (symbols by default)."""
+    r""":math:`M_A = M_B\,T(\mathbf q)\,R(v)\,T(-\mathbf r)` (symbols by default).
+
+    Parameters
+    ----------
+    T : sequence of 2 sympy.Expr or float, optional
+        Translation of the upper arm (shoulder position); symbols ``(T_x, T_y)`` if omitted.
+    u : sympy.Expr or float, optional
+        Shoulder angle in radians; symbol ``u`` if omitted.
+    v : sympy.Expr or float, optional
+        Elbow angle in radians; symbol ``v`` if omitted.
+    p : sequence of 2 sympy.Expr or float, optional
+        Shoulder pivot in the upper arm B's coordinates; symbols ``(p_x, p_y)`` if omitted.
+    q : sequence of 2 sympy.Expr or float, optional
+        Elbow point in B's coordinates; symbols ``(q_x, q_y)`` if omitted.
+    r : sequence of 2 sympy.Expr or float, optional
+        Elbow point in the forearm A's coordinates; symbols ``(r_x, r_y)`` if omitted.
+
+    Returns
+    -------
+    sympy.Matrix, shape (3, 3)
+        The homogeneous matrix of the forearm A (A's coordinates to world).
+    """
     return upper_arm_matrix(T, u, p) * elbow_matrix(v, q, r)
 
 
@@ -88,6 +165,26 @@ def elbow_gap(T=None, u=None, v=None, p=None, q=None, r=None):
 
     ``kinlab.symbolic.is_zero_matrix(elbow_gap())`` is the proof that the elbow stays
     attached for every knob value.
+
+    Parameters
+    ----------
+    T : sequence of 2 sympy.Expr or float, optional
+        Translation of the upper arm (shoulder position); symbols ``(T_x, T_y)`` if omitted.
+    u : sympy.Expr or float, optional
+        Shoulder angle in radians; symbol ``u`` if omitted.
+    v : sympy.Expr or float, optional
+        Elbow angle in radians; symbol ``v`` if omitted.
+    p : sequence of 2 sympy.Expr or float, optional
+        Shoulder pivot in the upper arm B's coordinates; symbols ``(p_x, p_y)`` if omitted.
+    q : sequence of 2 sympy.Expr or float, optional
+        Elbow point in B's coordinates; symbols ``(q_x, q_y)`` if omitted.
+    r : sequence of 2 sympy.Expr or float, optional
+        Elbow point in the forearm A's coordinates; symbols ``(r_x, r_y)`` if omitted.
+
+    Returns
+    -------
+    sympy.Matrix, shape (3, 1)
+        :math:`M_A\mathbf r - M_B\mathbf q` in homogeneous coordinates (last entry 0).
     """
     r_ = _S.r if r is None else tuple(r)
     q_ = _S.q if q is None else tuple(q)
@@ -98,6 +195,28 @@ def step_matrices(T=None, u=None, v=None, p=None, q=None, r=None):
     """The seven construction steps as ``(label, matrix for A, matrix for B)``.
 
     Labels are LaTeX; the matrices are those of :func:`kinlab.arm.construction_steps`.
+
+    Parameters
+    ----------
+    T : sequence of 2 sympy.Expr or float, optional
+        Translation of the upper arm (shoulder position); symbols ``(T_x, T_y)`` if omitted.
+    u : sympy.Expr or float, optional
+        Shoulder angle in radians; symbol ``u`` if omitted.
+    v : sympy.Expr or float, optional
+        Elbow angle in radians; symbol ``v`` if omitted.
+    p : sequence of 2 sympy.Expr or float, optional
+        Shoulder pivot in the upper arm B's coordinates; symbols ``(p_x, p_y)`` if omitted.
+    q : sequence of 2 sympy.Expr or float, optional
+        Elbow point in B's coordinates; symbols ``(q_x, q_y)`` if omitted.
+    r : sequence of 2 sympy.Expr or float, optional
+        Elbow point in the forearm A's coordinates; symbols ``(r_x, r_y)`` if omitted.
+
+    Returns
+    -------
+    list of tuple (str, sympy.Matrix, sympy.Matrix)
+        Seven ``(label, M_A_step, M_B_step)``: the factor applied at that step to the forearm
+        A and to the upper arm B, each a 3x3 homogeneous ``sympy.Matrix``, in the order they
+        are applied (the first is the identity).
     """
     T = _S.T if T is None else tuple(T)
     u = _S.u if u is None else u
@@ -118,7 +237,14 @@ def step_matrices(T=None, u=None, v=None, p=None, q=None, r=None):
 
 
 def arm_point_values():
-    """``{px: ..., ..., ry: ...}``: the numeric points of :mod:`kinlab.arm` as exact rationals."""
+    """``{px: ..., ..., ry: ...}``: the numeric points of :mod:`kinlab.arm` as exact rationals.
+
+    Returns
+    -------
+    dict
+        ``{sympy.Symbol: sympy.Rational}`` for the six point symbols of :func:`arm_symbols`,
+        ready for ``Matrix.subs``.
+    """
     vals = {}
     for name in ("p", "q", "r"):
         pt = getattr(arm, name)
