@@ -74,7 +74,13 @@ _UNIT_INDEX = {u: n for n, u in enumerate(UNITS)}
 
 
 def hamilton_rules():
-    """Hamilton's rules as sympy equations in non-commuting symbols ``i, j, k`` (for display)."""
+    """Hamilton's rules as sympy equations in non-commuting symbols ``i, j, k`` (for display).
+
+    Returns
+    -------
+    list of sympy.Eq
+        ``i**2 = -1``, ``j**2 = -1``, ``k**2 = -1`` and ``i*j*k = -1``.
+    """
     i, j, k = sp.symbols("i j k", commutative=False)
     return [sp.Eq(i**2, -1), sp.Eq(j**2, -1), sp.Eq(k**2, -1), sp.Eq(i * j * k, -1)]
 
@@ -109,12 +115,24 @@ class Derivation:
 
     @property
     def result(self) -> Tuple[int, str]:
-        """``(sign, unit)`` with ``a b = sign * unit`` (``unit`` is ``"1"`` for a real)."""
+        """``(sign, unit)`` with ``a b = sign * unit`` (``unit`` is ``"1"`` for a real).
+
+        Returns
+        -------
+        tuple (int, str)
+            ``sign`` is +1 or -1, ``unit`` one of ``"1"``, ``"i"``, ``"j"``, ``"k"``.
+        """
         sign, word, _ = self.steps[-1]
         return sign, (word or "1")
 
     def latex(self) -> str:
-        """The chain as LaTeX (an ``aligned`` block, one step per line with its rule)."""
+        """The chain as LaTeX (an ``aligned`` block, one step per line with its rule).
+
+        Returns
+        -------
+        str
+            LaTeX source without surrounding ``$``.
+        """
         head = _word_latex(*self.steps[0][:2])
         rows = []
         for sign, word, why in self.steps[1:]:
@@ -156,12 +174,19 @@ def derive_unit_product(a, b, max_length=6):
     Parameters
     ----------
     a, b : {"i", "j", "k"}
-    max_length : int
+        The two units, left and right factor.
+    max_length : int, default 6
         Longest intermediate word searched.
 
     Returns
     -------
     Derivation
+        The shortest chain of words from ``a b`` to a signed unit (results are cached).
+
+    Raises
+    ------
+    ValueError
+        If ``a`` or ``b`` is not one of ``"i"``, ``"j"``, ``"k"``.
     """
     if a not in "ijk" or b not in "ijk" or len(a) != 1 or len(b) != 1:
         raise ValueError(f"derive_unit_product multiplies two of 'i', 'j', 'k'; got {a!r}, {b!r}")
@@ -203,12 +228,25 @@ def multiplication_table() -> Dict[Tuple[str, str], Tuple[int, str]]:
 
     The products of ``i, j, k`` come from :func:`derive_unit_product` (``1`` is the
     identity by definition).
+
+    Returns
+    -------
+    dict
+        16 entries ``{(a, b): (sign, c)}``, with ``a, b, c`` in :data:`UNITS` and ``sign``
+        +1 or -1 (a fresh copy; changing it does not change the table used by :class:`Quat`).
     """
     return dict(_table())
 
 
 def multiplication_table_matrix():
-    """The table as a 4x4 sympy matrix of non-commuting symbols (row ``a``, column ``b``: ``a b``)."""
+    """The table as a 4x4 sympy matrix of non-commuting symbols (row ``a``, column ``b``: ``a b``).
+
+    Returns
+    -------
+    sympy.Matrix, shape (4, 4)
+        Entry ``(r, c)`` is the product ``UNITS[r] UNITS[c]`` as ``±1`` or ``±i``, ``±j``,
+        ``±k`` (non-commuting ``sympy.Symbol``).
+    """
     sym = {"1": sp.Integer(1)}
     sym.update(zip("ijk", sp.symbols("i j k", commutative=False)))
     t = _table()
@@ -233,6 +271,17 @@ class Quat:
     mathematical equality.
 
     Displays as the lecture's ``[s, (x, y, z)]``.
+
+    Parameters
+    ----------
+    s, x, y, z : sympy.Expr or number, default 0
+        The components (``sympify``-ed): scalar part ``s`` and vector part ``(x, y, z)``,
+        in the order ``[s, x, y, z]``.
+
+    Attributes
+    ----------
+    components : tuple of 4 sympy.Expr
+        ``(s, x, y, z)``.
     """
 
     __slots__ = ("components",)
@@ -243,16 +292,34 @@ class Quat:
     # -- parts ---------------------------------------------------------------------
     @property
     def s(self):
-        """The scalar part."""
+        """The scalar part.
+
+        Returns
+        -------
+        sympy.Expr
+            ``s``.
+        """
         return self.components[0]
 
     @property
     def v(self):
-        """The vector part as a 3x1 sympy matrix."""
+        """The vector part as a 3x1 sympy matrix.
+
+        Returns
+        -------
+        sympy.Matrix, shape (3, 1)
+            ``(x, y, z)``.
+        """
         return sp.Matrix(self.components[1:])
 
     def as_matrix(self):
-        """The components ``[s, x, y, z]`` as a 4x1 sympy matrix."""
+        """The components ``[s, x, y, z]`` as a 4x1 sympy matrix.
+
+        Returns
+        -------
+        sympy.Matrix, shape (4, 1)
+            ``(s, x, y, z)``.
+        """
         return sp.Matrix(self.components)
 
     # -- arithmetic ----------------------------------------------------------------
@@ -300,48 +367,150 @@ class Quat:
 
     # -- the lecture's operations --------------------------------------------------
     def conjugate(self):
-        """:math:`\\bar q = [s, -v]`."""
+        """:math:`\\bar q = [s, -v]`.
+
+        Returns
+        -------
+        Quat
+            The conjugate.
+        """
         s, x, y, z = self.components
         return Quat(s, -x, -y, -z)
 
     def norm2(self):
-        """:math:`\\|q\\|^2 = s^2 + x^2 + y^2 + z^2`."""
+        """:math:`\\|q\\|^2 = s^2 + x^2 + y^2 + z^2`.
+
+        Returns
+        -------
+        sympy.Expr
+            The squared norm (unsimplified).
+        """
         return sum(c**2 for c in self.components)
 
     def norm(self):
-        """:math:`\\|q\\|`."""
+        """:math:`\\|q\\|`.
+
+        Returns
+        -------
+        sympy.Expr
+            ``sqrt(norm2())``.
+        """
         return sp.sqrt(self.norm2())
 
     def inverse(self):
-        """:math:`q^{-1} = \\bar q / \\|q\\|^2` (the lecture's ``(1/||q||)^2 [s, -v]``)."""
+        """:math:`q^{-1} = \\bar q / \\|q\\|^2` (the lecture's ``(1/||q||)^2 [s, -v]``).
+
+        Returns
+        -------
+        Quat
+            The inverse (valid for non-zero ``q``; no check is made).
+        """
         return self.conjugate() / self.norm2()
 
     def dot(self, other):
-        """Four-dimensional dot product ``p . q``."""
+        """Four-dimensional dot product ``p . q``.
+
+        Parameters
+        ----------
+        other : Quat or sympy.Expr or number
+            The other quaternion (a scalar ``a`` is read as ``[a, 0]``).
+
+        Returns
+        -------
+        sympy.Expr
+            :math:`s_1 s_2 + x_1 x_2 + y_1 y_2 + z_1 z_2`.
+        """
         return sum(a * b for a, b in zip(self.components, _as_quat(other).components))
 
     # -- sympy plumbing ------------------------------------------------------------
     def applyfunc(self, f):
+        """Apply ``f`` to each component.
+
+        Parameters
+        ----------
+        f : callable
+            Maps a sympy expression to a sympy expression.
+
+        Returns
+        -------
+        Quat
+            ``Quat(f(s), f(x), f(y), f(z))``.
+        """
         return Quat(*(f(c) for c in self.components))
 
     def expand(self, **kwargs):
+        """Component-wise ``sympy.expand``.
+
+        Parameters
+        ----------
+        **kwargs
+            Passed to ``sympy.expand`` (hints such as ``trig=True``).
+
+        Returns
+        -------
+        Quat
+            The expanded quaternion.
+        """
         return self.applyfunc(lambda c: sp.expand(c, **kwargs))
 
     def simplify(self):
+        """Component-wise ``sympy.simplify``.
+
+        Returns
+        -------
+        Quat
+            The simplified quaternion.
+        """
         return self.applyfunc(sp.simplify)
 
     def factor(self):
+        """Component-wise ``sympy.factor``.
+
+        Returns
+        -------
+        Quat
+            The factored quaternion.
+        """
         return self.applyfunc(sp.factor)
 
     def subs(self, *args, **kwargs):
+        """Component-wise ``subs``.
+
+        Parameters
+        ----------
+        *args, **kwargs
+            Passed to ``sympy.Expr.subs`` of each component (``old, new`` or a dict).
+
+        Returns
+        -------
+        Quat
+            The quaternion with the substitution made.
+        """
         return self.applyfunc(lambda c: c.subs(*args, **kwargs))
 
     def is_zero(self):
-        """True when every component simplifies to exactly 0."""
+        """True when every component simplifies to exactly 0.
+
+        Returns
+        -------
+        bool
+            False also when sympy cannot prove a component zero.
+        """
         return all(sp.simplify(sp.expand(c)) == 0 for c in self.components)
 
     def equals(self, other):
-        """Mathematical equality (the difference simplifies to 0)."""
+        """Mathematical equality (the difference simplifies to 0).
+
+        Parameters
+        ----------
+        other : Quat or sympy.Expr or number
+            The quaternion to compare with (a scalar ``a`` is read as ``[a, 0]``).
+
+        Returns
+        -------
+        bool
+            True if ``self - other`` :meth:`is_zero`.
+        """
         return (self - _as_quat(other)).is_zero()
 
     def __eq__(self, other):
@@ -351,6 +520,13 @@ class Quat:
         return hash(self.components)
 
     def latex(self):
+        """The lecture's notation ``[s, (x, y, z)]`` as LaTeX.
+
+        Returns
+        -------
+        str
+            LaTeX source without surrounding ``$``.
+        """
         s, x, y, z = (sp.latex(c) for c in self.components)
         return rf"\left[{s},\ \left({x},\ {y},\ {z}\right)\right]"
 
@@ -366,18 +542,64 @@ def _as_quat(x):
 
 
 def quaternion_symbols(suffix="", names=("s", "x", "y", "z"), real=True):
-    """A general quaternion of real symbols, e.g. ``quaternion_symbols("1")`` is ``[s1, (x1, y1, z1)]``."""
+    """A general quaternion of real symbols, e.g. ``quaternion_symbols("1")`` is ``[s1, (x1, y1, z1)]``.
+
+    Parameters
+    ----------
+    suffix : str, default ""
+        Appended to each name.
+    names : sequence of 4 str, default ("s", "x", "y", "z")
+        Names of the components ``[s, x, y, z]``.
+    real : bool, default True
+        Make the symbols real.
+
+    Returns
+    -------
+    Quat
+        A quaternion whose components are the four ``sympy.Symbol``.
+    """
     syms = sp.symbols(" ".join(f"{n}{suffix}" for n in names), real=real)
     return Quat(*syms)
 
 
 def vector_symbols(name="v", components=("x", "y", "z"), real=True):
-    """A 3x1 sympy matrix of real symbols ``name_x, name_y, name_z``."""
+    """A 3x1 sympy matrix of real symbols ``name_x, name_y, name_z``.
+
+    Parameters
+    ----------
+    name : str, default "v"
+        Base name of the symbols.
+    components : sequence of str, default ("x", "y", "z")
+        Subscripts, one symbol each.
+    real : bool, default True
+        Make the symbols real.
+
+    Returns
+    -------
+    sympy.Matrix, shape (len(components), 1)
+        The column of symbols ``name_c``.
+    """
     return sp.Matrix(sp.symbols(" ".join(f"{name}_{c}" for c in components), real=real))
 
 
 def pure(v):
-    """The pure quaternion ``[0, v]`` of a 3-vector (how the lecture writes a point)."""
+    """The pure quaternion ``[0, v]`` of a 3-vector (how the lecture writes a point).
+
+    Parameters
+    ----------
+    v : sequence of 3 sympy.Expr or number
+        The vector (a list, tuple or 3x1 ``sympy.Matrix``).
+
+    Returns
+    -------
+    Quat
+        ``[0, v]``.
+
+    Raises
+    ------
+    ValueError
+        If ``v`` does not have 3 components.
+    """
     v = list(v)
     if len(v) != 3:
         raise ValueError(f"pure needs a 3-vector, got {len(v)} components")
@@ -385,12 +607,34 @@ def pure(v):
 
 
 def dot3(u, v):
-    """Dot product of two 3-vectors (sympy)."""
+    """Dot product of two 3-vectors (sympy).
+
+    Parameters
+    ----------
+    u, v : sequence of 3 sympy.Expr or number
+        The vectors (lists, tuples or 3x1 ``sympy.Matrix``).
+
+    Returns
+    -------
+    sympy.Expr
+        :math:`u \\cdot v`.
+    """
     return sum(a * b for a, b in zip(u, v))
 
 
 def cross3(u, v):
-    """Cross product of two 3-vectors, as a 3x1 sympy matrix."""
+    """Cross product of two 3-vectors, as a 3x1 sympy matrix.
+
+    Parameters
+    ----------
+    u, v : sequence of 3 sympy.Expr or number
+        The vectors (lists, tuples or 3x1 ``sympy.Matrix``).
+
+    Returns
+    -------
+    sympy.Matrix, shape (3, 1)
+        :math:`u \\times v` (right-handed).
+    """
     u, v = list(u), list(v)
     return sp.Matrix([u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]])
 
@@ -400,6 +644,16 @@ def hamilton_product_formula(p, q):
 
     Written with dot and cross products, not with the unit table, so comparing it with
     ``p * q`` checks the slide.
+
+    Parameters
+    ----------
+    p, q : Quat or sympy.Expr or number
+        The left and right factor (a scalar ``a`` is read as ``[a, 0]``).
+
+    Returns
+    -------
+    Quat
+        The product ``p q`` by the lecture's formula.
     """
     p, q = _as_quat(p), _as_quat(q)
     v = p.s * q.v + q.s * p.v + cross3(p.v, q.v)
@@ -411,6 +665,23 @@ def quaternion_from_axis_angle(axis, angle):
 
     The axis is **not** normalised (that is the point of the unit-axis discussion):
     the result is a unit quaternion only when ``|axis| = 1``.
+
+    Parameters
+    ----------
+    axis : sequence of 3 sympy.Expr or number
+        The rotation axis ``n``, used as given.
+    angle : sympy.Expr or number
+        The angle :math:`\theta` in radians.
+
+    Returns
+    -------
+    Quat
+        :math:`[\cos\frac\theta2, \sin\frac\theta2\,n]`.
+
+    Raises
+    ------
+    ValueError
+        If ``axis`` does not have 3 components.
     """
     axis = list(axis)
     if len(axis) != 3:
@@ -420,7 +691,23 @@ def quaternion_from_axis_angle(axis, angle):
 
 
 def unit_constraint(q):
-    """Substitution ``{s**2: 1 - x**2 - y**2 - z**2}`` expressing ``|q| = 1`` (``q`` of symbols)."""
+    """Substitution ``{s**2: 1 - x**2 - y**2 - z**2}`` expressing ``|q| = 1`` (``q`` of symbols).
+
+    Parameters
+    ----------
+    q : Quat
+        A quaternion whose scalar part is a ``sympy.Symbol``.
+
+    Returns
+    -------
+    dict
+        ``{s**2: 1 - x**2 - y**2 - z**2}``, for ``Expr.subs``.
+
+    Raises
+    ------
+    ValueError
+        If the scalar part of ``q`` is not a symbol.
+    """
     s, x, y, z = q.components
     if not isinstance(s, sp.Symbol):
         raise ValueError("unit_constraint needs a quaternion whose scalar part is a symbol")
@@ -432,12 +719,25 @@ def rotate_vector(q, v, inverse="inverse"):
 
     Parameters
     ----------
-    q : Quat
+    q : Quat or sympy.Expr or number
+        The rotation quaternion (non-zero).
     v : sequence of 3 sympy expressions
+        The vector to rotate.
     inverse : {"inverse", "conjugate"}
         What to put on the right: :math:`q^{-1}` (the lecture, correct for any
         non-zero ``q``), or :math:`\bar q` (what formulas written for unit quaternions
         do; for non-unit ``q`` that also scales by :math:`\|q\|^2`).
+
+    Returns
+    -------
+    Quat
+        :math:`q\,[0, v]\,q^{-1}` (or with :math:`\bar q`), each component expanded and
+        put over a common denominator; the rotated vector is its vector part ``.v``.
+
+    Raises
+    ------
+    ValueError
+        If ``inverse`` is neither ``"inverse"`` nor ``"conjugate"``.
     """
     q = _as_quat(q)
     right = {"inverse": q.inverse, "conjugate": q.conjugate}.get(inverse)
@@ -452,6 +752,16 @@ def sandwich_matrix(q):
     Equal to :math:`\|q\|^2 R(q)`; quadratic in ``q``, so ``q`` and ``-q`` give the same
     matrix, and the homogeneous identity ``sandwich(q2 q1) = sandwich(q2) sandwich(q1)``
     holds for all quaternions.
+
+    Parameters
+    ----------
+    q : Quat or sympy.Expr or number
+        Any quaternion (need not be unit).
+
+    Returns
+    -------
+    sympy.Matrix, shape (3, 3)
+        The expanded matrix, for column vectors.
     """
     q = _as_quat(q)
     X, Y, Z = sp.symbols("_X _Y _Z", real=True)
@@ -476,7 +786,14 @@ def matrix_from_quaternion(q, unit=True):
 
     Returns
     -------
-    sympy.Matrix, 3x3, for column vectors (``v' = R v``).
+    sympy.Matrix, shape (3, 3)
+        The rotation matrix, for column vectors (``v' = R v``).
+
+    Raises
+    ------
+    ValueError
+        With ``unit=True``, if the scalar part of ``q`` is not a symbol
+        (:func:`unit_constraint`).
     """
     q = _as_quat(q)
     M = sandwich_matrix(q)
@@ -494,6 +811,16 @@ def handout_quaternion_matrix(q):
 
     for ``q = [s, a, b, c]``. It is the transpose of :func:`matrix_from_quaternion`, and
     entry (2, 3) (row 2, column 3, counting from 1) has ``2sc`` where ``2sa`` belongs.
+
+    Parameters
+    ----------
+    q : Quat or sympy.Expr or number
+        ``[s, a, b, c]``.
+
+    Returns
+    -------
+    sympy.Matrix, shape (3, 3)
+        The matrix as printed (typo included).
     """
     s, a, b, c = _as_quat(q).components
     return sp.Matrix([
@@ -504,16 +831,51 @@ def handout_quaternion_matrix(q):
 
 
 def slerp_weights(u, omega):
-    r"""The slerp weights :math:`\left(\frac{\sin((1-u)\Omega)}{\sin\Omega}, \frac{\sin(u\Omega)}{\sin\Omega}\right)`."""
+    r"""The slerp weights :math:`\left(\frac{\sin((1-u)\Omega)}{\sin\Omega}, \frac{\sin(u\Omega)}{\sin\Omega}\right)`.
+
+    Parameters
+    ----------
+    u : sympy.Expr or number
+        The interpolation parameter (0 at the start, 1 at the end).
+    omega : sympy.Expr or number
+        The angle :math:`\Omega` between the two quaternions (radians, in 4-D).
+
+    Returns
+    -------
+    tuple of 2 sympy.Expr
+        The weights of the start and of the end quaternion.
+    """
     u, omega = _sym(u), _sym(omega)
     return sp.sin((1 - u) * omega) / sp.sin(omega), sp.sin(u * omega) / sp.sin(omega)
 
 
 def to_sympy(q):
-    """The same quaternion as a ``sympy.algebras.Quaternion`` (for cross-checks)."""
+    """The same quaternion as a ``sympy.algebras.Quaternion`` (for cross-checks).
+
+    Parameters
+    ----------
+    q : Quat or sympy.Expr or number
+        The quaternion ``[s, x, y, z]``.
+
+    Returns
+    -------
+    sympy.algebras.Quaternion
+        ``Quaternion(s, x, y, z)``.
+    """
     return Quaternion(*_as_quat(q).components)
 
 
 def from_sympy(Q):
-    """A :class:`Quat` from a ``sympy.algebras.Quaternion``."""
+    """A :class:`Quat` from a ``sympy.algebras.Quaternion``.
+
+    Parameters
+    ----------
+    Q : sympy.algebras.Quaternion
+        The quaternion ``a + b i + c j + d k``.
+
+    Returns
+    -------
+    Quat
+        ``Quat(Q.a, Q.b, Q.c, Q.d)``.
+    """
     return Quat(Q.a, Q.b, Q.c, Q.d)
