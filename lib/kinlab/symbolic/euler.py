@@ -62,7 +62,13 @@ _UNIT = {"x": sp.Matrix([1, 0, 0]), "y": sp.Matrix([0, 1, 0]), "z": sp.Matrix([0
 
 
 def euler_symbols():
-    """The symbols ``(alpha, beta, gamma)`` (real) used when no angles are given."""
+    """The symbols ``(alpha, beta, gamma)`` (real) used when no angles are given.
+
+    Returns
+    -------
+    tuple of 3 sympy.Symbol
+        :data:`ALPHA`, :data:`BETA`, :data:`GAMMA`: the first, middle and third angle.
+    """
     return ALPHA, BETA, GAMMA
 
 
@@ -76,7 +82,25 @@ def _angles(angles):
 
 
 def elementary_matrix(axis, angle):
-    """``R_x``, ``R_y`` or ``R_z`` of ``angle`` for ``axis`` in ``'x', 'y', 'z'`` (any case)."""
+    """``R_x``, ``R_y`` or ``R_z`` of ``angle`` for ``axis`` in ``'x', 'y', 'z'`` (any case).
+
+    Parameters
+    ----------
+    axis : {"x", "y", "z", "X", "Y", "Z"}
+        The rotation axis.
+    angle : sympy.Expr or number
+        Angle in radians.
+
+    Returns
+    -------
+    sympy.Matrix, shape (3, 3)
+        The elementary rotation (column vectors, right-handed).
+
+    Raises
+    ------
+    ValueError
+        If ``axis`` is not one of x, y, z.
+    """
     try:
         return _ELEMENTARY[axis.lower()](angle)
     except (KeyError, AttributeError):
@@ -89,6 +113,27 @@ def euler_factors(seq, angles=None):
     ``euler_matrix(seq) == R_{axis0}(angle0) R_{axis1}(angle1) R_{axis2}(angle2)``.
     For moving axes the factors are in the written order; for fixed axes reversed.
 
+    Parameters
+    ----------
+    seq : str
+        One of the 24 conventions, ``"xyz"`` (fixed axes) ... ``"ZXZ"`` (moving axes); see
+        the module docstring.
+    angles : sequence of 3 sympy.Expr or number, optional
+        ``(a, b, c)`` in the written order, radians; default the symbols
+        ``alpha, beta, gamma``.
+
+    Returns
+    -------
+    list of 3 tuple (str, sympy.Expr)
+        ``(axis, angle)`` of each factor, left to right, ``axis`` in lower case.
+
+    Raises
+    ------
+    ValueError
+        If ``seq`` is not a valid convention or ``angles`` does not have 3 entries.
+
+    Examples
+    --------
     >>> euler_factors("xyz")
     [('z', gamma), ('y', beta), ('x', alpha)]
     >>> euler_factors("XYZ")
@@ -106,14 +151,16 @@ def euler_matrix(seq, angles=None):
     Parameters
     ----------
     seq : str
-        ``"xyz"`` (fixed axes) ... ``"ZXZ"`` (moving axes); see the module docstring.
-    angles : sequence of 3 sympy expressions or numbers, optional
-        ``(a, b, c)`` in the written order; default the symbols ``alpha, beta, gamma``.
+        One of the 24 conventions, ``"xyz"`` (fixed axes) ... ``"ZXZ"`` (moving axes); see
+        the module docstring.
+    angles : sequence of 3 sympy.Expr or number, optional
+        ``(a, b, c)`` in the written order, radians; default the symbols
+        ``alpha, beta, gamma``.
 
     Returns
     -------
-    sympy.Matrix (3x3)
-        Equal to :func:`kinlab.rotations.matrix_from_euler` entry by entry.
+    sympy.Matrix, shape (3, 3)
+        Equal to :func:`kinlab.rotations.matrix_from_euler` entry by entry (column vectors).
     """
     M = sp.eye(3)
     for axis, ang in euler_factors(seq, angles):
@@ -122,7 +169,19 @@ def euler_matrix(seq, angles=None):
 
 
 def gimbal_lock_values(seq):
-    """The middle angles at which ``seq`` locks: ``(-pi/2, pi/2)`` or, for proper Euler, ``(0, pi)``."""
+    """The middle angles at which ``seq`` locks: ``(-pi/2, pi/2)`` or, for proper Euler, ``(0, pi)``.
+
+    Parameters
+    ----------
+    seq : str
+        One of the 24 conventions, ``"xyz"`` (fixed axes) ... ``"ZXZ"`` (moving axes); see
+        the module docstring.
+
+    Returns
+    -------
+    tuple of 2 sympy.Expr
+        The two lock values of the middle angle (radians), the positive one second.
+    """
     _, _, proper = parse_euler_sequence(seq)
     return (sp.S(0), sp.pi) if proper else (-sp.pi / 2, sp.pi / 2)
 
@@ -134,6 +193,7 @@ class GimbalLock:
     Attributes
     ----------
     seq : str
+        The convention.
     middle : sympy expression
         The middle angle at the lock.
     matrix : sympy.Matrix
@@ -147,6 +207,7 @@ class GimbalLock:
     outer_axis : str
         Axis of the left-most factor (``'x'``, ``'y'``, ``'z'``).
     middle_axis : str
+        Axis of the middle factor.
     factored : sympy.Matrix
         ``R_outer(combination) R_middle(middle)``; equal to :attr:`matrix`.
     factored_latex : str
@@ -164,7 +225,13 @@ class GimbalLock:
     factored_latex: str
 
     def is_equal(self):
-        """True when ``matrix - factored`` simplifies to 0 (a symbolic proof)."""
+        """True when ``matrix - factored`` simplifies to 0 (a symbolic proof).
+
+        Returns
+        -------
+        bool
+            False also when sympy cannot show the difference is zero.
+        """
         D = (self.matrix - self.factored).applyfunc(lambda e: sp.simplify(sp.expand_trig(e)))
         return all(e == 0 for e in D)
 
@@ -181,12 +248,14 @@ def gimbal_lock(seq, middle=None, angles=None, simplify=True):
         or ``pi`` (proper Euler).
     angles : (a, c) symbols, optional
         The first and third angle (default ``alpha, gamma``).
-    simplify : bool
+    simplify : bool, default True
         Simplify the entries of :attr:`GimbalLock.matrix` (``trigsimp``).
 
     Returns
     -------
     GimbalLock
+        The locked matrix, the surviving combination of the outer angles and the
+        factorisation.
 
     Raises
     ------
@@ -234,6 +303,25 @@ def entry_jacobian(seq, angles=None):
 
     Rows are the entries of the matrix row by row (``M[0,0], M[0,1], ..., M[2,2]``),
     columns the written angles. Its rank is 3 away from gimbal lock and 2 at the lock.
+
+    Parameters
+    ----------
+    seq : str
+        One of the 24 conventions, ``"xyz"`` (fixed axes) ... ``"ZXZ"`` (moving axes); see
+        the module docstring.
+    angles : sequence of 3 sympy.Symbol, optional
+        ``(a, b, c)`` in the written order; default ``alpha, beta, gamma``. They must be
+        symbols (the result is differentiated by them).
+
+    Returns
+    -------
+    sympy.Matrix, shape (9, 3)
+        The Jacobian.
+
+    Raises
+    ------
+    ValueError
+        If ``angles`` are not three symbols.
     """
     a = _angles(angles)
     if not all(isinstance(x, sp.Symbol) for x in a):
@@ -245,12 +333,36 @@ def entry_jacobian_function(seq):
     """A vectorised NumPy function ``f(a, b, c) -> (..., 9, 3)`` of :func:`entry_jacobian`.
 
     The angles broadcast against each other (radians).
+
+    Parameters
+    ----------
+    seq : str
+        One of the 24 conventions, ``"xyz"`` (fixed axes) ... ``"ZXZ"`` (moving axes); see
+        the module docstring.
+
+    Returns
+    -------
+    callable
+        ``jac(a, b, c)`` taking array_like angles of broadcastable shapes ``(...)`` and
+        returning an ndarray, shape (..., 9, 3).
     """
     a, b, c = euler_symbols()
     J = entry_jacobian(seq, (a, b, c))
     f = sp.lambdify((a, b, c), list(J), modules="numpy")
 
     def jac(a_, b_, c_):
+        """Entry Jacobian at angles ``(a_, b_, c_)`` (radians).
+
+        Parameters
+        ----------
+        a_, b_, c_ : array_like, shape (...)
+            The three written angles, broadcast against each other.
+
+        Returns
+        -------
+        ndarray, shape (..., 9, 3)
+            The Jacobian at each angle triple.
+        """
         a_, b_, c_ = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (a_, b_, c_)))
         vals = [np.broadcast_to(np.asarray(v, dtype=float), a_.shape) for v in f(a_, b_, c_)]
         return np.stack(vals, axis=-1).reshape(a_.shape + (9, 3))
@@ -260,7 +372,18 @@ def entry_jacobian_function(seq):
 
 
 def vee(W):
-    """The vector ``w`` of a skew-symmetric matrix ``W = [w]_x`` (sympy 3x1)."""
+    """The vector ``w`` of a skew-symmetric matrix ``W = [w]_x`` (sympy 3x1).
+
+    Parameters
+    ----------
+    W : sympy.Matrix, shape (3, 3)
+        A skew-symmetric matrix (not checked; entries ``W[2, 1], W[0, 2], W[1, 0]`` are read).
+
+    Returns
+    -------
+    sympy.Matrix, shape (3, 1)
+        ``w`` with ``W v = w x v``.
+    """
     return sp.Matrix([W[2, 1], W[0, 2], W[1, 0]])
 
 
@@ -281,12 +404,23 @@ def angular_velocity_jacobian(seq, frame="world", angles=None):
     Parameters
     ----------
     seq : str
-    frame : {"world", "body"}
-    angles : three symbols, optional
+        One of the 24 conventions, ``"xyz"`` (fixed axes) ... ``"ZXZ"`` (moving axes); see
+        the module docstring.
+    frame : {"world", "body"}, default "world"
+        Express :math:`\omega` in world (fixed) or body (moving) coordinates.
+    angles : sequence of 3 sympy.Expr or number, optional
+        ``(a, b, c)`` in the written order, radians; default the symbols
+        ``alpha, beta, gamma``.
 
     Returns
     -------
-    sympy.Matrix (3x3)
+    sympy.Matrix, shape (3, 3)
+        ``J``; columns in the written order (a, b, c).
+
+    Raises
+    ------
+    ValueError
+        If ``frame`` is neither ``"world"`` nor ``"body"``.
     """
     if frame not in ("world", "body"):
         raise ValueError(f"frame must be 'world' or 'body', got {frame!r}")
@@ -313,6 +447,27 @@ def angular_velocity_jacobian_derived(seq, frame="world", angles=None):
     :math:`\mathrm{vee}(M^\mathsf{T}\partial_i M)` (body), simplified.
 
     Slower than :func:`angular_velocity_jacobian`; used to check it.
+
+    Parameters
+    ----------
+    seq : str
+        One of the 24 conventions, ``"xyz"`` (fixed axes) ... ``"ZXZ"`` (moving axes); see
+        the module docstring.
+    frame : {"world", "body"}, default "world"
+        Express :math:`\omega` in world (fixed) or body (moving) coordinates.
+    angles : sequence of 3 sympy.Symbol, optional
+        ``(a, b, c)`` in the written order; default ``alpha, beta, gamma``. They must be
+        symbols (the result is differentiated by them).
+
+    Returns
+    -------
+    sympy.Matrix, shape (3, 3)
+        ``J``; columns in the written order (a, b, c).
+
+    Raises
+    ------
+    ValueError
+        If ``frame`` is neither ``"world"`` nor ``"body"``.
     """
     if frame not in ("world", "body"):
         raise ValueError(f"frame must be 'world' or 'body', got {frame!r}")
@@ -331,5 +486,21 @@ def jacobian_determinant(seq, frame="world", angles=None):
 
     It is :math:`\pm\cos b` for Tait-Bryan orders and :math:`\pm\sin b` for proper Euler
     orders: zero exactly at the gimbal locks. (Same in both frames: ``det M = 1``.)
+
+    Parameters
+    ----------
+    seq : str
+        One of the 24 conventions, ``"xyz"`` (fixed axes) ... ``"ZXZ"`` (moving axes); see
+        the module docstring.
+    frame : {"world", "body"}, default "world"
+        Express :math:`\omega` in world (fixed) or body (moving) coordinates.
+    angles : sequence of 3 sympy.Expr or number, optional
+        ``(a, b, c)`` in the written order, radians; default the symbols
+        ``alpha, beta, gamma``.
+
+    Returns
+    -------
+    sympy.Expr
+        The simplified determinant.
     """
     return sp.trigsimp(sp.simplify(angular_velocity_jacobian(seq, frame, angles).det()))
