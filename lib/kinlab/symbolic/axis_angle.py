@@ -39,7 +39,17 @@ V1, V2, V3 = sp.symbols("v_1 v_2 v_3", real=True)
 
 
 def axis_angle_symbols():
-    """``(n, theta, v)``: a symbolic axis ``n = (n_1, n_2, n_3)``, angle, and vector ``v``."""
+    """``(n, theta, v)``: a symbolic axis ``n = (n_1, n_2, n_3)``, angle, and vector ``v``.
+
+    Returns
+    -------
+    n : sympy.Matrix, shape (3, 1)
+        The real symbols ``n_1, n_2, n_3``.
+    theta : sympy.Symbol
+        The real symbol ``theta``.
+    v : sympy.Matrix, shape (3, 1)
+        The real symbols ``v_1, v_2, v_3``.
+    """
     return sp.Matrix([N1, N2, N3]), THETA, sp.Matrix([V1, V2, V3])
 
 
@@ -51,7 +61,23 @@ def _vec(x, name):
 
 
 def cross_matrix(n):
-    r"""The skew matrix :math:`[n]_\times` with :math:`[n]_\times v = n \times v`."""
+    r"""The skew matrix :math:`[n]_\times` with :math:`[n]_\times v = n \times v`.
+
+    Parameters
+    ----------
+    n : sequence of 3 sympy.Expr or number
+        The vector (list, tuple or 3x1 ``sympy.Matrix``).
+
+    Returns
+    -------
+    sympy.Matrix, shape (3, 3)
+        ``[[0, -n3, n2], [n3, 0, -n1], [-n2, n1, 0]]``.
+
+    Raises
+    ------
+    ValueError
+        If ``n`` does not have 3 components.
+    """
     n = _vec(n, "n")
     return sp.Matrix([[0, -n[2], n[1]], [n[2], 0, -n[0]], [-n[1], n[0], 0]])
 
@@ -59,11 +85,28 @@ def cross_matrix(n):
 def rodrigues_steps(n=None, theta=None, v=None):
     """The derivation's intermediate vectors, for display.
 
+    The formulas assume a unit axis; ``n`` is used as given.
+
+    Parameters
+    ----------
+    n : sequence of 3 sympy.Expr or number, optional
+        The axis (default the symbols ``n_1, n_2, n_3``); used as given, not normalised.
+    theta : sympy.Expr or number, optional
+        The angle in radians (default the symbol ``theta``).
+    v : sequence of 3 sympy.Expr or number, optional
+        The vector to rotate (default the symbols ``v_1, v_2, v_3``).
+
     Returns
     -------
     dict
         ``parallel`` (:math:`v_\\parallel`), ``perpendicular`` (:math:`v_\\perp`),
-        ``side`` (:math:`n \\times v`), ``rotated`` (:math:`v'`).
+        ``side`` (:math:`n \\times v`), ``rotated`` (:math:`v'`), each a
+        ``sympy.Matrix``, shape (3, 1).
+
+    Raises
+    ------
+    ValueError
+        If ``n`` or ``v`` does not have 3 components.
     """
     n0, t0, v0 = axis_angle_symbols()
     n = n0 if n is None else _vec(n, "n")
@@ -77,7 +120,22 @@ def rodrigues_steps(n=None, theta=None, v=None):
 
 
 def rodrigues_rotate(v, n=None, theta=None):
-    r""":math:`v' = n(n\cdot v) + \cos\theta\,(v - n(n\cdot v)) + \sin\theta\,n\times v` (unit ``n``)."""
+    r""":math:`v' = n(n\cdot v) + \cos\theta\,(v - n(n\cdot v)) + \sin\theta\,n\times v` (unit ``n``).
+
+    Parameters
+    ----------
+    v : sequence of 3 sympy.Expr or number, or None
+        The vector to rotate (``None``: the symbols ``v_1, v_2, v_3``).
+    n : sequence of 3 sympy.Expr or number, optional
+        The axis (default the symbols ``n_1, n_2, n_3``); used as given, not normalised.
+    theta : sympy.Expr or number, optional
+        The angle in radians (default the symbol ``theta``).
+
+    Returns
+    -------
+    sympy.Matrix, shape (3, 1)
+        The rotated vector :math:`v'` (unexpanded).
+    """
     return rodrigues_steps(n, theta, v)["rotated"]
 
 
@@ -86,6 +144,18 @@ def rodrigues_from_decomposition(n=None, theta=None):
 
     Equals :math:`\cos\theta I + \sin\theta[n]_\times + (1-\cos\theta) n n^\mathsf{T}`
     (entries expanded).
+
+    Parameters
+    ----------
+    n : sequence of 3 sympy.Expr or number, optional
+        The axis (default the symbols ``n_1, n_2, n_3``); used as given, not normalised.
+    theta : sympy.Expr or number, optional
+        The angle in radians (default the symbol ``theta``).
+
+    Returns
+    -------
+    sympy.Matrix, shape (3, 3)
+        The matrix, for column vectors.
     """
     _, _, v = axis_angle_symbols()
     rotated = rodrigues_steps(n, theta, v)["rotated"]
@@ -100,14 +170,21 @@ def rodrigues_matrix(n=None, theta=None, form="skew"):
     n : 3 sympy expressions or numbers, optional
         The axis (default the symbols ``n_1, n_2, n_3``); not normalised here.
     theta : sympy expression, optional
-    form : {"skew", "projector"}
+        The angle in radians (default the symbol ``theta``).
+    form : {"skew", "projector"}, default "skew"
         ``"skew"``: :math:`I + \sin\theta K + (1-\cos\theta)K^2` with :math:`K = [n]_\times`;
         ``"projector"``: :math:`\cos\theta I + \sin\theta K + (1-\cos\theta) n n^\mathsf{T}`.
         Equal when :math:`|n| = 1`.
 
     Returns
     -------
-    sympy.Matrix (3x3)
+    sympy.Matrix, shape (3, 3)
+        The matrix, for column vectors.
+
+    Raises
+    ------
+    ValueError
+        If ``form`` is unknown or ``n`` does not have 3 components.
     """
     n0, t0, _ = axis_angle_symbols()
     n = n0 if n is None else _vec(n, "n")
@@ -126,6 +203,24 @@ def reduce_unit_axis(expr, n=None):
     Works entry-wise on matrices. The result is a canonical form for polynomials in
     ``n`` (with any coefficients) modulo the unit constraint, once every power of
     :math:`n_3` is reduced to 0 or 1.
+
+    Parameters
+    ----------
+    expr : sympy.Expr or sympy.Matrix
+        A polynomial in the components of ``n`` (coefficients may be any expressions).
+    n : sequence of 3 sympy.Expr, optional
+        The axis (default the symbols ``n_1, n_2, n_3``); its third component must be a
+        symbol.
+
+    Returns
+    -------
+    sympy.Expr or sympy.Matrix
+        The reduced, expanded expression (a matrix of the same shape for a matrix).
+
+    Raises
+    ------
+    ValueError
+        If the third component of ``n`` is not a symbol.
     """
     n = axis_angle_symbols()[0] if n is None else _vec(n, "n")
     n1, n2, n3 = n
@@ -133,6 +228,18 @@ def reduce_unit_axis(expr, n=None):
         raise ValueError("reduce_unit_axis needs a symbolic third component")
 
     def red(e):
+        """Reduce one scalar expression ``e`` (expand, then lower the powers of ``n3``).
+
+        Parameters
+        ----------
+        e : sympy.Expr
+            A polynomial in ``n3``.
+
+        Returns
+        -------
+        sympy.Expr
+            The expanded reduced form.
+        """
         e = sp.expand(e)
         p = sp.Poly(e, n3)
         out = 0
@@ -146,7 +253,21 @@ def reduce_unit_axis(expr, n=None):
 
 
 def is_zero_for_unit_axis(expr, n=None):
-    """True when ``expr`` (scalar or matrix) is 0 for every unit axis ``n`` (a symbolic proof)."""
+    """True when ``expr`` (scalar or matrix) is 0 for every unit axis ``n`` (a symbolic proof).
+
+    Parameters
+    ----------
+    expr : sympy.Expr or sympy.Matrix
+        A polynomial in the components of ``n``.
+    n : sequence of 3 sympy.Expr, optional
+        The axis, as for :func:`reduce_unit_axis`.
+
+    Returns
+    -------
+    bool
+        True if every entry reduces (:func:`reduce_unit_axis`) and simplifies to 0;
+        False also when sympy cannot show it.
+    """
     r = reduce_unit_axis(expr, n)
     entries = list(r) if isinstance(r, sp.MatrixBase) else [r]
     return all(sp.simplify(e) == 0 for e in entries)
