@@ -92,7 +92,8 @@ def operation_counts(exprs: Iterable, cse=True) -> Counter:
     Parameters
     ----------
     exprs : iterable of sympy expressions (or a sympy Matrix)
-    cse : bool
+        The expressions, evaluated together (so shared subexpressions count once).
+    cse : bool, default True
         Share common subexpressions first (each ``sin(a)`` or ``2*x*y`` computed once).
 
     Returns
@@ -124,13 +125,36 @@ _ORDER = ["mul", "add", "div", "sqrt"]
 
 
 def format_counts(c: Dict[str, int]) -> str:
-    """``"16 mul + 12 add + 1 sqrt"``: the counts in a fixed order (functions last)."""
+    """``"16 mul + 12 add + 1 sqrt"``: the counts in a fixed order (functions last).
+
+    Parameters
+    ----------
+    c : mapping of str to int
+        Counts as returned by :func:`operation_counts`; zero counts are left out.
+
+    Returns
+    -------
+    str
+        ``mul``, ``add``, ``div``, ``sqrt`` in that order, then the function names
+        alphabetically; ``"0"`` when nothing is counted.
+    """
     keys = [k for k in _ORDER if c.get(k)] + sorted(k for k in c if k not in _ORDER and c[k])
     return " + ".join(f"{c[k]} {k}" for k in keys) if keys else "0"
 
 
 def total_counts(*counters) -> Counter:
-    """The sum of several counts (an operation done as several steps)."""
+    """The sum of several counts (an operation done as several steps).
+
+    Parameters
+    ----------
+    *counters : mapping of str to int
+        Counts as returned by :func:`operation_counts`.
+
+    Returns
+    -------
+    collections.Counter
+        The key-wise sum.
+    """
     out = Counter()
     for c in counters:
         out.update(c)
@@ -281,6 +305,13 @@ def operation_expressions() -> Dict[str, Dict[str, List]]:
     matrices first"); matrices are interpolated through quaternions. Euler angles
     "interpolate" by lerping the angles, which is cheap but follows the wrong path
     (notebook 05).
+
+    Returns
+    -------
+    dict
+        ``{operation: {representation: parts}}`` with the keys of :data:`OPERATIONS` and
+        :data:`REPRESENTATIONS`; ``parts`` is a list of programs, a program a list of
+        steps, a step a list of ``sympy.Expr`` (an empty list: nothing to do).
     """
     A, B = _mat("a"), _mat("b")
     v = _vec("v")
@@ -327,16 +358,42 @@ def operation_expressions() -> Dict[str, Dict[str, List]]:
 
 
 def program_counts(parts) -> Counter:
-    """Total operation counts of a list of programs (see :func:`operation_expressions`)."""
+    """Total operation counts of a list of programs (see :func:`operation_expressions`).
+
+    Parameters
+    ----------
+    parts : list of programs
+        Each program a list of steps, each step a list of sympy expressions. Steps are
+        counted without ``cse`` (their intermediate results are already symbols).
+
+    Returns
+    -------
+    collections.Counter
+        The summed counts of every step of every program.
+    """
     return total_counts(*(operation_counts(step, cse=False) for prog in parts for step in prog))
 
 
 def cost_table(stored=None):
     """Rows ``[operation, matrix, quaternion, Euler (xyz), axis-angle]`` of formatted counts.
 
-    A part count in brackets says how many separate programs (conversions) the
-    operation needs. ``stored`` (mapping representation -> numbers per rotation, which
-    the notebook measures from kinlab's arrays) adds a row ``"numbers stored"``.
+    A part count in parentheses, ``"(3 parts)"``, says how many separate programs
+    (conversions) the operation needs. ``stored`` (mapping representation -> numbers per
+    rotation, which the notebook measures from kinlab's arrays) adds a row
+    ``"numbers stored"``.
+
+    Parameters
+    ----------
+    stored : mapping of str to int, optional
+        Numbers stored per rotation for each of :data:`REPRESENTATIONS` (every one must
+        be a key).
+
+    Returns
+    -------
+    list of list of str
+        One row per operation of :data:`OPERATIONS` (then ``"numbers stored"`` if
+        ``stored`` is given): the operation name, then one formatted count (or
+        ``"nothing to do"``) per representation.
     """
     exprs = operation_expressions()
     rows = []
