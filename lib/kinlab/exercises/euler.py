@@ -66,7 +66,23 @@ check_euler_to_matrix = make_checker(
 
 
 def lock_values(seq):
-    """The middle angles (radians) where ``seq`` locks: ``(-pi/2, pi/2)`` or ``(0, pi)``."""
+    """The middle angles (radians) where ``seq`` locks: ``(-pi/2, pi/2)`` or ``(0, pi)``.
+
+    Parameters
+    ----------
+    seq : str
+        One of the 24 Euler conventions (:data:`kinlab.rotations.EULER_SEQUENCES`).
+
+    Returns
+    -------
+    tuple of 2 float
+        ``(0, pi)`` for proper Euler orders (first axis = third), else ``(-pi/2, pi/2)``.
+
+    Raises
+    ------
+    ValueError
+        If ``seq`` is not a valid convention.
+    """
     _, _, proper = parse_euler_sequence(seq)
     return (0.0, np.pi) if proper else (-np.pi / 2, np.pi / 2)
 
