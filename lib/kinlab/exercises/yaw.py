@@ -176,7 +176,29 @@ def _heading_cases():
 
 
 def check_heading_of(heading_of):
-    """Check ``heading_of(M) -> psi`` (radians) for a root rotation ``M (3, 3)`` or a stack ``(..., 3, 3)``."""
+    """Check ``heading_of(M) -> psi`` (radians) for a root rotation ``M (3, 3)`` or a stack ``(..., 3, 3)``.
+
+    No reference answer: ``psi`` is right when :math:`R_y(-\\psi) M` has a forward axis
+    (its third column) with no sideways part, pointing ahead (x = 0, z > 0). Any angle
+    equal modulo 2 pi passes. Cases: pure turns, the AMC numbers (180, 30, 180), rolled
+    and pitched roots, frames of the bundled CMU clips, a stack and random rotations.
+
+    Parameters
+    ----------
+    heading_of : callable
+        The student's function ``heading_of(M)``: ``M`` an ndarray, shape (3, 3) or
+        (..., 3, 3), a root rotation (column vectors, y up); it must return the heading
+        in radians, a float for one matrix or an ndarray, shape (...), for a stack. It
+        may not call kinlab's own heading functions.
+
+    Returns
+    -------
+    CheckResult
+        Truthy when every case passed; prints as the verdict: a pass line, or the first
+        failing case with what is wrong and a hint. ``status`` is ``"passed"``,
+        ``"failed"``, ``"error"``, ``"timed out"`` or ``"not implemented"``. A wrong,
+        raising or looping function gives a result that is not passed, never an exception.
+    """
     return check_function(heading_of, None, _heading_cases(), name="heading_of", arg_names=["M"],
                           verify=lambda case, got: _heading_property(case.args[0], got),
                           hints=_heading_hints,
@@ -264,7 +286,28 @@ def _yrp_cases():
 
 
 def check_yaw_roll_pitch(yaw_roll_pitch):
-    """Check ``yaw_roll_pitch(M) -> (yaw, roll, pitch)`` with ``M = R_y(yaw) R_z(roll) R_x(pitch)``."""
+    """Check ``yaw_roll_pitch(M) -> (yaw, roll, pitch)`` with ``M = R_y(yaw) R_z(roll) R_x(pitch)``.
+
+    No reference answer: the angles are right when they rebuild ``M`` (to 1e-8) and
+    ``roll`` is in [-pi/2, pi/2]. Cases include the lock (roll exactly +-90 deg, where any
+    yaw and pitch that rebuild ``M`` pass), a point 1e-4 deg from it, a stack of frames
+    of a real run and random rotations.
+
+    Parameters
+    ----------
+    yaw_roll_pitch : callable
+        The student's function ``yaw_roll_pitch(M)``: ``M`` an ndarray, shape (3, 3) or
+        (..., 3, 3); it must return the three angles ``(yaw, roll, pitch)`` in radians,
+        each a float or an ndarray, shape (...) (``M``'s leading shape).
+
+    Returns
+    -------
+    CheckResult
+        Truthy when every case passed; prints as the verdict: a pass line, or the first
+        failing case with what is wrong and a hint. ``status`` is ``"passed"``,
+        ``"failed"``, ``"error"``, ``"timed out"`` or ``"not implemented"``. A wrong,
+        raising or looping function gives a result that is not passed, never an exception.
+    """
     return check_function(yaw_roll_pitch, None, _yrp_cases(), name="yaw_roll_pitch", arg_names=["M"],
                           verify=_yrp_verify, hints=_yrp_hints,
                           hint="write out R_y(yaw) R_z(roll) R_x(pitch) (sympy helps) and find entries that hold "
@@ -369,7 +412,31 @@ def _call_wash(wash_clip, motion, where):
 
 
 def check_wash_clip(wash_clip):
-    """Check ``wash_clip(motion) -> WashedMotion`` on real and synthetic clips, moved and turned."""
+    """Check ``wash_clip(motion) -> WashedMotion`` on real and synthetic clips, moved and turned.
+
+    No reference answer: the washed clip must explain the clip (see the module
+    docstring: ``rest`` takes only a turn about +y off the root rotation, ``start_yaw``
+    and ``start_xz`` are the first frame's, ``height`` the root's world y, ``delta_yaw``
+    the turns wrapped to (-pi, pi], ``delta_xz`` the floor steps in the previous frame's
+    heading frame), and washing the clip turned by 120 deg and shifted must give the same
+    deltas, heights and rest.
+
+    Parameters
+    ----------
+    wash_clip : callable
+        The student's function ``wash_clip(motion)``: ``motion`` a
+        :class:`kinlab.mocap.Motion`; it must return a
+        :class:`kinlab.heading.WashedMotion` of it (angles in radians, lengths in the
+        clip's raw ASF units).
+
+    Returns
+    -------
+    CheckResult
+        Truthy when every case passed; prints as the verdict: a pass line, or the first
+        failing case with what is wrong and a hint. ``status`` is ``"passed"``,
+        ``"failed"``, ``"error"``, ``"timed out"`` or ``"not implemented"``. A wrong,
+        raising or looping function gives a result that is not passed, never an exception.
+    """
     name = "wash_clip"
     refused = refuse_kinlab(wash_clip, name)
     if refused is not None:
@@ -475,6 +542,33 @@ def check_reanimate_root(reanimate_root, wash_clip=None):
     ``wash_clip`` is the student's function of Exercise 3: the checker washes each clip
     with it and re-animates the result from the original start, from a new start, and
     with edited deltas.
+
+    No reference answer: from the original start, forward kinematics must give the clip
+    back; from a new start, the clip moved rigidly (one turn about +y, one shift on the
+    floor) so that it starts at that heading and floor position; with edited deltas, a
+    root whose washed deltas are the edited ones.
+
+    Parameters
+    ----------
+    reanimate_root : callable
+        The student's function ``reanimate_root(washed, start_yaw, start_xz)``:
+        ``washed`` a :class:`kinlab.heading.WashedMotion` of ``F`` frames, ``start_yaw``
+        the first frame's heading (float, radians), ``start_xz`` its floor position
+        (ndarray, shape (2,), raw units); it must return ``(position, rotation)``, the
+        root's world position, ndarray, shape (F, 3), and rotation, ndarray, shape
+        (F, 3, 3).
+    wash_clip : callable, optional
+        The student's ``wash_clip`` of Exercise 3, already passing :func:`check_wash_clip`.
+        Required: without it (or when it is kinlab's own function) the result is a
+        failure that asks for it.
+
+    Returns
+    -------
+    CheckResult
+        Truthy when every case passed; prints as the verdict: a pass line, or the first
+        failing case with what is wrong and a hint. ``status`` is ``"passed"``,
+        ``"failed"``, ``"error"``, ``"timed out"`` or ``"not implemented"``. A wrong,
+        raising or looping function gives a result that is not passed, never an exception.
     """
     name = "reanimate_root"
     refused = _needs_wash_clip(name, reanimate_root, wash_clip)
@@ -609,7 +703,32 @@ def _channels_cases():
 
 
 def check_root_channels(root_channels):
-    """Check ``root_channels(skeleton, position, rotation) -> (F, 6)`` AMC root values in the root's order."""
+    """Check ``root_channels(skeleton, position, rotation) -> (F, 6)`` AMC root values in the root's order.
+
+    No reference answer: the values are right when, read back as the AMC root channels
+    (:func:`kinlab.mocap.root_transform`), they give ``position`` and ``rotation`` again
+    (rotation to 1e-8). Cases include roots at the lock ``RY = +-90 deg`` and a skeleton
+    whose root order is ``RX RY RZ TX TY TZ``.
+
+    Parameters
+    ----------
+    root_channels : callable
+        The student's function ``root_channels(skeleton, position, rotation)``:
+        ``skeleton`` a :class:`kinlab.mocap.Skeleton`, ``position`` an ndarray, shape
+        (F, 3) (root world position, raw units), ``rotation`` an ndarray, shape
+        (F, 3, 3) (``M = R_z(RZ) R_y(RY) R_x(RX)``); it must return an ndarray, shape
+        (F, 6), the six root values per frame in the order ``skeleton.root.order``, angles
+        in degrees. It may not call :func:`kinlab.rotations.euler_from_matrix` or
+        :func:`kinlab.rotations.euler_from_quaternion`.
+
+    Returns
+    -------
+    CheckResult
+        Truthy when every case passed; prints as the verdict: a pass line, or the first
+        failing case with what is wrong and a hint. ``status`` is ``"passed"``,
+        ``"failed"``, ``"error"``, ``"timed out"`` or ``"not implemented"``. A wrong,
+        raising or looping function gives a result that is not passed, never an exception.
+    """
     return check_function(root_channels, None, _channels_cases(), name="root_channels",
                           arg_names=["skeleton", "position", "rotation"], verify=_channels_verify,
                           hints=_channels_hints, forbid=_EULER,
@@ -624,6 +743,27 @@ def check_write_reanimated(write_reanimated):
 
     The checker reads the file itself and checks that it holds the clip moved rigidly to
     the requested start, and that the returned error is the one measured.
+
+    Three clips are written into a temporary directory; the file must read with
+    :func:`kinlab.mocap.read_amc`, keep the clip's frame numbers and every non-root
+    channel, and the reported error must match the measured one to 1 %.
+
+    Parameters
+    ----------
+    write_reanimated : callable
+        The student's function ``write_reanimated(motion, start_yaw, start_xz, path)``:
+        ``motion`` a :class:`kinlab.mocap.Motion`, ``start_yaw`` a float (radians),
+        ``start_xz`` an ndarray, shape (2,), ``path`` a str; it must write the clip moved
+        to that start as an ``.amc`` file at ``path`` and return the pair ``(motion read
+        back with read_amc, largest forward-kinematics error as one float)``.
+
+    Returns
+    -------
+    CheckResult
+        Truthy when every case passed; prints as the verdict: a pass line, or the first
+        failing case with what is wrong and a hint. ``status`` is ``"passed"``,
+        ``"failed"``, ``"error"``, ``"timed out"`` or ``"not implemented"``. A wrong,
+        raising or looping function gives a result that is not passed, never an exception.
     """
     name = "write_reanimated"
     refused = refuse_kinlab(write_reanimated, name)
@@ -703,6 +843,29 @@ def check_splice_clips(splice_clips, wash_clip=None):
 
     ``wash_clip`` is the student's function of Exercise 3: the spliced clip's deltas must
     be ``a``'s, then ``b``'s first step at the join, then ``b``'s.
+
+    The spliced clip must also have ``F_a + F_b`` frames numbered on from ``a``'s first,
+    start with ``a`` unchanged, and keep ``b``'s heights, roll and pitch and its other
+    joints' channels.
+
+    Parameters
+    ----------
+    splice_clips : callable
+        The student's function ``splice_clips(a, b)``: ``a``, ``b`` two
+        :class:`kinlab.mocap.Motion` of one skeleton; it must return a
+        :class:`kinlab.mocap.Motion`, ``b`` continuing where ``a`` ends.
+    wash_clip : callable, optional
+        The student's ``wash_clip`` of Exercise 3, already passing :func:`check_wash_clip`.
+        Required: without it (or when it is kinlab's own function) the result is a
+        failure that asks for it.
+
+    Returns
+    -------
+    CheckResult
+        Truthy when every case passed; prints as the verdict: a pass line, or the first
+        failing case with what is wrong and a hint. ``status`` is ``"passed"``,
+        ``"failed"``, ``"error"``, ``"timed out"`` or ``"not implemented"``. A wrong,
+        raising or looping function gives a result that is not passed, never an exception.
     """
     name = "splice_clips"
     refused = _needs_wash_clip(name, splice_clips, wash_clip)
