@@ -25,7 +25,26 @@ TIME_LIMIT = 10.0
 
 @dataclass
 class Case:
-    """One input to try: positional and keyword arguments, and an optional label."""
+    """One input to try: positional and keyword arguments, and an optional label.
+
+    Parameters
+    ----------
+    *args
+        Positional arguments passed to the student's (and the reference) function.
+    label : str, default ""
+        Shown with a failure (``case 3 of 10 (at gimbal lock)``).
+    **kwargs
+        Keyword arguments passed to the student's (and the reference) function.
+
+    Attributes
+    ----------
+    args : tuple
+        The positional arguments.
+    kwargs : dict
+        The keyword arguments.
+    label : str
+        The label.
+    """
 
     args: tuple = ()
     kwargs: dict = field(default_factory=dict)
@@ -37,6 +56,19 @@ class Case:
         self.label = label
 
     def describe(self, names: Optional[Sequence[str]] = None) -> str:
+        """The input as one line of text for a checker's message.
+
+        Parameters
+        ----------
+        names : sequence of str, optional
+            Names of the positional arguments; those named print as ``name = value``.
+
+        Returns
+        -------
+        str
+            ``"angles = [0.5236, 0.6981, 0.8727], seq = 'xyz'"``: values shortened by
+            :func:`show`, keyword arguments last.
+        """
         parts = []
         for i, a in enumerate(self.args):
             n = names[i] if names and i < len(names) else None
@@ -91,7 +123,22 @@ def _show_unsafe(x) -> str:
 
 
 class CheckResult:
-    """The verdict of a checker: truthy when passed; prints as a short message."""
+    """The verdict of a checker: truthy when passed; prints as a short message.
+
+    In a notebook it displays as a coloured box (``_repr_html_``); ``repr`` is the message.
+
+    Parameters
+    ----------
+    name : str
+        The exercise's function name.
+    passed : bool
+        Whether every case passed (the truth value of the result).
+    message : str
+        The verdict as text, one or more lines.
+    status : str
+        ``"passed"``, ``"failed"``, ``"error"``, ``"timed out"`` or
+        ``"not implemented"``.
+    """
 
     def __init__(self, name: str, passed: bool, message: str, status: str):
         self.name = name
@@ -118,6 +165,23 @@ def close(a, b, atol=1e-9, up_to_sign=False, angles=False) -> bool:
     For hint functions, which test whether a wrong answer is a *known* mistake.
     ``up_to_sign``: ``-b`` counts too (quaternions as rotations); ``angles``: equal
     modulo 2 pi.
+
+    Parameters
+    ----------
+    a, b : object
+        Typically what a student's function returned and a candidate wrong answer; any
+        value that is not real numbers gives False.
+    atol : float, default 1e-9
+        Absolute tolerance, entry by entry.
+    up_to_sign : bool, default False
+        Also accept ``a == -b``.
+    angles : bool, default False
+        Compare as angles in radians, modulo 2 pi.
+
+    Returns
+    -------
+    bool
+        True if ``a`` and ``b`` have one shape, ``a`` is finite and they agree to ``atol``.
     """
     if not_numbers(a) is not None or not_numbers(b) is not None:
         return False
@@ -140,6 +204,17 @@ def not_numbers(got) -> Optional[str]:
 
     Strings (even ``"1.0"``), ``None``, dicts, sympy objects, ragged lists and complex
     numbers are all refused with a sentence that says what came back.
+
+    Parameters
+    ----------
+    got : object
+        What a student's function returned.
+
+    Returns
+    -------
+    str or None
+        None when ``got`` is a real (bool, int or float) number or array of them, else a
+        sentence for the student.
     """
     if got is None:
         return "your function returned None: did you forget `return`?"
@@ -175,6 +250,17 @@ def parts_not_numbers(got) -> Optional[str]:
 
     Every part must be real numbers: a complex or text part is a wrong answer even when the
     comparison further on would have converted it (and dropped the imaginary part).
+
+    Parameters
+    ----------
+    got : object
+        What a student's function returned; tuples and lists are checked part by part
+        (nested ones too), anything else as by :func:`not_numbers`.
+
+    Returns
+    -------
+    str or None
+        None when every part is real numbers, else a sentence naming the bad part.
     """
     if got is None or not isinstance(got, (tuple, list)):
         return not_numbers(got)
@@ -189,7 +275,23 @@ def parts_not_numbers(got) -> Optional[str]:
 
 
 def compare_allclose(expected, got, atol=1e-9, rtol=1e-9) -> Optional[str]:
-    """None when ``got`` matches ``expected`` numerically (shape included), else why not."""
+    """None when ``got`` matches ``expected`` numerically (shape included), else why not.
+
+    Parameters
+    ----------
+    expected : array_like
+        The reference answer.
+    got : object
+        What the student's function returned.
+    atol, rtol : float, default 1e-9
+        Tolerances: entry by entry ``|got - expected| <= atol + rtol * |expected|``.
+
+    Returns
+    -------
+    str or None
+        None when they match; else the reason (not numbers, wrong shape, NaN, or the
+        values with the largest difference and its index).
+    """
     why = not_numbers(got)
     if why is not None:
         return why
@@ -214,7 +316,22 @@ def compare_allclose(expected, got, atol=1e-9, rtol=1e-9) -> Optional[str]:
 
 
 def compare_angles(expected, got, atol=1e-9) -> Optional[str]:
-    """Like :func:`compare_allclose` but angles equal modulo 2 pi count as equal."""
+    """Like :func:`compare_allclose` but angles equal modulo 2 pi count as equal.
+
+    Parameters
+    ----------
+    expected : array_like
+        The reference angles, radians.
+    got : object
+        What the student's function returned.
+    atol : float, default 1e-9
+        Absolute tolerance on the wrapped difference.
+
+    Returns
+    -------
+    str or None
+        None when they match modulo 2 pi, else the message of :func:`compare_allclose`.
+    """
     msg = compare_allclose(expected, got, atol=atol)
     if msg is None or not_numbers(got) is not None or np.shape(got) != np.shape(expected) \
             or not np.all(np.isfinite(np.asarray(got, dtype=float))):
@@ -224,7 +341,24 @@ def compare_angles(expected, got, atol=1e-9) -> Optional[str]:
 
 
 def compare_rotation_quaternion(expected, got, atol=1e-9) -> Optional[str]:
-    """Quaternions compared as rotations: ``q`` and ``-q`` are both right."""
+    """Quaternions compared as rotations: ``q`` and ``-q`` are both right.
+
+    Parameters
+    ----------
+    expected : array_like, shape (..., 4)
+        The reference quaternion(s).
+    got : object
+        What the student's function returned.
+    atol : float, default 1e-9
+        Absolute tolerance.
+
+    Returns
+    -------
+    str or None
+        None when ``got`` matches ``expected`` or ``-expected`` (as a whole, not per
+        quaternion of a stack), else the message of :func:`compare_allclose` for
+        ``expected``.
+    """
     msg = compare_allclose(expected, got, atol=atol)
     if msg is None:
         return None
@@ -263,6 +397,16 @@ def kinlab_function(fn) -> Optional[str]:
     """The qualified name of ``fn`` when it is one of kinlab's own functions, else None.
 
     Sees through ``functools.partial`` and decorators.
+
+    Parameters
+    ----------
+    fn : callable
+        The function handed to a checker.
+
+    Returns
+    -------
+    str or None
+        ``"kinlab.rotations.matrix_from_euler"`` and the like, or None.
     """
     while isinstance(fn, functools.partial):
         fn = fn.func
@@ -277,7 +421,21 @@ def kinlab_function(fn) -> Optional[str]:
 
 
 def refuse_kinlab(student, name) -> Optional[CheckResult]:
-    """A failed result when ``student`` is a kinlab function rather than the student's own."""
+    """A failed result when ``student`` is a kinlab function rather than the student's own.
+
+    Parameters
+    ----------
+    student : callable
+        The function handed to a checker.
+    name : str
+        The exercise's function name, for the message.
+
+    Returns
+    -------
+    CheckResult or None
+        A failed result when ``student`` is one of kinlab's functions
+        (:func:`kinlab_function`), else None.
+    """
     own = kinlab_function(student)
     if own is None:
         return None
@@ -294,6 +452,32 @@ def call_student(student, args=(), kwargs=None, *, name, where="", forbid=(), ti
     Every way it can go wrong becomes a one-line
     :class:`CheckResult`: not implemented yet, calls kinlab's answer, runs too long,
     raised an exception.
+
+    Parameters
+    ----------
+    student : callable
+        The student's function.
+    args : tuple, default ()
+        Positional arguments (ndarrays among them are copied).
+    kwargs : dict, optional
+        Keyword arguments (ndarray values are copied).
+    name : str
+        The exercise's function name, for the messages (keyword-only).
+    where : str, default ""
+        Which case this is, appended to a failure message.
+    forbid : sequence of str, default ()
+        Qualified names of refusable library functions the call may not use.
+    time_limit : float, optional
+        Seconds before the call is stopped (default :data:`TIME_LIMIT`; only in the main
+        thread on Unix).
+
+    Returns
+    -------
+    value : object
+        What the student's function returned, or None when it failed.
+    failure : CheckResult or None
+        None when the call returned, else the failed result (status ``"not implemented"``,
+        ``"failed"``, ``"timed out"`` or ``"error"``).
     """
     kwargs = kwargs or {}
     time_limit = TIME_LIMIT if time_limit is None else time_limit
@@ -348,22 +532,24 @@ def check_function(
     Parameters
     ----------
     student : callable
+        The student's function; anything not callable gives an ``"error"`` result.
     reference : callable or None
         The reference solution; ``None`` when the answer is checked by its properties
         alone (``verify``): no hidden solution at all.
     cases : sequence of Case
+        The inputs, tried in order; the first failure is reported.
     name : str, optional
         The exercise's function name (defaults to ``student.__name__``).
     arg_names : sequence of str, optional
         Names of the positional arguments, used when printing a failing input.
-    compare : callable
+    compare : callable, default compare_allclose
         ``compare(expected, got) -> None or str``.
-    hint : str
+    hint : str, default ""
         General advice shown with a failure.
     hints : callable, optional
         ``hints(case, expected, got) -> str or None``: a hint for a specific mistake
         (for example "you applied the matrices in the opposite order").
-    forbid : sequence of str
+    forbid : sequence of str, default ()
         Qualified names of :func:`~kinlab._assignment.refusable` library functions the
         student's function may not call (every assignment function is refused anyway).
     time_limit : float, optional
@@ -449,9 +635,56 @@ def make_checker(
     ``verify`` (a property check instead of a ``reference``) as for :func:`check_function`.
     The checker keeps ``reference`` as ``check.reference`` (the tests use it; the
     notebooks never show it).
+
+    Parameters
+    ----------
+    reference : callable, optional
+        The reference solution, called with each case's arguments; None with ``verify``.
+    cases : sequence of Case, default ()
+        Fixed cases, run first.
+    random_cases : callable, optional
+        ``random_cases(rng) -> sequence of Case``, called with
+        ``numpy.random.default_rng(SEED)`` at each check.
+    name : str, optional
+        The exercise's function name; the checker is named ``check_<name>``.
+    arg_names : sequence of str, optional
+        Names of the positional arguments, for the messages.
+    compare : callable, default compare_allclose
+        ``compare(expected, got) -> None or str``.
+    hint : str, default ""
+        General advice shown with a failure.
+    hints : callable, optional
+        ``hints(case, expected, got) -> str or None``, advice for a known mistake.
+    doc : str, default ""
+        The checker's docstring (a generic one if empty).
+    forbid : sequence of str, default ()
+        Refusable library functions the student's function may not call.
+    time_limit : float, optional
+        Seconds per case (default :data:`TIME_LIMIT`).
+    verify : callable, optional
+        ``verify(case, got) -> None or str``, a property check used instead of a
+        reference.
+
+    Returns
+    -------
+    callable
+        ``check(student_function) -> CheckResult`` (see :func:`check_function`), with
+        the attributes ``reference`` and ``__doc__`` = ``doc``.
     """
 
     def check(student: Callable) -> CheckResult:
+        """Run ``student`` on the fixed and the seeded random cases.
+
+        Parameters
+        ----------
+        student : callable
+            The student's function.
+
+        Returns
+        -------
+        CheckResult
+            The verdict of :func:`check_function`.
+        """
         rng = np.random.default_rng(SEED)
         all_cases = list(cases) + (list(random_cases(rng)) if random_cases else [])
         return check_function(student, reference, all_cases, name=name or getattr(student, "__name__", None),
@@ -495,6 +728,11 @@ class CheckFailed(AssertionError):
     """A checker's verdict in grading mode when it is not "passed" (nbgrader: the test cell fails).
 
     ``result`` is the :class:`CheckResult`; the exception's text is its message.
+
+    Parameters
+    ----------
+    result : CheckResult
+        The verdict that was not "passed".
     """
 
     def __init__(self, result: CheckResult):
@@ -503,7 +741,19 @@ class CheckFailed(AssertionError):
 
 
 def grading_settings(environ=None) -> dict:
-    """What grading mode the environment asks for: ``{"record": path or None, "raise": bool}``."""
+    """What grading mode the environment asks for: ``{"record": path or None, "raise": bool}``.
+
+    Parameters
+    ----------
+    environ : mapping of str to str, optional
+        The environment to read (default ``os.environ``).
+
+    Returns
+    -------
+    dict
+        ``"record"``: the path of ``KINLAB_GRADING`` or None; ``"raise"``: True when
+        ``KINLAB_GRADING_RAISE`` is set (not 0/false/no) or nbgrader is executing.
+    """
     env = os.environ if environ is None else environ
     flag = env.get(GRADING_RAISE_ENV, "").strip().lower() not in ("", "0", "false", "no")
     return {"record": env.get(GRADING_ENV) or None,
@@ -530,6 +780,20 @@ def graded(check: Callable, checker: Optional[str] = None, module: Optional[str]
     Only the outermost checker call records (a checker that calls another records once). A
     checker that raises (wrong number of arguments, interrupted) is recorded as "error" (or
     "timed out" for a KeyboardInterrupt: the grader stopping a cell) and the exception goes on.
+
+    Parameters
+    ----------
+    check : callable
+        A checker; one already wrapped is returned as it is.
+    checker : str, optional
+        Its name in the records (default ``check.__name__``).
+    module : str, optional
+        Its module in the records (default ``check.__module__``).
+
+    Returns
+    -------
+    callable
+        The wrapped checker (same name and docstring), returning the same result.
     """
     if getattr(check, "_kinlab_graded", False):
         return check
@@ -538,6 +802,18 @@ def graded(check: Callable, checker: Optional[str] = None, module: Optional[str]
 
     @functools.wraps(check)
     def wrapper(*args, **kwargs):
+        """Call the checker, record its verdict and, in raise mode, raise on a failure.
+
+        Parameters
+        ----------
+        *args, **kwargs
+            Passed to the checker.
+
+        Returns
+        -------
+        CheckResult
+            The checker's result (a non-result is replaced by an ``"error"`` result).
+        """
         global _grading_depth
         _grading_depth += 1
         try:
@@ -568,6 +844,16 @@ def wrap_checkers(module) -> list:
 
     A checker is a function built by :func:`make_checker` or defined in the module itself;
     helpers imported from here (``check_function``) are left alone.
+
+    Parameters
+    ----------
+    module : module
+        A module of :mod:`kinlab.exercises`; its attributes are replaced in place.
+
+    Returns
+    -------
+    list of str
+        The names wrapped now (not those wrapped before).
     """
     names = getattr(module, "__all__", None) or [n for n in vars(module) if n.startswith("check_")]
     done = []

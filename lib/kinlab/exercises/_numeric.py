@@ -16,7 +16,19 @@ __all__ = ["numbers"]
 
 
 def numbers(got) -> Optional[np.ndarray]:
-    """``got`` as a float array when it is real numbers (any shape), else ``None``; never raises."""
+    """``got`` as a float array when it is real numbers (any shape), else ``None``; never raises.
+
+    Parameters
+    ----------
+    got : object
+        What a student's function returned.
+
+    Returns
+    -------
+    ndarray or None
+        ``np.asarray(got)`` as float (same shape) when its dtype is bool, int or float;
+        None for None, text, dicts, sets, callables, ragged or object arrays.
+    """
     if got is None or isinstance(got, (str, bytes, dict, set, frozenset)) or callable(got):
         return None
     try:
