@@ -59,7 +59,24 @@ check_rodrigues = make_checker(
     arg_names=["axis", "angle"],
     hint="R = I + sin(angle) K + (1 - cos(angle)) K @ K with K = [n]_x for the UNIT axis n",
     hints=_rodrigues_hints,
-    doc="Check rodrigues(axis, angle): the 3x3 rotation by angle (radians) about axis (any length).",
+    doc="""Check ``rodrigues(axis, angle)``: the 3x3 rotation by ``angle`` (radians) about ``axis`` (any length).
+
+    Parameters
+    ----------
+    student : callable
+        Your ``rodrigues(axis, angle)``: ``axis`` an ndarray, shape (3,), of any non-zero
+        length (normalise it), ``angle`` a float in radians. It must return the rotation
+        matrix, shape (3, 3), for column vectors (right-handed), compared with the
+        reference entry by entry.
+
+    Returns
+    -------
+    CheckResult
+        Truthy when every fixed and seeded random case passed; prints as the verdict: a
+        pass line, or the first failing input with what was expected, what came back and
+        a hint. A function that raises, loops or is not written yet gives a result
+        that is not passed (one short message), never a traceback.
+    """,
 )
 
 
@@ -125,5 +142,22 @@ check_compose_axis_angle = make_checker(
     compare=_compose_compare,
     hint="axis-angle pairs do not compose directly: go through matrices (Rodrigues, multiply, axis from the eigenvector, angle from the trace)",
     hints=_compose_hints,
-    doc="Check compose_axis_angle(axis1, angle1, axis2, angle2) -> (axis, angle) of rotation 1 then rotation 2.",
+    doc="""Check ``compose_axis_angle(axis1, angle1, axis2, angle2) -> (axis, angle)`` of rotation 1 then rotation 2.
+
+    Parameters
+    ----------
+    student : callable
+        Your ``compose_axis_angle(axis1, angle1, axis2, angle2)``: two rotations as axes
+        (ndarray, shape (3,), any non-zero length) and angles (float, radians). It must
+        return the pair ``(axis, angle)`` (axis shape (3,)) of rotation 1 followed by
+        rotation 2, ``R2 @ R1``; any pair of that rotation passes (compared as matrices).
+
+    Returns
+    -------
+    CheckResult
+        Truthy when every fixed and seeded random case passed; prints as the verdict: a
+        pass line, or the first failing input with what was expected, what came back and
+        a hint. A function that raises, loops or is not written yet gives a result
+        that is not passed (one short message), never a traceback.
+    """,
 )

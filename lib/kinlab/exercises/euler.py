@@ -61,7 +61,24 @@ check_euler_to_matrix = make_checker(
     arg_names=["angles", "seq"],
     hint="build R_x, R_y, R_z and multiply them in the order the convention says",
     hints=_e2m_hints,
-    doc="Check euler_to_matrix(angles, seq): angles (3,) radians, seq one of the 24 conventions.",
+    doc="""Check ``euler_to_matrix(angles, seq)``: ``angles`` (3,) radians, ``seq`` one of the 24 conventions.
+
+    Parameters
+    ----------
+    student : callable
+        Your ``euler_to_matrix(angles, seq)``: ``angles`` an ndarray, shape (3,), radians,
+        in the written order; ``seq`` a str such as ``"xyz"`` (fixed axes) or ``"ZXZ"``
+        (moving axes). It must return the rotation matrix, shape (3, 3), equal to
+        :func:`kinlab.rotations.matrix_from_euler`.
+
+    Returns
+    -------
+    CheckResult
+        Truthy when every fixed and seeded random case passed; prints as the verdict: a
+        pass line, or the first failing input with what was expected, what came back and
+        a hint. A function that raises, loops or is not written yet gives a result
+        that is not passed (one short message), never a traceback.
+    """,
 )
 
 
@@ -139,5 +156,21 @@ check_lock_sign = make_checker(
     compare=_lock_compare,
     hint="at the lock the matrix is R_p(t1 + s t3) R_q(middle); s = +1 or -1",
     hints=_lock_hints,
-    doc="Check lock_sign(seq, middle): +1 if at the lock only a + c matters, -1 if only a - c.",
+    doc="""Check ``lock_sign(seq, middle)``: +1 if at the lock only a + c matters, -1 if only a - c.
+
+    Parameters
+    ----------
+    student : callable
+        Your ``lock_sign(seq, middle)``: ``seq`` one of the 24 conventions, ``middle`` a
+        middle angle (float, radians) at which it locks (:func:`lock_values`). It must
+        return the number +1 or -1 (an int or float, not a bool).
+
+    Returns
+    -------
+    CheckResult
+        Truthy when every fixed and seeded random case passed; prints as the verdict: a
+        pass line, or the first failing input with what was expected, what came back and
+        a hint. A function that raises, loops or is not written yet gives a result
+        that is not passed (one short message), never a traceback.
+    """,
 )

@@ -122,7 +122,24 @@ check_hand_matrix = make_checker(
     arg_names=ARGS,
     hint="M_C is the forearm's world matrix times the hand's own transform: attach s to e, turn by w.",
     hints=_hint_matrix,
-    doc="Check hand_matrix(T, u, v, w) -> the hand's 3x3 world matrix, on fixed and random knobs.",
+    doc="""Check ``hand_matrix(T, u, v, w)`` -> the hand's 3x3 world matrix, on fixed and random knobs.
+
+    Parameters
+    ----------
+    student : callable
+        Your ``hand_matrix(T, u, v, w)``: ``T`` an ndarray, shape (2,), the shoulder
+        translation, ``u``, ``v``, ``w`` the shoulder, elbow and wrist angles (floats,
+        radians). It must return the hand C's world matrix, shape (3, 3), homogeneous,
+        :math:`M_C = M_A\\,T(\\mathbf e)\\,R(w)\\,T(-\\mathbf s)`.
+
+    Returns
+    -------
+    CheckResult
+        Truthy when every fixed and seeded random case passed; prints as the verdict: a
+        pass line, or the first failing input with what was expected, what came back and
+        a hint. A function that raises, loops or is not written yet gives a result
+        that is not passed (one short message), never a traceback.
+    """,
 )
 
 check_fingertip = make_checker(
@@ -133,5 +150,20 @@ check_fingertip = make_checker(
     arg_names=ARGS,
     hint="the fingertip is the hand's point f moved by the hand's world matrix.",
     hints=_hint_tip,
-    doc="Check fingertip(T, u, v, w) -> the world position (2,) of the fingertip f.",
+    doc="""Check ``fingertip(T, u, v, w)`` -> the world position (2,) of the fingertip f.
+
+    Parameters
+    ----------
+    student : callable
+        Your ``fingertip(T, u, v, w)``, with the knobs of :func:`check_hand_matrix`. It
+        must return the world position of the hand's point :data:`f`, shape (2,).
+
+    Returns
+    -------
+    CheckResult
+        Truthy when every fixed and seeded random case passed; prints as the verdict: a
+        pass line, or the first failing input with what was expected, what came back and
+        a hint. A function that raises, loops or is not written yet gives a result
+        that is not passed (one short message), never a traceback.
+    """,
 )

@@ -92,7 +92,25 @@ check_chain_points = make_checker(
          "(each link adds its length in that direction)",
     hints=_chain_hints,
     forbid=_FORBID,
-    doc="Check chain_points(lengths, angles) -> the (n + 1, 2) joint positions of a planar chain, base first.",
+    doc="""Check ``chain_points(lengths, angles)`` -> the (n + 1, 2) joint positions of a planar chain, base first.
+
+    Parameters
+    ----------
+    student : callable
+        Your ``chain_points(lengths, angles)``: ``lengths`` and ``angles`` ndarrays,
+        shape (n,), for any number n of links; each angle (radians) relative to the
+        previous link. It must return the joints from the base at the origin to the end,
+        shape (n + 1, 2). It may not call :func:`kinlab.ik.planar_chain_points` or
+        :func:`kinlab.ik.two_link`.
+
+    Returns
+    -------
+    CheckResult
+        Truthy when every fixed and seeded random case passed; prints as the verdict: a
+        pass line, or the first failing input with what was expected, what came back and
+        a hint. A function that raises, loops or is not written yet gives a result
+        that is not passed (one short message), never a traceback.
+    """,
 )
 
 
@@ -192,5 +210,23 @@ check_two_link_angles = make_checker(
           "angle between the upper arm and the line to the target"),
     hints=_ik_hints,
     forbid=_FORBID,
-    doc="Check two_link_angles(x, y, l1, l2) -> (u, v): the elbow-down IK (v >= 0) reaches the target.",
+    doc="""Check ``two_link_angles(x, y, l1, l2) -> (u, v)``: the elbow-down IK (v >= 0) reaches the target.
+
+    Parameters
+    ----------
+    student : callable
+        Your ``two_link_angles(x, y, l1, l2)``: a reachable target ``(x, y)`` and the two
+        link lengths (floats). It must return the shoulder and elbow angles ``(u, v)`` in
+        radians (two numbers) with ``0 <= v <= pi`` that put the hand on the target. No
+        reference: checked by where the arm ends. It may not call
+        :func:`kinlab.ik.two_link` or :func:`kinlab.ik.planar_chain_points`.
+
+    Returns
+    -------
+    CheckResult
+        Truthy when every fixed and seeded random case passed; prints as the verdict: a
+        pass line, or the first failing input with what was expected, what came back and
+        a hint. A function that raises, loops or is not written yet gives a result
+        that is not passed (one short message), never a traceback.
+    """,
 )

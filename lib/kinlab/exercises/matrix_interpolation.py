@@ -68,7 +68,22 @@ check_nearest_rotation = make_checker(
     compare=lambda e, g: compare_allclose(e, g, atol=1e-8, rtol=0),
     hint="start from the singular value decomposition of section 6, and check the determinant of what you return",
     hints=_nearest_hints,
-    doc="Check nearest_rotation(M): the rotation closest to a 3x3 matrix M (Frobenius norm).",
+    doc="""Check ``nearest_rotation(M)``: the rotation closest to a 3x3 matrix ``M`` (Frobenius norm).
+
+    Parameters
+    ----------
+    student : callable
+        Your ``nearest_rotation(M)``: ``M`` an ndarray, shape (3, 3). It must return the
+        rotation matrix (determinant +1) closest to it, shape (3, 3), to 1e-8.
+
+    Returns
+    -------
+    CheckResult
+        Truthy when every fixed and seeded random case passed; prints as the verdict: a
+        pass line, or the first failing input with what was expected, what came back and
+        a hint. A function that raises, loops or is not written yet gives a result
+        that is not passed (one short message), never a traceback.
+    """,
 )
 
 
@@ -152,6 +167,24 @@ check_polar_time = make_checker(
     hint=("set phi(t) = s * delta in the formula for phi(t) of section 7 and solve for t"
           " (tan of both sides, then collect the terms in t)"),
     hints=_polar_time_hints,
-    doc=("Check polar_time(delta, s): the t at which the polar lerp from R_y(0) to R_y(delta) has turned"
-         " s * delta (delta in radians, 0 <= delta < pi, 0 <= s <= 1). Checked by its property, no reference."),
+    doc="""Check ``polar_time(delta, s)``: the t at which the polar lerp has turned ``s * delta``.
+
+    The polar lerp runs from R_y(0) to R_y(delta) (delta in radians, 0 <= delta < pi,
+    0 <= s <= 1). Checked by its property, no reference.
+
+    Parameters
+    ----------
+    student : callable
+        Your ``polar_time(delta, s)``: ``delta`` a float (radians, ``0 <= delta < pi``),
+        ``s`` a float in [0, 1]. It must return one number ``t`` in [0, 1] at which the
+        polar lerp has turned ``s * delta`` (to 1e-7 rad), also for ``delta = 0``.
+
+    Returns
+    -------
+    CheckResult
+        Truthy when every fixed and seeded random case passed; prints as the verdict: a
+        pass line, or the first failing input with what was expected, what came back and
+        a hint. A function that raises, loops or is not written yet gives a result
+        that is not passed (one short message), never a traceback.
+    """,
 )

@@ -81,7 +81,23 @@ check_geodesic_angles = make_checker(
     hint=("the angle of the relative rotation Ra^T Rb, from its trace (the trace is the same in every "
           "basis, so compute it for a rotation about z); every pair along the leading dimensions"),
     hints=_geo_hints,
-    doc="Check geodesic_angles(Ra, Rb) -> the rotation angle between Ra and Rb, shape (...), radians.",
+    doc="""Check ``geodesic_angles(Ra, Rb)`` -> the rotation angle between ``Ra`` and ``Rb``, shape (...), radians.
+
+    Parameters
+    ----------
+    student : callable
+        Your ``geodesic_angles(Ra, Rb)``: ``Ra``, ``Rb`` ndarrays of rotation matrices of
+        one shape (..., 3, 3). It must return the angle of each relative rotation
+        ``Ra^T Rb`` in [0, pi], radians, shape (...), to 1e-7.
+
+    Returns
+    -------
+    CheckResult
+        Truthy when every fixed and seeded random case passed; prints as the verdict: a
+        pass line, or the first failing input with what was expected, what came back and
+        a hint. A function that raises, loops or is not written yet gives a result
+        that is not passed (one short message), never a traceback.
+    """,
 )
 
 
@@ -179,5 +195,24 @@ check_velocity_distance = make_checker(
     hint=("velocities by differences of frames (per second); B's turned by the rotation of the Kovar-Gleicher "
           "alignment of the positions; then the sum of the squared differences"),
     hints=_velocity_hints,
-    doc="Check velocity_distance(A, B, fps) -> sum |v_a - R_y(theta) v_b|^2 with theta from the positions.",
+    doc="""Check ``velocity_distance(A, B, fps)`` -> sum ``|v_a - R_y(theta) v_b|^2`` with theta from the positions.
+
+    Parameters
+    ----------
+    student : callable
+        Your ``velocity_distance(A, B, fps)``: ``A``, ``B`` ndarrays, shape (k, J, 3),
+        windows of k frames of J joint positions (y up, metres in the real cases), ``fps``
+        the frame rate (float). It must return one float: the sum over the k - 1 frame
+        differences and the joints of the squared difference of the velocities (per
+        second), ``B``'s turned by the angle ``theta`` of the Kovar-Gleicher alignment of
+        the positions (:func:`kinlab.metrics.point_cloud_alignment`).
+
+    Returns
+    -------
+    CheckResult
+        Truthy when every fixed and seeded random case passed; prints as the verdict: a
+        pass line, or the first failing input with what was expected, what came back and
+        a hint. A function that raises, loops or is not written yet gives a result
+        that is not passed (one short message), never a traceback.
+    """,
 )

@@ -57,7 +57,22 @@ check_quaternion_product = make_checker(
     arg_names=("p", "q"),
     hint="use [s1, v1][s2, v2] = [s1 s2 - v1 . v2, s1 v2 + s2 v1 + v1 x v2] with p = [s1, v1], q = [s2, v2].",
     hints=_product_hints,
-    doc="Check quaternion_product(p, q) -> the Hamilton product p q, shape (4,), for any quaternions.",
+    doc="""Check ``quaternion_product(p, q)`` -> the Hamilton product p q, shape (4,), for any quaternions.
+
+    Parameters
+    ----------
+    student : callable
+        Your ``quaternion_product(p, q)``: ``p``, ``q`` ndarrays, shape (4,), order
+        ``[s, x, y, z]``, not necessarily unit. It must return ``p q``, shape (4,).
+
+    Returns
+    -------
+    CheckResult
+        Truthy when every fixed and seeded random case passed; prints as the verdict: a
+        pass line, or the first failing input with what was expected, what came back and
+        a hint. A function that raises, loops or is not written yet gives a result
+        that is not passed (one short message), never a traceback.
+    """,
 )
 
 
@@ -117,5 +132,21 @@ check_rotate_vector = make_checker(
     hint="write v as the pure quaternion [0, v], compute q [0, v] q^-1 with your product (q^-1 = q-bar / |q|^2),"
          " return its vector part.",
     hints=_rotate_hints,
-    doc="Check rotate_vector(q, v) -> q [0, v] q^-1 (vector part, shape (3,)) for any non-zero quaternion q.",
+    doc="""Check ``rotate_vector(q, v)`` -> q [0, v] q^-1 (vector part, shape (3,)) for any non-zero quaternion q.
+
+    Parameters
+    ----------
+    student : callable
+        Your ``rotate_vector(q, v)``: ``q`` an ndarray, shape (4,), ``[s, x, y, z]``, any
+        non-zero length; ``v`` an ndarray, shape (3,). It must return the rotated vector,
+        shape (3,).
+
+    Returns
+    -------
+    CheckResult
+        Truthy when every fixed and seeded random case passed; prints as the verdict: a
+        pass line, or the first failing input with what was expected, what came back and
+        a hint. A function that raises, loops or is not written yet gives a result
+        that is not passed (one short message), never a traceback.
+    """,
 )

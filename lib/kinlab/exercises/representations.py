@@ -97,7 +97,24 @@ check_axis_angle_from_quaternion = make_checker(
     compare=_compare_axis_angle,
     hint="angle = 2 atan2(|v|, s) after making s >= 0; axis = v / |v| (any unit axis when v = 0).",
     hints=_axis_angle_hints,
-    doc="Check axis_angle_from_quaternion(q) -> (unit axis (3,), angle in [0, pi]) for a unit quaternion q.",
+    doc="""Check ``axis_angle_from_quaternion(q)`` -> (unit axis (3,), angle in [0, pi]) for a unit quaternion q.
+
+    Parameters
+    ----------
+    student : callable
+        Your ``axis_angle_from_quaternion(q)``: ``q`` a unit quaternion, ndarray, shape
+        (4,), ``[s, x, y, z]`` (``s`` may be negative). It must return ``(axis, angle)``:
+        a unit axis, shape (3,) (any unit axis at angle 0), and the angle in [0, pi],
+        radians; checked by rebuilding the rotation.
+
+    Returns
+    -------
+    CheckResult
+        Truthy when every fixed and seeded random case passed; prints as the verdict: a
+        pass line, or the first failing input with what was expected, what came back and
+        a hint. A function that raises, loops or is not written yet gives a result
+        that is not passed (one short message), never a traceback.
+    """,
 )
 
 
@@ -143,5 +160,20 @@ check_lerp_angle = make_checker(
     compare=compare_angles,
     hint="a + t * wrap(b - a), with wrap taking the difference to (-pi, pi].",
     hints=_lerp_angle_hints,
-    doc="Check lerp_angle(a, b, t) -> the angle t of the way from a to b the short way round (radians).",
+    doc="""Check ``lerp_angle(a, b, t)`` -> the angle t of the way from a to b the short way round (radians).
+
+    Parameters
+    ----------
+    student : callable
+        Your ``lerp_angle(a, b, t)``: angles ``a``, ``b`` (floats, radians) and ``t`` in
+        [0, 1]. It must return one angle, radians; answers equal modulo 2 pi pass.
+
+    Returns
+    -------
+    CheckResult
+        Truthy when every fixed and seeded random case passed; prints as the verdict: a
+        pass line, or the first failing input with what was expected, what came back and
+        a hint. A function that raises, loops or is not written yet gives a result
+        that is not passed (one short message), never a traceback.
+    """,
 )

@@ -67,5 +67,21 @@ check_slerp = make_checker(
     compare=compare_rotation_quaternion,
     hint="slerp = sin((1-t) theta)/sin(theta) q1 + sin(t theta)/sin(theta) q2 with cos(theta) = q1 . q2, after the flip.",
     hints=_slerp_hints,
-    doc="Check slerp(q1, q2, t) for unit quaternions q1, q2 (shape (4,)) and a float t in [0, 1].",
+    doc="""Check ``slerp(q1, q2, t)`` for unit quaternions q1, q2 (shape (4,)) and a float t in [0, 1].
+
+    Parameters
+    ----------
+    student : callable
+        Your ``slerp(q1, q2, t)``: ``q1``, ``q2`` unit quaternions, ndarrays, shape (4,),
+        ``[s, x, y, z]``; ``t`` a float in [0, 1]. It must return the interpolated unit
+        quaternion, shape (4,), along the shortest path (``q`` and ``-q`` both pass).
+
+    Returns
+    -------
+    CheckResult
+        Truthy when every fixed and seeded random case passed; prints as the verdict: a
+        pass line, or the first failing input with what was expected, what came back and
+        a hint. A function that raises, loops or is not written yet gives a result
+        that is not passed (one short message), never a traceback.
+    """,
 )

@@ -34,6 +34,22 @@ check_rotation_z_degrees = make_checker(
     arg_names=["angle_deg"],
     hint="R_z(a) = [[cos a, -sin a, 0], [sin a, cos a, 0], [0, 0, 1]] with a in radians",
     hints=_transposed,
+    doc="""Check ``rotation_z_degrees(angle_deg)``: the 3x3 rotation about z by an angle in degrees.
+
+    Parameters
+    ----------
+    student : callable
+        Your ``rotation_z_degrees(angle_deg)``: ``angle_deg`` a float, degrees. It must
+        return :math:`R_z`, shape (3, 3), for column vectors (counter-clockwise seen from +z).
+
+    Returns
+    -------
+    CheckResult
+        Truthy when every fixed and seeded random case passed; prints as the verdict: a
+        pass line, or the first failing input with what was expected, what came back and
+        a hint. A function that raises, loops or is not written yet gives a result
+        that is not passed (one short message), never a traceback.
+    """,
 )
 
 
@@ -62,4 +78,20 @@ check_rotate_point_2d = make_checker(
     arg_names=["point", "angle"],
     hint="rotate counter-clockwise by `angle` radians about the origin; return a length-2 array",
     hints=_rotate_hints,
+    doc="""Check ``rotate_point_2d(point, angle)``: a 2-D point turned counter-clockwise about the origin.
+
+    Parameters
+    ----------
+    student : callable
+        Your ``rotate_point_2d(point, angle)``: ``point`` an ndarray, shape (2,),
+        ``angle`` a float, radians. It must return the turned point, shape (2,).
+
+    Returns
+    -------
+    CheckResult
+        Truthy when every fixed and seeded random case passed; prints as the verdict: a
+        pass line, or the first failing input with what was expected, what came back and
+        a hint. A function that raises, loops or is not written yet gives a result
+        that is not passed (one short message), never a traceback.
+    """,
 )

@@ -67,7 +67,23 @@ check_rotation_about_pivot = make_checker(
     arg_names=("angle", "c"),
     hint="the pivot must stay where it is: check that your matrix maps c to c.",
     hints=_hint_pivot,
-    doc="Check rotation_about_pivot(angle, c) -> 3x3 homogeneous matrix of the rotation about c.",
+    doc="""Check ``rotation_about_pivot(angle, c)`` -> 3x3 homogeneous matrix of the rotation about c.
+
+    Parameters
+    ----------
+    student : callable
+        Your ``rotation_about_pivot(angle, c)``: ``angle`` a float (radians,
+        counter-clockwise), ``c`` an ndarray, shape (2,), the pivot. It must return the
+        homogeneous matrix, shape (3, 3), :math:`T(\\mathbf c)\\,R(\\theta)\\,T(-\\mathbf c)`.
+
+    Returns
+    -------
+    CheckResult
+        Truthy when every fixed and seeded random case passed; prints as the verdict: a
+        pass line, or the first failing input with what was expected, what came back and
+        a hint. A function that raises, loops or is not written yet gives a result
+        that is not passed (one short message), never a traceback.
+    """,
 )
 
 
@@ -117,5 +133,20 @@ check_rigid_inverse = make_checker(
     arg_names=("M",),
     hint="test it: rigid_inverse(M) @ M should be the identity.",
     hints=_hint_inverse,
-    doc="Check rigid_inverse(M) -> the inverse of a rigid 2-D (3x3) or 3-D (4x4) transform.",
+    doc="""Check ``rigid_inverse(M)`` -> the inverse of a rigid 2-D (3x3) or 3-D (4x4) transform.
+
+    Parameters
+    ----------
+    student : callable
+        Your ``rigid_inverse(M)``: ``M`` a rigid transform ``[[R, t], [0, 1]]``, ndarray,
+        shape (3, 3) or (4, 4). It must return its inverse, same shape.
+
+    Returns
+    -------
+    CheckResult
+        Truthy when every fixed and seeded random case passed; prints as the verdict: a
+        pass line, or the first failing input with what was expected, what came back and
+        a hint. A function that raises, loops or is not written yet gives a result
+        that is not passed (one short message), never a traceback.
+    """,
 )
