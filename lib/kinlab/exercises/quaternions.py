@@ -1,9 +1,12 @@
 """Checkers for notebook 07 (quaternions): the product, and rotating a vector by any non-zero quaternion.
 
+A checker takes the student's own function; kinlab's answer is refused:
+
 >>> from kinlab.exercises.quaternions import check_quaternion_product
 >>> from kinlab.quaternions import multiply
->>> bool(check_quaternion_product(multiply))
-True
+>>> result = check_quaternion_product(multiply)
+>>> bool(result), result.status
+(False, 'failed')
 """
 
 from __future__ import annotations
