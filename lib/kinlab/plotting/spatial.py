@@ -35,18 +35,29 @@ __all__ = [
 def setup_3d(ax, lim=1.2, labels=("x", "y", "z"), title=None, view=(22, 35), ticks=False, zoom=1.0):
     """Equal, labelled 3-D axes spanning ``[-lim, lim]`` on every axis.
 
+    The box aspect follows the limits, so one unit has the same length on every axis.
+
     Parameters
     ----------
     ax : mpl_toolkits.mplot3d.axes3d.Axes3D
-    lim : float or (3, 2) array_like
-        Half-width of the cube, or explicit (min, max) per axis.
-    labels : tuple of str
+        The 3-D axes to set up (modified in place).
+    lim : float or array_like, shape (3, 2), default: 1.2
+        Half-width of the cube, or explicit ``(min, max)`` per axis (rows x, y, z).
+    labels : tuple of str, default: ("x", "y", "z")
+        Labels of the x, y and z axes.
     title : str, optional
-    view : (elev, azim) in degrees
-    ticks : bool
+        Axes title (none when empty or None).
+    view : tuple of float, default: (22, 35)
+        Camera ``(elev, azim)`` in degrees, passed to ``ax.view_init``.
+    ticks : bool, default: False
         Keep tick labels (off by default: the axes' letters are what matters).
-    zoom : float
+    zoom : float, default: 1.0
         Below 1 leaves room around the box (for long axis labels).
+
+    Returns
+    -------
+    ax : mpl_toolkits.mplot3d.axes3d.Axes3D
+        The same axes, for chaining.
     """
     L = np.asarray(lim, dtype=float)
     if L.ndim == 0:
@@ -69,7 +80,40 @@ def setup_3d(ax, lim=1.2, labels=("x", "y", "z"), title=None, view=(22, 35), tic
 
 
 class FrameArtist:
-    """Three axis arrows (as lines with end markers) of a frame ``(R, origin)``."""
+    """Three axis arrows (as lines with end markers) of a frame ``(R, origin)``.
+
+    Axis ``k`` is drawn from ``origin`` to ``origin + length * R[:, k]``: the columns of
+    ``R`` are the frame's axes expressed in the world frame (column-vector convention).
+    Its label sits a little beyond the tip, at ``1.15 * length``.
+
+    Parameters
+    ----------
+    ax : mpl_toolkits.mplot3d.axes3d.Axes3D
+        Axes to draw into.
+    R : array_like, shape (3, 3), default: identity
+        Rotation matrix whose columns are the frame's x, y and z axes.
+    origin : array_like, shape (3,), default: (0, 0, 0)
+        Origin of the frame.
+    length : float, default: 1.0
+        Length of each axis line.
+    labels : tuple of str or None, default: ("x", "y", "z")
+        Text at the tip of each axis; falsy (``None``, ``()``) draws no labels.
+    colors : sequence of 3 colours, default: :data:`~kinlab.plotting.style.AXIS_COLORS`
+        Colour of the x, y and z axes (and of their labels).
+    lw : float, default: 3.0
+        Line width.
+    alpha : float, default: 1.0
+        Opacity of the lines and labels.
+    linestyle : str, default: "-"
+        Matplotlib line style of the axes.
+
+    Attributes
+    ----------
+    lines : list of mpl_toolkits.mplot3d.art3d.Line3D
+        The three axis lines.
+    texts : list of mpl_toolkits.mplot3d.art3d.Text3D
+        The three labels (empty when ``labels`` is falsy).
+    """
 
     def __init__(self, ax, R=np.eye(3), origin=(0, 0, 0), length=1.0, labels=("x", "y", "z"),
                  colors=AXIS_COLORS, lw=3.0, alpha=1.0, linestyle="-"):
@@ -87,6 +131,20 @@ class FrameArtist:
         self.update(R, origin)
 
     def update(self, R=np.eye(3), origin=(0, 0, 0)):
+        """Move the existing lines and labels to the frame ``(R, origin)``.
+
+        Parameters
+        ----------
+        R : array_like, shape (3, 3), default: identity
+            Rotation matrix whose columns are the new axes.
+        origin : array_like, shape (3,), default: (0, 0, 0)
+            New origin of the frame.
+
+        Returns
+        -------
+        FrameArtist
+            ``self``, for chaining.
+        """
         R = np.asarray(R, dtype=float)
         o = np.asarray(origin, dtype=float)
         for k, ln in enumerate(self.lines):
@@ -100,7 +158,26 @@ class FrameArtist:
 
 
 def draw_frame(ax, R=np.eye(3), origin=(0, 0, 0), length=1.0, **kwargs):
-    """Draw the frame whose axes are the columns of ``R`` at ``origin``; see :class:`FrameArtist`."""
+    """Draw the frame whose axes are the columns of ``R`` at ``origin``; see :class:`FrameArtist`.
+
+    Parameters
+    ----------
+    ax : mpl_toolkits.mplot3d.axes3d.Axes3D
+        Axes to draw into.
+    R : array_like, shape (3, 3), default: identity
+        Rotation matrix whose columns are the frame's axes.
+    origin : array_like, shape (3,), default: (0, 0, 0)
+        Origin of the frame.
+    length : float, default: 1.0
+        Length of each axis line.
+    **kwargs
+        Passed to :class:`FrameArtist` (``labels``, ``colors``, ``lw``, ``alpha``, ``linestyle``).
+
+    Returns
+    -------
+    FrameArtist
+        The artist; ``update(R, origin)`` moves it.
+    """
     return FrameArtist(ax, R, origin, length, **kwargs)
 
 
@@ -116,13 +193,34 @@ def airplane_mesh(scale=1.0):
     """A small airplane in its body frame: nose along +x, left wing along +y, fin up +z.
 
     Body axes as in aviation (x forward, roll about x; y along the wing, pitch about y;
-    z up here, yaw about z). Returns ``(faces, colors)``: a list of ``(k, 3)`` polygons
-    and one colour per face (fuselage, wings, tail, fin: the fin and the nose make the
-    orientation unambiguous).
+    z up here, yaw about z). Before scaling the fuselage spans x in [-0.8, 0.8] with the nose
+    reaching x = 1.1, and the wings span y in [-0.95, 0.95].
+
+    Parameters
+    ----------
+    scale : float, default: 1.0
+        Factor applied to every vertex.
+
+    Returns
+    -------
+    faces : list of ndarray, shape (k, 3)
+        Polygons (``k`` = 3 or 4 vertices each) in body coordinates.
+    colors : list of str
+        One colour per face (fuselage, nose, wings, tail, fin: the fin and the nose make
+        the orientation unambiguous).
     """
     faces, cols = [], []
 
     def add(polys, color):
+        """Append polygons, all of one colour, to the mesh.
+
+        Parameters
+        ----------
+        polys : list of ndarray, shape (k, 3)
+            Polygons to append.
+        color : str
+            Their colour.
+        """
         faces.extend(polys)
         cols.extend([color] * len(polys))
 
@@ -142,7 +240,22 @@ def airplane_mesh(scale=1.0):
 def f_mesh(scale=1.0, depth=0.15):
     """A flat letter F (no symmetry, so every rotation is visible), in the x-y plane.
 
-    Returns ``(faces, colors)`` like :func:`airplane_mesh`.
+    Three boxes (stem, top bar, middle bar), 0.8 wide and 1.2 tall (times
+    ``scale``), centred near the origin, reading upright seen from +z.
+
+    Parameters
+    ----------
+    scale : float, default: 1.0
+        Factor applied to every vertex.
+    depth : float, default: 0.15
+        Thickness of the letter along z, before scaling.
+
+    Returns
+    -------
+    faces : list of ndarray, shape (4, 3)
+        The quadrilaterals of the three boxes (6 each), like :func:`airplane_mesh`.
+    colors : list of str
+        One colour per face (all blue).
     """
     blocks = [((-0.25, 0.0, 0), (0.2, 1.2, depth)),     # stem
               ((0.15, 0.5, 0), (0.6, 0.2, depth)),      # top bar
@@ -155,7 +268,36 @@ def f_mesh(scale=1.0, depth=0.15):
 
 
 class MeshArtist:
-    """A polygon mesh posed by ``R`` (and ``origin``); ``update(R, origin)`` moves it."""
+    """A polygon mesh posed by ``R`` (and ``origin``); ``update(R, origin)`` moves it.
+
+    Each body-frame vertex ``p`` is drawn at ``R @ p + origin``.
+
+    Parameters
+    ----------
+    ax : mpl_toolkits.mplot3d.axes3d.Axes3D
+        Axes to draw into.
+    faces : sequence of array_like, shape (k, 3)
+        Polygons in body coordinates (e.g. from :func:`airplane_mesh`).
+    colors : list of colours, optional
+        One colour per face (or a single colour); blue when None or empty.
+    R : array_like, shape (3, 3), default: identity
+        Rotation matrix of the pose.
+    origin : array_like, shape (3,), default: (0, 0, 0)
+        Translation of the pose.
+    alpha : float, default: 0.95
+        Opacity of the faces.
+    edgecolor : colour, default: "k"
+        Colour of the polygon edges.
+    lw : float, default: 0.5
+        Width of the polygon edges.
+
+    Attributes
+    ----------
+    faces : list of ndarray, shape (k, 3)
+        The body-frame polygons.
+    coll : mpl_toolkits.mplot3d.art3d.Poly3DCollection
+        The drawn collection.
+    """
 
     def __init__(self, ax, faces, colors=None, R=np.eye(3), origin=(0, 0, 0), alpha=0.95,
                  edgecolor="k", lw=0.5):
@@ -170,24 +312,97 @@ class MeshArtist:
         return [f @ R.T + o for f in self.faces]
 
     def update(self, R=np.eye(3), origin=(0, 0, 0)):
+        """Pose the mesh by ``R`` and ``origin`` (moves the existing polygons).
+
+        Parameters
+        ----------
+        R : array_like, shape (3, 3), default: identity
+            Rotation matrix of the new pose.
+        origin : array_like, shape (3,), default: (0, 0, 0)
+            Translation of the new pose.
+
+        Returns
+        -------
+        MeshArtist
+            ``self``, for chaining.
+        """
         self.coll.set_verts(self._posed(R, origin))
         return self
 
 
 def draw_mesh(ax, mesh, R=np.eye(3), origin=(0, 0, 0), **kwargs):
-    """Draw ``mesh = (faces, colors)`` (e.g. :func:`airplane_mesh`) posed by ``R``."""
+    """Draw ``mesh = (faces, colors)`` (e.g. :func:`airplane_mesh`) posed by ``R``.
+
+    Parameters
+    ----------
+    ax : mpl_toolkits.mplot3d.axes3d.Axes3D
+        Axes to draw into.
+    mesh : tuple (faces, colors)
+        Polygons in body coordinates and their colours, as returned by
+        :func:`airplane_mesh`, :func:`f_mesh` or :func:`ghost_mesh`.
+    R : array_like, shape (3, 3), default: identity
+        Rotation matrix of the pose.
+    origin : array_like, shape (3,), default: (0, 0, 0)
+        Translation of the pose.
+    **kwargs
+        Passed to :class:`MeshArtist` (``alpha``, ``edgecolor``, ``lw``).
+
+    Returns
+    -------
+    MeshArtist
+        The artist; ``update(R, origin)`` moves it.
+    """
     faces, colors = mesh
     return MeshArtist(ax, faces, colors, R, origin, **kwargs)
 
 
 def ghost_mesh(mesh, color="#b0b0b0"):
-    """The same faces in one flat colour: draw it with a low ``alpha`` as a ghost of another pose."""
+    """The same faces in one flat colour: draw it with a low ``alpha`` as a ghost of another pose.
+
+    Parameters
+    ----------
+    mesh : tuple (faces, colors)
+        A mesh as returned by :func:`airplane_mesh` or :func:`f_mesh` (its colours are ignored).
+    color : colour, default: "#b0b0b0"
+        The colour of every face.
+
+    Returns
+    -------
+    faces : list of ndarray, shape (k, 3)
+        The same polygons (a new list, same arrays).
+    colors : list of str
+        ``color`` once per face.
+    """
     faces, _ = mesh
     return list(faces), [color] * len(faces)
 
 
 def draw_sphere(ax, radius=1.0, n=13, color=COLORS["grey"], alpha=0.25, lw=0.6):
-    """A wireframe sphere (meridians and parallels) as a backdrop for paths."""
+    """A wireframe sphere (meridians and parallels) as a backdrop for paths.
+
+    Centred on the origin, with the poles on the z axis.
+
+    Parameters
+    ----------
+    ax : mpl_toolkits.mplot3d.axes3d.Axes3D
+        Axes to draw into.
+    radius : float, default: 1.0
+        Radius of the sphere.
+    n : int, default: 13
+        Grid density: ``n + 1`` parallels from pole to pole (the poles included) and
+        ``2 n`` meridians.
+    color : colour, default: grey
+        Line colour.
+    alpha : float, default: 0.25
+        Line opacity.
+    lw : float, default: 0.6
+        Line width.
+
+    Returns
+    -------
+    mpl_toolkits.mplot3d.art3d.Line3DCollection
+        The wireframe, from ``ax.plot_wireframe``.
+    """
     u = np.linspace(0, 2 * np.pi, 2 * n + 1)
     v = np.linspace(0, np.pi, n + 1)
     x = radius * np.outer(np.cos(u), np.sin(v))
@@ -199,14 +414,52 @@ def draw_sphere(ax, radius=1.0, n=13, color=COLORS["grey"], alpha=0.25, lw=0.6):
 def sphere_path(R, marker=(0.0, 0.0, 1.0)):
     """Where a marker fixed on the object goes: ``R @ marker`` for a path ``R (..., T, 3, 3)``.
 
-    Returns ``(..., T, 3)`` points on the sphere of radius ``|marker|``.
+    Parameters
+    ----------
+    R : array_like, shape (..., 3, 3)
+        Rotation matrices (e.g. a path of ``T`` orientations, shape ``(T, 3, 3)``).
+    marker : array_like, shape (3,), default: (0, 0, 1)
+        The marker in body coordinates.
+
+    Returns
+    -------
+    ndarray, shape (..., 3)
+        The rotated marker ``R @ marker`` for each matrix: points on the sphere of radius
+        ``|marker|``.
     """
     R = np.asarray(R, float)
     return np.einsum("...ij,j->...i", R, np.asarray(marker, float))
 
 
 class PathArtist:
-    """A 3-D polyline (optionally with a moving head marker); ``update(points)`` moves it."""
+    """A 3-D polyline (optionally with a moving head marker); ``update(points)`` moves it.
+
+    Parameters
+    ----------
+    ax : mpl_toolkits.mplot3d.axes3d.Axes3D
+        Axes to draw into.
+    points : array_like, shape (T, 3)
+        Vertices of the polyline; the head marker sits on the last one.
+    color : colour, default: blue
+        Colour of the line and of the head.
+    label : str, optional
+        Legend label of the line.
+    lw : float, default: 2.5
+        Line width.
+    ls : str, default: "-"
+        Line style.
+    head : bool, default: True
+        Draw a marker at the end of the path.
+    marker : str, default: "o"
+        Matplotlib format string of the head marker.
+
+    Attributes
+    ----------
+    line : mpl_toolkits.mplot3d.art3d.Line3D
+        The polyline.
+    head : mpl_toolkits.mplot3d.art3d.Line3D or None
+        The head marker (None when ``head`` is False).
+    """
 
     def __init__(self, ax, points, color=COLORS["blue"], label=None, lw=2.5, ls="-", head=True,
                  marker="o"):
@@ -217,6 +470,21 @@ class PathArtist:
             (self.head,) = ax.plot([P[-1, 0]], [P[-1, 1]], [P[-1, 2]], marker, color=color, ms=8)
 
     def update(self, points, head=None):
+        """Replace the vertices of the line (and move the head).
+
+        Parameters
+        ----------
+        points : array_like, shape (T, 3)
+            New vertices.
+        head : array_like, shape (3,), optional
+            Position of the head marker; the last point when None. Ignored when the artist
+            was made without a head.
+
+        Returns
+        -------
+        PathArtist
+            ``self``, for chaining.
+        """
         P = np.asarray(points, float)
         self.line.set_data_3d(P[:, 0], P[:, 1], P[:, 2])
         if self.head is not None:
@@ -226,7 +494,22 @@ class PathArtist:
 
 
 def draw_path(ax, points, **kwargs):
-    """Draw a path of points ``(T, 3)`` (e.g. from :func:`sphere_path`); see :class:`PathArtist`."""
+    """Draw a path of points ``(T, 3)`` (e.g. from :func:`sphere_path`); see :class:`PathArtist`.
+
+    Parameters
+    ----------
+    ax : mpl_toolkits.mplot3d.axes3d.Axes3D
+        Axes to draw into.
+    points : array_like, shape (T, 3)
+        Vertices of the path.
+    **kwargs
+        Passed to :class:`PathArtist` (``color``, ``label``, ``lw``, ``ls``, ``head``, ``marker``).
+
+    Returns
+    -------
+    PathArtist
+        The artist; ``update(points)`` moves it.
+    """
     return PathArtist(ax, points, **kwargs)
 
 
@@ -240,16 +523,21 @@ def view_basis(normal, up=(0.0, 0.0, 1.0)):
 
     Parameters
     ----------
-    normal : (3,) array_like
-        Direction from the origin towards the viewer (any length).
-    up : (3,) array_like
+    normal : array_like, shape (3,)
+        Direction from the origin towards the viewer (any length, not zero).
+    up : array_like, shape (3,), default: (0, 0, 1)
         World direction that should point up on the screen (its part perpendicular to
         ``normal``; another axis is used when it is parallel to ``normal``).
 
     Returns
     -------
-    right, screen_up, toward : ndarray (3,)
-        A right-handed orthonormal basis: ``right x screen_up = toward``.
+    right : ndarray, shape (3,)
+        Unit vector pointing right on the screen.
+    screen_up : ndarray, shape (3,)
+        Unit vector pointing up on the screen.
+    toward : ndarray, shape (3,)
+        ``normal`` normalised, towards the viewer. The three form a right-handed
+        orthonormal basis: ``right x screen_up = toward``.
     """
     toward = np.asarray(normal, float)
     toward = toward / np.linalg.norm(toward)
@@ -266,7 +554,21 @@ def view_basis(normal, up=(0.0, 0.0, 1.0)):
 def project_view(points, normal, up=(0.0, 0.0, 1.0)):
     """Orthographic projection of points ``(..., 3)`` for the camera of :func:`view_basis`.
 
-    Returns ``xy (..., 2)`` screen coordinates and ``depth (...)`` (positive towards the viewer).
+    Parameters
+    ----------
+    points : array_like, shape (..., 3)
+        Points in world coordinates.
+    normal : array_like, shape (3,)
+        Direction from the origin towards the viewer.
+    up : array_like, shape (3,), default: (0, 0, 1)
+        World direction that should point up on the screen.
+
+    Returns
+    -------
+    xy : ndarray, shape (..., 2)
+        Screen coordinates (along ``right`` and ``screen_up`` of :func:`view_basis`).
+    depth : ndarray, shape (...)
+        Coordinate along ``normal``, positive towards the viewer.
     """
     right, screen_up, toward = view_basis(normal, up)
     P = np.asarray(points, float)
@@ -274,8 +576,36 @@ def project_view(points, normal, up=(0.0, 0.0, 1.0)):
 
 
 def draw_sphere_view(ax, normal, up=(0.0, 0.0, 1.0), radius=1.0, n=13, color=COLORS["grey"], alpha=0.35, lw=0.8):
-    """The sphere of :func:`draw_sphere` seen along ``-normal`` on 2-D axes: its outline and the
-    front halves of its meridians and parallels. Returns the list of lines."""
+    """The sphere of :func:`draw_sphere` seen along ``-normal`` on 2-D axes.
+
+    Draws the front halves (``depth >= 0``) of its meridians and parallels, projected by
+    :func:`project_view`, and its outline (a circle of ``radius`` about the origin, drawn
+    thicker).
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        2-D axes to draw into.
+    normal : array_like, shape (3,)
+        Direction from the origin towards the viewer.
+    up : array_like, shape (3,), default: (0, 0, 1)
+        World direction that should point up on the screen.
+    radius : float, default: 1.0
+        Radius of the sphere.
+    n : int, default: 13
+        Number of parallel bands, as in :func:`draw_sphere`.
+    color : colour, default: grey
+        Line colour.
+    alpha : float, default: 0.35
+        Opacity of the grid lines (the outline gets ``min(1, 2 alpha)``).
+    lw : float, default: 0.8
+        Width of the grid lines (the outline gets ``1.6 lw``).
+
+    Returns
+    -------
+    list of matplotlib.lines.Line2D
+        The grid lines, the outline last.
+    """
     u = np.linspace(0, 2 * np.pi, 2 * n + 1)
     v = np.linspace(0, np.pi, n + 1)
     fine = np.linspace(0, 2 * np.pi, 181)
@@ -302,18 +632,25 @@ def plot_sphere_paths_view(ax, paths, normal, up=(0.0, 0.0, 1.0), points=(), mar
 
     Parameters
     ----------
-    ax : matplotlib Axes (2-D)
-    paths : mapping label -> ((T, 3) points, style dict)
-        Style keywords for ``ax.plot`` (``color``, ``ls``, ``lw``...).
-    normal, up : (3,)
-        See :func:`view_basis`.
-    points : sequence of ((3,) point, marker, label)
-        Single points (start, end, midpoints...), drawn in black.
-    margin : float
+    ax : matplotlib.axes.Axes
+        2-D axes to draw into.
+    paths : dict
+        ``label -> (points, style)``: points of shape ``(T, 3)`` and a dict of style keywords
+        for ``ax.plot`` (``color``, ``ls``, ``lw``...; ``lw`` defaults to 2.8).
+    normal : array_like, shape (3,)
+        Direction from the origin towards the viewer; see :func:`view_basis`.
+    up : array_like, shape (3,), default: (0, 0, 1)
+        World direction that should point up on the screen; see :func:`view_basis`.
+    points : sequence of tuple (point, marker, label), default: ()
+        Single points (start, end, midpoints...) of shape ``(3,)``, drawn in black with
+        the given marker and legend label.
+    margin : float, default: 0.1
         Added around the bounding box of the paths and points (sphere radii).
-    axis_names : (str, str), optional
-        Labels of the screen axes (e.g. ``("world y", "world z")``).
-    crop : bool
+    title : str, optional
+        Axes title.
+    axis_names : tuple of str, optional
+        Labels of the two screen axes (e.g. ``("world y", "world z")``).
+    crop : bool, default: True
         Limit the axes to the paths (``False``: the whole sphere).
 
     Returns
