@@ -51,7 +51,19 @@ SIDE_COLORS = {"left": COLORS["blue"], "right": COLORS["vermillion"], "centre": 
 
 
 def to_plot(P):
-    """World points ``(..., 3)`` (y up) in matplotlib's 3-D axes order ``(z, x, y)``."""
+    """World points ``(..., 3)`` (y up) in matplotlib's 3-D axes order ``(z, x, y)``.
+
+    Parameters
+    ----------
+    P : array_like, shape (..., 3)
+        Points in world coordinates ``(x, y, z)``, y up.
+
+    Returns
+    -------
+    ndarray, shape (..., 3)
+        The same points as ``(z, x, y)`` (a cyclic permutation, :data:`PLOT_AXES`), so that
+        world y is matplotlib's vertical z axis.
+    """
     return np.asarray(P, dtype=float)[..., list(PLOT_AXES)]
 
 
@@ -81,6 +93,44 @@ class SkeletonArtist:
     ``update(positions)`` moves it (``positions (J, 3)`` world, y up); left limbs blue,
     right limbs vermillion, the spine black. ``segments (J - 1, 2, 3)`` holds the current
     segments in matplotlib's axes order (see :func:`to_plot`).
+
+    Parameters
+    ----------
+    ax : mpl_toolkits.mplot3d.axes3d.Axes3D
+        Axes to draw into.
+    names : sequence of str
+        Joint names, in the order of the rows of ``positions``.
+    parents : sequence of int
+        Index of each joint's parent in ``names``, -1 for the root (which gets no segment).
+    sides : sequence of str
+        Side of each joint, a key of ``colors`` (``"left"``, ``"right"`` or ``"centre"``);
+        the segment ending at the joint takes its colour.
+    positions : array_like, shape (J, 3)
+        Joint positions in world coordinates (y up).
+    lw : float, default: 3.0
+        Width of the bones.
+    joints : bool, default: True
+        Draw a small grey dot on every joint.
+    alpha : float, default: 1.0
+        Opacity of the bones, joints and head.
+    colors : dict, optional
+        ``side -> colour``; :data:`SIDE_COLORS` when None.
+    head : bool, default: True
+        Draw a large black dot on the joint named ``"head"`` (if there is one).
+    axlim_clip : bool, default: False
+        Hide what lies outside the axes' limits (matplotlib's ``axlim_clip``; for a view
+        that follows the character).
+
+    Attributes
+    ----------
+    segments : ndarray, shape (J - 1, 2, 3)
+        The current ``(parent, joint)`` segments, in matplotlib's axes order.
+    bones : mpl_toolkits.mplot3d.art3d.Line3DCollection
+        The drawn segments.
+    joints : mpl_toolkits.mplot3d.art3d.Line3D or None
+        The joint dots.
+    head : mpl_toolkits.mplot3d.art3d.Line3D or None
+        The head dot.
     """
 
     def __init__(self, ax, names, parents, sides, positions, lw=3.0, joints=True, alpha=1.0,
@@ -112,6 +162,18 @@ class SkeletonArtist:
         return np.stack([Q[self._parent], Q[self._child]], axis=1)
 
     def update(self, positions):
+        """Move the stick figure to new joint positions.
+
+        Parameters
+        ----------
+        positions : array_like, shape (J, 3)
+            Joint positions in world coordinates (y up), in the order of ``names``.
+
+        Returns
+        -------
+        SkeletonArtist
+            ``self``, for chaining.
+        """
         P = np.asarray(positions, dtype=float)
         self.segments = self._segments(P)
         self.bones.set_segments(self.segments)
@@ -129,14 +191,30 @@ def draw_skeleton(ax, pose, frame=0, skeleton=None, scale=1.0, **kwargs):
 
     Parameters
     ----------
-    ax : 3-D axes
-    pose : FKResult or array (J, 3)
-        Joint positions (an array needs ``skeleton`` for the tree).
-    frame : int
-        Frame ordinal when ``pose`` is an FKResult.
+    ax : mpl_toolkits.mplot3d.axes3d.Axes3D
+        Axes to draw into.
+    pose : FKResult or array_like, shape (J, 3)
+        Joint positions, world y up (an array needs ``skeleton`` for the tree).
+    frame : int, default: 0
+        Frame ordinal when ``pose`` is an FKResult (ignored for an array).
     skeleton : Skeleton, optional
-    scale : float
+        Gives the tree (parents, sides) of an array ``pose``, whose rows are in
+        ``skeleton.bone_names`` order; an FKResult's own skeleton is used otherwise.
+    scale : float, default: 1.0
         Multiplies the positions (``CMU_METRES_PER_UNIT`` for metres).
+    **kwargs
+        Passed to :class:`SkeletonArtist` (``lw``, ``joints``, ``alpha``, ``colors``, ``head``,
+        ``axlim_clip``).
+
+    Returns
+    -------
+    SkeletonArtist
+        The stick figure; ``update(positions)`` moves it.
+
+    Raises
+    ------
+    ValueError
+        If ``pose`` is an array and no ``skeleton`` is given.
     """
     names, parents, sides = _tree(pose, skeleton)
     return SkeletonArtist(ax, names, parents, sides, _frame_positions(pose, frame, scale), **kwargs)
@@ -149,6 +227,30 @@ class FloorArtist:
     walking character shows the floor passing under it. ``half`` is the half-width of
     the rectangle, one number (a square) or ``(half_x, half_z)``. ``segments`` holds the
     current lines in matplotlib's axes order.
+
+    Parameters
+    ----------
+    ax : mpl_toolkits.mplot3d.axes3d.Axes3D
+        Axes to draw into.
+    centre : tuple of float, default: (0.0, 0.0)
+        World ``(x, z)`` of the centre of the rectangle.
+    half : float or tuple of float, default: 1.0
+        Half-width of the rectangle, one number or ``(half_x, half_z)``.
+    spacing : float, default: 0.25
+        Distance between grid lines (lines at the multiples of it inside the rectangle).
+    color : colour, default: grey
+        Line colour.
+    lw : float, default: 0.8
+        Line width.
+    alpha : float, default: 0.5
+        Line opacity.
+
+    Attributes
+    ----------
+    segments : ndarray, shape (N, 2, 3)
+        The current grid lines, in matplotlib's axes order.
+    lines : mpl_toolkits.mplot3d.art3d.Line3DCollection
+        The drawn lines.
     """
 
     def __init__(self, ax, centre=(0.0, 0.0), half=1.0, spacing=0.25, color=COLORS["grey"], lw=0.8, alpha=0.5):
@@ -169,6 +271,18 @@ class FloorArtist:
         return to_plot(np.array(segs)) if segs else np.zeros((0, 2, 3))
 
     def update(self, centre):
+        """Centre the rectangle on a new point; the lines stay on the world's grid.
+
+        Parameters
+        ----------
+        centre : tuple of float
+            World ``(x, z)`` of the new centre.
+
+        Returns
+        -------
+        FloorArtist
+            ``self``, for chaining.
+        """
         self.segments = self._segments(centre)
         self.lines.set_segments(self.segments)
         return self
@@ -177,13 +291,41 @@ class FloorArtist:
 def draw_floor_grid(ax, centre=(0.0, 0.0), half=1.0, spacing=0.25, **kwargs):
     """A grid on the floor ``y = 0`` around ``centre = (x, z)``; returns a :class:`FloorArtist`.
 
-    ``half``: half-width of the grid, one number or ``(half_x, half_z)``.
+    Parameters
+    ----------
+    ax : mpl_toolkits.mplot3d.axes3d.Axes3D
+        Axes to draw into.
+    centre : tuple of float, default: (0.0, 0.0)
+        World ``(x, z)`` of the centre of the grid.
+    half : float or tuple of float, default: 1.0
+        Half-width of the grid, one number or ``(half_x, half_z)``.
+    spacing : float, default: 0.25
+        Distance between grid lines.
+    **kwargs
+        Passed to :class:`FloorArtist` (``color``, ``lw``, ``alpha``).
+
+    Returns
+    -------
+    FloorArtist
+        The grid; ``update(centre)`` moves it.
     """
     return FloorArtist(ax, centre, half, spacing, **kwargs)
 
 
 def nice_step(x):
-    """The largest 1-2-5 number (..., 0.1, 0.2, 0.5, 1, 2, ...) not above ``x > 0``."""
+    """The largest 1-2-5 number (..., 0.1, 0.2, 0.5, 1, 2, ...) not above ``x > 0``.
+
+    Parameters
+    ----------
+    x : float
+        A positive number.
+
+    Returns
+    -------
+    float
+        ``m * 10**e`` with ``m`` in (1, 2, 5), the largest not above ``x`` (up to a relative
+        tolerance of 1e-9).
+    """
     e = 10.0 ** np.floor(np.log10(x))
     return float(max(m * e for m in (1, 2, 5) if m * e <= x * (1 + 1e-9)))
 
@@ -194,34 +336,40 @@ def setup_skeleton_axes(ax, points, margin=0.1, floor=True, spacing=None, units=
 
     Parameters
     ----------
-    ax : 3-D axes
-    points : array_like (..., 3)
+    ax : mpl_toolkits.mplot3d.axes3d.Axes3D
+        Axes to set up (limits, labels, view; see :func:`kinlab.plotting.setup_3d`).
+    points : array_like, shape (..., 3)
         World points the view must contain (a clip's ``fk.positions``, one frame, ...).
-    margin : float
+    margin : float, default: 0.1
         Extra room on every side, as a fraction of the largest extent.
-    floor : bool
+    floor : bool, default: True
         Draw the floor grid (returned as a :class:`FloorArtist`; ``None`` otherwise).
     spacing : float, optional
-        Grid spacing (default: about a tenth of the view).
-    units : str
+        Grid spacing (default: a power of ten about a quarter of the view, doubled when
+        that gives more than 16 lines).
+    units : str, default: "ASF units"
         For the axis labels.
-    view : (elev, azim)
-        Camera angles in matplotlib's frame (azimuth about the vertical, world y).
-    ticks : bool
+    title : str, optional
+        Axes title.
+    view : tuple of float, default: (15, -60)
+        Camera ``(elev, azim)`` in degrees in matplotlib's frame (azimuth about the
+        vertical, world y).
+    ticks : bool, default: True
         Tick labels, at the same round step on all three axes (so that the short
         depth axis gets one or two labels instead of a crowd).
-    tight : bool
+    tight : bool, default: True
         Fit each axis to the points (with the same scale on all three: the box takes
         their shape), so that a standing figure fills the view. ``False`` gives a cube.
-    min_depth : float
+    min_depth : float, default: 0.3
         With ``tight``, no horizontal side of the box is shorter than this fraction of
         the longest (a figure seen edge-on still stands on a visible floor).
-    zoom : float
+    zoom : float, default: 0.9
         Below 1 leaves room around the box for the axis labels.
 
     Returns
     -------
     FloorArtist or None
+        The floor grid, or None when ``floor`` is False.
     """
     P = np.asarray(points, dtype=float).reshape(-1, 3)
     lo = P.min(axis=0)
@@ -260,6 +408,32 @@ def mark_points(ax, points, scale=1.0, label=None, color=COLORS["green"], marker
 
     Drawn as large hollow markers, so the bones inside stay visible; returns the
     matplotlib line (pass it to :func:`skeleton_legend` as an ``extra`` entry).
+
+    Parameters
+    ----------
+    ax : mpl_toolkits.mplot3d.axes3d.Axes3D
+        Axes of a skeleton view.
+    points : array_like, shape (3,) or (N, 3)
+        World points (y up).
+    scale : float, default: 1.0
+        Multiplies the points (as for the skeleton they go with).
+    label : str, optional
+        Legend label.
+    color : colour, default: green
+        Colour of the rings.
+    marker : str, default: "o"
+        Matplotlib marker (format string).
+    ms : float, default: 18
+        Marker size.
+    mew : float, default: 3.0
+        Width of the rings' edge.
+    **kwargs
+        Passed to ``ax.plot``.
+
+    Returns
+    -------
+    mpl_toolkits.mplot3d.art3d.Line3D
+        The markers (a line without line style).
     """
     Q = to_plot(np.atleast_2d(np.asarray(points, dtype=float)) * scale)
     (ln,) = ax.plot(Q[:, 0], Q[:, 1], Q[:, 2], marker, mfc="none", mec=color, ms=ms, mew=mew,
@@ -272,14 +446,23 @@ def skeleton_legend(ax, extra=(), where="corner", **kwargs):
 
     Parameters
     ----------
-    ax : axes (2-D or 3-D)
-    extra : sequence of artists
+    ax : matplotlib.axes.Axes or mpl_toolkits.mplot3d.axes3d.Axes3D
+        Axes (2-D or 3-D) of the stick figures.
+    extra : sequence of matplotlib.artist.Artist, default: ()
         More entries (for example the line of :func:`mark_points`).
-    where : {"corner", "figure", "below", "right"} or None
+    where : {"corner", "figure", "below", "right"} or None, default: "corner"
         ``"corner"``: the top left corner of the axes, which a 3-D box leaves empty;
         ``"figure"``: one legend below all the axes of ``ax``'s figure (small multiples);
         ``"below"``, ``"right"``: outside the axes (:func:`kinlab.plotting.legend_outside`);
         ``None``: matplotlib's ``loc="best"``.
+    **kwargs
+        Passed to ``ax.legend`` (``"corner"``, None), ``ax.figure.legend`` (``"figure"``) or
+        :func:`kinlab.plotting.legend_outside` (``"below"``, ``"right"``).
+
+    Returns
+    -------
+    matplotlib.legend.Legend
+        The legend.
     """
     handles = [Line2D([], [], color=SIDE_COLORS[s], lw=3, label=f"{s} side" if s != "centre" else "spine, head")
                for s in ("left", "right", "centre")]
@@ -298,12 +481,57 @@ def skeleton_legend(ax, extra=(), where="corner", **kwargs):
 
 
 def draw_trajectory(ax, points, scale=1.0, **kwargs):
-    """The path ``(F, 3)`` of a joint (world, y up); see :func:`kinlab.plotting.draw_path`."""
+    """The path ``(F, 3)`` of a joint (world, y up); see :func:`kinlab.plotting.draw_path`.
+
+    Parameters
+    ----------
+    ax : mpl_toolkits.mplot3d.axes3d.Axes3D
+        Axes of a skeleton view.
+    points : array_like, shape (F, 3)
+        World positions of the joint (e.g. ``fk["lfoot"]``).
+    scale : float, default: 1.0
+        Multiplies the points.
+    **kwargs
+        Passed to :class:`~kinlab.plotting.spatial.PathArtist` (``color``, ``label``, ``lw``,
+        ``ls``, ``head``, ``marker``).
+
+    Returns
+    -------
+    PathArtist
+        The path. Its ``update`` takes points already in matplotlib's axes order
+        (:func:`to_plot`).
+    """
     return draw_path(ax, to_plot(np.asarray(points, dtype=float) * scale), **kwargs)
 
 
 def draw_filmstrip(ax, fk, frames, scale=1.0, fade=0.25, lw=2.0, **kwargs):
-    """Several frames of a clip in one view, earlier ones fainter; returns the artists."""
+    """Several frames of a clip in one view, earlier ones fainter; returns the artists.
+
+    Frame ``i`` of ``n`` gets the opacity ``fade + (1 - fade) * (i + 1) / n``: the last one is
+    opaque. The joint dots are left out.
+
+    Parameters
+    ----------
+    ax : mpl_toolkits.mplot3d.axes3d.Axes3D
+        Axes of a skeleton view.
+    fk : FKResult
+        The clip's joint positions.
+    frames : iterable of int
+        Frame ordinals to draw, earliest first.
+    scale : float, default: 1.0
+        Multiplies the positions.
+    fade : float, default: 0.25
+        Opacity approached by the earliest frame.
+    lw : float, default: 2.0
+        Width of the bones.
+    **kwargs
+        Passed to :func:`draw_skeleton` (``colors``, ``head``, ``axlim_clip``).
+
+    Returns
+    -------
+    list of SkeletonArtist
+        One stick figure per frame, in the order of ``frames``.
+    """
     frames = list(frames)
     out = []
     for i, k in enumerate(frames):
@@ -320,17 +548,30 @@ def animate_skeleton(fk, frames=None, scale=1.0, size=(6.0, 5.4), dpi=ANIMATION_
     Parameters
     ----------
     fk : FKResult
+        The clip's joint positions.
     frames : sequence of int, optional
-        Frame ordinals to show (default every 4th frame).
-    scale, units, view, title, ticks, spacing
-        As for :func:`setup_skeleton_axes` (``spacing``: of the floor grid).
-    trails : names of joints
-        Draw each one's path (in its side's colour).
+        Frame ordinals to show (default every 4th frame). The time between animation
+        frames is that between the first two of them.
+    scale : float, default: 1.0
+        Multiplies the positions.
+    size : tuple of float, default: (6.0, 5.4)
+        Figure size in inches.
+    dpi : float, default: :data:`~kinlab.plotting.ANIMATION_DPI`
+        Figure resolution.
+    title : str, optional
+        Axes title, as for :func:`setup_skeleton_axes`.
+    units : str, default: "ASF units"
+        For the axis labels, as for :func:`setup_skeleton_axes`.
+    trails : sequence of str, default: ()
+        Names of joints: draw each one's path (in its side's colour).
     follow : float, optional
         Half-width of a window that follows the root (default: the whole clip in view).
-    size, dpi
-        Figure size in inches and resolution (default 6 x 5.4 in at
-        :data:`~kinlab.plotting.ANIMATION_DPI`).
+    view : tuple of float, default: (15, -60)
+        Camera ``(elev, azim)`` in degrees, as for :func:`setup_skeleton_axes`.
+    ticks : bool, default: True
+        Tick labels, as for :func:`setup_skeleton_axes`.
+    spacing : float, optional
+        Spacing of the floor grid, as for :func:`setup_skeleton_axes`.
     trail_window : float, optional
         Seconds of trail either side of the current frame (as the
         :class:`~kinlab.widgets.MocapPlayer` draws them); default: from the first frame
@@ -350,6 +591,18 @@ def animate_skeleton(fk, frames=None, scale=1.0, size=(6.0, 5.4), dpi=ANIMATION_
     ax = fig.add_subplot(projection="3d")
 
     def window(r):
+        """Corners of the box of half-width ``follow`` over the root, from the floor up.
+
+        Parameters
+        ----------
+        r : ndarray, shape (3,)
+            World position of the root.
+
+        Returns
+        -------
+        ndarray, shape (2, 3)
+            Lowest and highest corner, world coordinates.
+        """
         return np.array([[r[0] - follow, 0.0, r[2] - follow], [r[0] + follow, 2 * follow, r[2] + follow]])
 
     if follow is None:
@@ -364,12 +617,36 @@ def animate_skeleton(fk, frames=None, scale=1.0, size=(6.0, 5.4), dpi=ANIMATION_
     half = None if trail_window is None else int(round(trail_window * fk.fps))
 
     def trail(i):
+        """Frame ordinals of the trails at animation frame ``i``.
+
+        Parameters
+        ----------
+        i : int
+            Index into ``frames``.
+
+        Returns
+        -------
+        ndarray of int
+            The frames shown so far, or those within ``trail_window`` of the current one.
+        """
         if half is None:
             return np.asarray(frames[:i + 1])
         k = frames[i]
         return np.arange(max(k - half, 0), min(k + half + 1, fk.num_frames))
 
     def step(i):
+        """Pose the figure, trails, window and label at animation frame ``i``.
+
+        Parameters
+        ----------
+        i : int
+            Index into ``frames``.
+
+        Returns
+        -------
+        list
+            Empty (no blitting).
+        """
         k = frames[i]
         art.update(P[k])
         for n, path in zip(trails, paths):
@@ -410,17 +687,29 @@ def plot_joint_heights(ax, fk, joints, scale=1.0, units="ASF units", title="Join
 
     Parameters
     ----------
-    ax : Axes
+    ax : matplotlib.axes.Axes
+        2-D axes to draw into.
     fk : FKResult
+        The clip's joint positions (the time axis is ``frame / fk.fps`` in seconds).
     joints : sequence of str
-    scale, units
-        Multiplies the heights; for the axis label.
-    labels : mapping name -> str, optional
-        Legend entries (default the joint names).
-    legend : {"right", "below"} or None
+        Names of the joints to plot.
+    scale : float, default: 1.0
+        Multiplies the heights.
+    units : str, default: "ASF units"
+        For the axis label.
+    title : str, default: "Joint heights"
+        Axes title.
+    labels : dict, optional
+        ``name -> str``: legend entries (default the joint names).
+    legend : {"right", "below"} or None, default: "right"
         Outside the axes (:func:`kinlab.plotting.legend_outside`), or no legend.
-    floor : float or None
+    floor : float or None, default: 0.0
         Height of a grey floor line (None: no line).
+
+    Returns
+    -------
+    list of matplotlib.lines.Line2D
+        One line per joint, in the order of ``joints``.
     """
     t = np.arange(fk.num_frames) / fk.fps
     labels = labels or {}
@@ -453,21 +742,42 @@ def plot_top_view(ax, fk, joints, scale=1.0, units="ASF units", title="Seen from
     z, ``along="z"`` puts z to the right instead; x then points *up* the page. Equal
     scale on both axes. ``every`` marks every n-th frame with a dot.
 
+    The root's first position is marked with a green dot (legend entry ``"start"``).
+
     Parameters
     ----------
-    ax : Axes
+    ax : matplotlib.axes.Axes
+        2-D axes to draw into.
     fk : FKResult
+        The clip's joint positions.
     joints : sequence of str
-    scale, units
-        Multiplies the positions; for the axis labels.
-    legend : {"right", "below"}, a matplotlib ``loc`` string, or None
+        Names of the joints whose paths are drawn (the root's is drawn thicker).
+    scale : float, default: 1.0
+        Multiplies the positions.
+    units : str, default: "ASF units"
+        For the axis labels.
+    title : str, default: "Seen from above"
+        Axes title.
+    every : int, optional
+        Mark every ``every``-th frame of each path with a dot (None or 0: no dots).
+    legend : {"right", "below"}, a matplotlib ``loc`` string, or None, default: "right"
         ``"right"``/``"below"`` put it outside the axes.
-    along : {"x", "z"}
+    along : {"x", "z"}, default: "x"
         The world axis drawn from left to right.
-    labels : mapping name -> str, optional
-        Legend entries (default the joint names).
-    origin : bool
+    labels : dict, optional
+        ``name -> str``: legend entries (default the joint names).
+    origin : bool, default: False
         Mark the world's origin (where the capture room's coordinates start).
+
+    Returns
+    -------
+    list of matplotlib.lines.Line2D
+        One path per joint, in the order of ``joints``.
+
+    Raises
+    ------
+    ValueError
+        If ``along`` is neither ``"x"`` nor ``"z"``.
     """
     if along not in ("x", "z"):
         raise ValueError(f"along must be 'x' or 'z', got {along!r}")
