@@ -65,7 +65,35 @@ def _unit(v):
 # --------------------------------------------------------------------------------------
 
 class CirclePictureArtist:
-    """The handout's unit-circle picture; ``update(angle1, angle2)`` moves the keys."""
+    """The handout's unit-circle picture; ``update(angle1, angle2)`` moves the keys.
+
+    The keys are the points ``(cos angle, sin angle)`` of the unit circle (two components
+    of a unit quaternion). Drawn: the circle, the slerp arc between the keys, the chord,
+    ``n + 1`` lerp points evenly spaced on the chord, their projections onto the circle
+    (nlerp, with dotted rays from the origin) and ``n + 1`` slerp points evenly spaced
+    on the arc. Fixes the axes to an equal-aspect square ``[-1.25, 1.25]``.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        2-D axes to draw into.
+    angle1 : float
+        Angle of the first key on the circle [rad].
+    angle2 : float
+        Angle of the second key [rad]; the arc goes from ``angle1`` to ``angle2`` (the
+        short or the long way, as the numbers say).
+    n : int, default: 6
+        Number of steps: ``n + 1`` points per method, the keys included.
+    annotate : bool, default: True
+        Write ``q_1``, ``q_2`` next to the keys.
+
+    Attributes
+    ----------
+    nlerp_angles : ndarray, shape (n + 1,)
+        Angles of the nlerp points [rad], in ``(-pi, pi]``.
+    slerp_angles : ndarray, shape (n + 1,)
+        Angles of the slerp points [rad] (evenly spaced).
+    """
 
     def __init__(self, ax, angle1, angle2, n=6, annotate=True):
         self.ax = ax
@@ -90,6 +118,20 @@ class CirclePictureArtist:
         self.update(angle1, angle2)
 
     def update(self, angle1, angle2):
+        """Move the keys to new angles and redraw the points, chord and arc.
+
+        Parameters
+        ----------
+        angle1 : float
+            Angle of the first key [rad].
+        angle2 : float
+            Angle of the second key [rad].
+
+        Returns
+        -------
+        CirclePictureArtist
+            ``self``, for chaining (``nlerp_angles`` and ``slerp_angles`` updated).
+        """
         q1 = np.array([np.cos(angle1), np.sin(angle1)])
         q2 = np.array([np.cos(angle2), np.sin(angle2)])
         t = np.linspace(0, 1, self.n + 1)
@@ -119,6 +161,26 @@ def draw_circle_interpolation(ax, angle1, angle2, n=6, annotate=True, title=None
     points on the chord, their projections onto the circle (nlerp), and ``n + 1`` evenly
     spaced slerp points on the arc. The artist keeps ``nlerp_angles`` and
     ``slerp_angles`` (radians) so the spacing can be printed.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        2-D axes to draw into.
+    angle1 : float
+        Angle of the first key on the unit circle [rad].
+    angle2 : float
+        Angle of the second key [rad].
+    n : int, default: 6
+        Number of steps (``n + 1`` points per method).
+    annotate : bool, default: True
+        Write ``q_1``, ``q_2`` next to the keys.
+    title : str, optional
+        Axes title.
+
+    Returns
+    -------
+    CirclePictureArtist
+        The picture; ``update(angle1, angle2)`` moves the keys.
     """
     art = CirclePictureArtist(ax, angle1, angle2, n, annotate)
     ax.set_xlabel("component 1 (e.g. $s$)")
@@ -129,7 +191,26 @@ def draw_circle_interpolation(ax, angle1, angle2, n=6, annotate=True, title=None
 
 
 class SpherePictureArtist:
-    """The handout's unit-sphere picture; ``update(p1, p2)`` moves the keys."""
+    """The handout's unit-sphere picture; ``update(p1, p2)`` moves the keys.
+
+    The 3-D version of :class:`CirclePictureArtist`: a wireframe unit sphere, the great
+    arc between the keys (slerp), the chord, ``n + 1`` lerp points on the chord, their
+    projections onto the sphere (nlerp) and ``n + 1`` slerp points evenly spaced on the arc.
+
+    Parameters
+    ----------
+    ax : mpl_toolkits.mplot3d.axes3d.Axes3D
+        Axes to draw into.
+    p1 : array_like, shape (3,)
+        First key (normalised to the unit sphere).
+    p2 : array_like, shape (3,)
+        Second key (normalised); neither equal nor opposite to ``p1``, else the arc is
+        not defined (NaN).
+    n : int, default: 6
+        Number of steps (``n + 1`` points per method).
+    wire : int, default: 11
+        Density of the sphere's wireframe (``n`` of :func:`kinlab.plotting.draw_sphere`).
+    """
 
     def __init__(self, ax, p1, p2, n=6, wire=11):
         self.ax = ax
@@ -145,6 +226,20 @@ class SpherePictureArtist:
         self.update(p1, p2)
 
     def update(self, p1, p2):
+        """Move the keys and redraw the arc, chord and points.
+
+        Parameters
+        ----------
+        p1 : array_like, shape (3,)
+            First key (normalised to the unit sphere).
+        p2 : array_like, shape (3,)
+            Second key (normalised).
+
+        Returns
+        -------
+        SpherePictureArtist
+            ``self``, for chaining.
+        """
         p1, p2 = _unit(p1), _unit(p2)
         t = np.linspace(0, 1, self.n + 1)
         chord = (1 - t)[:, None] * p1 + t[:, None] * p2
@@ -163,9 +258,28 @@ class SpherePictureArtist:
 
 
 def view_facing(p1, p2, tilt=0.0):
-    """``(elev, azim)`` in degrees of a camera looking at the arc from ``p1`` to ``p2`` from the
-    front: along the arc's normal, tilted by ``tilt`` towards its midpoint, so the arc shows
-    open (not edge-on)."""
+    """``(elev, azim)`` in degrees of a camera looking at the arc from ``p1`` to ``p2`` from the front.
+
+    The camera looks along the arc's normal ``p1 x p2``, tilted by ``tilt`` towards its
+    midpoint, so the arc shows open (not edge-on).
+
+    Parameters
+    ----------
+    p1 : array_like, shape (3,)
+        Start of the arc (any length, not zero).
+    p2 : array_like, shape (3,)
+        End of the arc. When it is parallel to ``p1`` the normal is taken as +z.
+    tilt : float, default: 0.0
+        Weight of the unit midpoint direction added to the unit normal (0: straight along
+        the normal; 1: halfway, 45 degrees, towards the midpoint).
+
+    Returns
+    -------
+    elev : float
+        Elevation [deg], for ``ax.view_init`` / :func:`kinlab.plotting.setup_3d`.
+    azim : float
+        Azimuth [deg].
+    """
     p1, p2 = _unit(p1), _unit(p2)
     n = np.cross(p1, p2)
     n = n / np.linalg.norm(n) if np.linalg.norm(n) > 1e-12 else np.array([0.0, 0.0, 1.0])
@@ -179,6 +293,28 @@ def draw_sphere_interpolation(ax, p1, p2, n=6, title=None, labels=("$s$", "$x$",
     ``p1, p2`` are points of the unit sphere (three quaternion components, the fourth
     zero). ``view=None`` looks at the arc from the front (:func:`view_facing`). Returns a
     :class:`SpherePictureArtist`.
+
+    Parameters
+    ----------
+    ax : mpl_toolkits.mplot3d.axes3d.Axes3D
+        Axes to set up (cube of half-width 1.1) and draw into.
+    p1 : array_like, shape (3,)
+        First key (normalised to the unit sphere).
+    p2 : array_like, shape (3,)
+        Second key (normalised).
+    n : int, default: 6
+        Number of steps (``n + 1`` points per method).
+    title : str, optional
+        Axes title.
+    labels : tuple of str, default: ("$s$", "$x$", "$y$")
+        Axis labels: the three quaternion components shown.
+    view : tuple of float, optional
+        Camera ``(elev, azim)`` in degrees; None: :func:`view_facing` of the keys.
+
+    Returns
+    -------
+    SpherePictureArtist
+        The picture; ``update(p1, p2)`` moves the keys.
     """
     setup_3d(ax, lim=1.1, labels=labels, title=title, view=view or view_facing(p1, p2))
     return SpherePictureArtist(ax, p1, p2, n)
@@ -195,7 +331,26 @@ def lerp_marker_points(q1, q2, t, marker, shortest=True):
     :math:`v \mapsto c\,[0, v]\,\bar c` (what unit-quaternion formulas do with it) rotates
     *and* scales by :math:`\|c\|^2`, so the marker dips inside the sphere.
 
-    Returns ``(points (..., 3), |c| (...))``.
+    Parameters
+    ----------
+    q1 : array_like, shape (4,)
+        First key, a unit quaternion ``[s, x, y, z]``.
+    q2 : array_like, shape (4,)
+        Second key, a unit quaternion ``[s, x, y, z]``.
+    t : float or array_like, shape (...)
+        Interpolation parameter(s), 0 at ``q1`` and 1 at ``q2``.
+    marker : array_like, shape (3,)
+        The point fixed on the object.
+    shortest : bool, default: True
+        Negate ``q2`` first when ``q1 . q2 < 0`` (the short way round).
+
+    Returns
+    -------
+    points : ndarray, shape (..., 3)
+        The marker moved by :math:`v \mapsto c\,[0, v]\,\bar c`: rotated by
+        :math:`c / \|c\|` and scaled by :math:`\|c\|^2` (zero where :math:`c = 0`).
+    norm : ndarray, shape (...)
+        :math:`\|c\|`, the norm of the chord point.
     """
     q1 = np.asarray(q1, float)
     q2 = np.asarray(q2, float)
@@ -218,6 +373,52 @@ class InterpolationPathsArtist:
     ``points`` (method -> marker position at ``t``), ``dot`` (``q1 . q2`` as given),
     ``flipped`` (whether ``q2`` was negated) and ``travel`` (rotation angle travelled by
     slerp from ``t = 0`` to 1, radians) describe the state.
+
+    The marker's sphere (radius ``|marker|``) is drawn as a faint wireframe; each method
+    gets a line over ``samples`` values of t, dots at ``ticks - 2`` evenly spaced values
+    strictly between the keys, and a big dot at the current ``t``; the keys are stars
+    labelled ``q_1``, ``q_2``. lerp uses :func:`lerp_marker_points`, nlerp and slerp
+    :func:`kinlab.interpolation.nlerp` and :func:`kinlab.interpolation.slerp` (an nlerp
+    through the origin, opposite keys without the flip, gives no line).
+
+    Parameters
+    ----------
+    ax : mpl_toolkits.mplot3d.axes3d.Axes3D
+        Axes to draw into (set up by the caller, e.g. :func:`draw_interpolation_paths`).
+    q1 : array_like, shape (4,)
+        First key, a unit quaternion ``[s, x, y, z]``.
+    q2 : array_like, shape (4,)
+        Second key, a unit quaternion ``[s, x, y, z]``.
+    t : float, default: 0.5
+        Current interpolation parameter (the big dots).
+    shortest : bool, default: True
+        Negate ``q2`` when ``q1 . q2 < 0`` (the short way round).
+    marker : array_like, shape (3,), default: (1, 0, 0)
+        The point fixed on the object whose image is drawn.
+    methods : sequence of str, default: ("lerp", "nlerp", "slerp")
+        Which methods to draw (a subset of the default).
+    samples : int, default: 61
+        Number of values of t in ``[0, 1]`` for each line.
+    ticks : int, default: 9
+        Number of evenly spaced values of t in ``[0, 1]`` for the dots (the two ends,
+        at the keys, are left out).
+    wire : int, default: 9
+        Density of the sphere's wireframe (``n`` of :func:`kinlab.plotting.draw_sphere`).
+    legend : bool, default: True
+        Add a legend (upper left) with :meth:`legend_handles`.
+
+    Attributes
+    ----------
+    points : dict
+        ``method -> ndarray, shape (3,)``: the marker at the current ``t``.
+    dot : float
+        ``q1 . q2`` as given.
+    flipped : bool
+        Whether ``q2`` was negated.
+    travel : float
+        Rotation angle travelled by slerp from ``t = 0`` to 1 [rad].
+    legend : matplotlib.legend.Legend or None
+        The legend, if any.
     """
 
     def __init__(self, ax, q1, q2, t=0.5, shortest=True, marker=(1.0, 0.0, 0.0),
@@ -247,8 +448,19 @@ class InterpolationPathsArtist:
         self.update(q1, q2, t, shortest)
 
     def legend_handles(self, t=None):
-        """Legend entries: each method (line and its evenly spaced dots), the keys, and the
-        big dots of the current ``t``."""
+        """Legend entries: each method (line and its evenly spaced dots), the keys, and the big dots.
+
+        Parameters
+        ----------
+        t : float, optional
+            Value written in the entry of the big dots (``"position at t = 0.5"``); None:
+            ``"position at the current t"``.
+
+        Returns
+        -------
+        list of matplotlib.lines.Line2D
+            Proxy artists, one per method, then the keys and the current position.
+        """
         out = []
         for m in self.methods:
             ln, tk = self.lines[m], self.tick_pts[m]
@@ -276,6 +488,24 @@ class InterpolationPathsArtist:
         return out
 
     def update(self, q1, q2, t=0.5, shortest=True):
+        """Recompute and redraw the paths for new keys, ``t`` or flip choice.
+
+        Parameters
+        ----------
+        q1 : array_like, shape (4,)
+            First key, a unit quaternion ``[s, x, y, z]``.
+        q2 : array_like, shape (4,)
+            Second key, a unit quaternion ``[s, x, y, z]``.
+        t : float, default: 0.5
+            Current interpolation parameter.
+        shortest : bool, default: True
+            Negate ``q2`` when ``q1 . q2 < 0``.
+
+        Returns
+        -------
+        InterpolationPathsArtist
+            ``self``, for chaining (``points``, ``dot``, ``flipped``, ``travel`` updated).
+        """
         q1 = np.asarray(q1, float)
         q2 = np.asarray(q2, float)
         self.dot = float(np.dot(q1, q2))
@@ -312,6 +542,20 @@ def view_of_path(points, elevation_bias=10.0):
     the middle of the sphere's disc, not on its outline; a whole circle is seen face on,
     along its axis), raised by ``elevation_bias`` degrees so that the sphere's equator
     does not show edge-on.
+
+    Parameters
+    ----------
+    points : array_like, shape (..., 3)
+        Points of the path; rows that are not finite (NaN) are ignored.
+    elevation_bias : float, default: 10.0
+        Degrees added to the elevation (the result is clipped to ``[-80, 80]``).
+
+    Returns
+    -------
+    elev : float
+        Elevation [deg].
+    azim : float
+        Azimuth [deg].
     """
     P = np.asarray(points, float).reshape(-1, 3)
     P = P[np.all(np.isfinite(P), axis=-1)]
@@ -333,6 +577,33 @@ def draw_interpolation_paths(ax, q1, q2, t=0.5, shortest=True, marker=(1.0, 0.0,
     sphere). Small dots mark evenly spaced values of ``t`` between the keys; big dots the
     current ``t`` (in the legend too). ``view="path"`` turns the camera to face the slerp
     path (:func:`view_of_path`). Returns an :class:`InterpolationPathsArtist`.
+
+    Parameters
+    ----------
+    ax : mpl_toolkits.mplot3d.axes3d.Axes3D
+        Axes to set up (cube of half-width ``1.1 |marker|``) and draw into.
+    q1 : array_like, shape (4,)
+        First key, a unit quaternion ``[s, x, y, z]``.
+    q2 : array_like, shape (4,)
+        Second key, a unit quaternion ``[s, x, y, z]``.
+    t : float, default: 0.5
+        Current interpolation parameter (the big dots).
+    shortest : bool, default: True
+        Negate ``q2`` when ``q1 . q2 < 0``.
+    marker : array_like, shape (3,), default: (1, 0, 0)
+        The point fixed on the object whose image is drawn.
+    title : str, optional
+        Axes title.
+    view : tuple of float or "path", default: (22, 35)
+        Camera ``(elev, azim)`` in degrees, or ``"path"`` to face the slerp path.
+    **kwargs
+        Passed to :class:`InterpolationPathsArtist` (``methods``, ``samples``, ``ticks``,
+        ``wire``, ``legend``).
+
+    Returns
+    -------
+    InterpolationPathsArtist
+        The paths; ``update(q1, q2, t, shortest)`` recomputes them.
     """
     r = float(np.linalg.norm(marker))
     if isinstance(view, str) and view == "path":
@@ -347,7 +618,28 @@ def draw_interpolation_paths(ax, q1, q2, t=0.5, shortest=True, marker=(1.0, 0.0,
 # --------------------------------------------------------------------------------------
 
 class KeySequenceArtist:
-    """Numbered key markers ``R_k @ marker`` on the sphere; ``update(R_keys)`` moves them."""
+    """Numbered key markers ``R_k @ marker`` on the sphere; ``update(R_keys)`` moves them.
+
+    Parameters
+    ----------
+    ax : mpl_toolkits.mplot3d.axes3d.Axes3D
+        Axes to draw into.
+    R_keys : array_like, shape (K, 3, 3)
+        Key orientations (rotation matrices).
+    marker : array_like, shape (3,), default: (1, 0, 0)
+        The point fixed on the object.
+    color : colour, default: "k"
+        Colour of the dots and numbers.
+    size : float, default: 13
+        Font size of the numbers (the dots are ``0.75 * size`` points).
+    labels : sequence of str, optional
+        One text per key, written at ``1.13 * R_k @ marker``; default ``"0"``, ``"1"``, ...
+
+    Attributes
+    ----------
+    positions : ndarray, shape (K, 3)
+        The current marker positions ``R_k @ marker``.
+    """
 
     def __init__(self, ax, R_keys, marker=(1.0, 0.0, 0.0), color="k", size=13, labels=None):
         self.ax = ax
@@ -361,6 +653,18 @@ class KeySequenceArtist:
         self.update(R_keys)
 
     def update(self, R_keys):
+        """Move the dots and numbers to new key orientations.
+
+        Parameters
+        ----------
+        R_keys : array_like, shape (K, 3, 3)
+            Key orientations, as many as at construction.
+
+        Returns
+        -------
+        KeySequenceArtist
+            ``self``, for chaining (``positions`` updated).
+        """
         P = np.einsum("kij,j->ki", np.asarray(R_keys, float), self.marker)
         self.points.set_data_3d(*P.T)
         for txt, p in zip(self.texts, P):
@@ -372,7 +676,24 @@ class KeySequenceArtist:
 
 
 def draw_key_sequence(ax, R_keys, marker=(1.0, 0.0, 0.0), **kwargs):
-    """Draw a sequence of key orientations ``(K, 3, 3)`` as numbered points on the sphere."""
+    """Draw a sequence of key orientations ``(K, 3, 3)`` as numbered points on the sphere.
+
+    Parameters
+    ----------
+    ax : mpl_toolkits.mplot3d.axes3d.Axes3D
+        Axes to draw into.
+    R_keys : array_like, shape (K, 3, 3)
+        Key orientations (rotation matrices).
+    marker : array_like, shape (3,), default: (1, 0, 0)
+        The point fixed on the object; key ``k`` is drawn at ``R_keys[k] @ marker``.
+    **kwargs
+        Passed to :class:`KeySequenceArtist` (``color``, ``size``, ``labels``).
+
+    Returns
+    -------
+    KeySequenceArtist
+        The keys; ``update(R_keys)`` moves them.
+    """
     return KeySequenceArtist(ax, R_keys, marker, **kwargs)
 
 
@@ -382,22 +703,33 @@ def pose_grid(paths: Mapping[str, np.ndarray], mesh, column_titles: Optional[Seq
 
     Parameters
     ----------
-    paths : mapping name -> ndarray (C, 3, 3)
+    paths : mapping name -> array_like, shape (C, 3, 3)
         Rotation matrices at the same C sample times for every row.
-    mesh : (faces, colors)
+    mesh : tuple (faces, colors)
         E.g. :func:`kinlab.plotting.airplane_mesh`.
     column_titles : sequence of C str, optional
         Titles of the top row (e.g. ``"t = 0.25"``).
-    frame_marker : array_like (3,), optional
-        Also draw the marker point ``R @ marker``.
+    size : tuple of float, optional
+        Figure ``(width, height)`` in inches; default ``(2.2 C, 2.3 rows + 0.3)``.
+    lim : float, default: 1.05
+        Half-width of every panel's cube (see :func:`kinlab.plotting.setup_3d`).
+    view : tuple of float, default: (22, 35)
+        Camera ``(elev, azim)`` in degrees of every panel.
+    frame_marker : array_like, shape (3,), optional
+        Also draw the point ``R @ frame_marker`` in each panel (in the row's colour).
     row_colors : mapping name -> colour, optional
         Colour of each row's label and marker.
-    world_axes : bool
+    world_axes : bool, default: True
         Draw the world x, y, z axes faintly in every panel (they label the panels).
 
     Returns
     -------
-    fig, axes (rows x C array), artists (same shape, :class:`~kinlab.plotting.spatial.MeshArtist`)
+    fig : matplotlib.figure.Figure
+        The figure (made with :func:`kinlab.plotting.subplots`).
+    axes : ndarray of mpl_toolkits.mplot3d.axes3d.Axes3D, shape (rows, C)
+        The panels, one row per entry of ``paths``.
+    artists : ndarray of MeshArtist, shape (rows, C)
+        The posed mesh of each panel (:class:`~kinlab.plotting.spatial.MeshArtist`).
     """
     names = list(paths)
     C = len(next(iter(paths.values())))
@@ -439,23 +771,47 @@ class PoseAnimation:
 
     Parameters
     ----------
-    paths : mapping name -> ndarray (F, 3, 3)
-        The same number of frames F for every path.
-    mesh : (faces, colors)
+    paths : mapping name -> array_like, shape (F, 3, 3)
+        Rotation matrices along each path, the same number of frames F for every path.
+    mesh : tuple (faces, colors)
         E.g. :func:`kinlab.plotting.airplane_mesh`.
-    marker : array_like (3,)
+    marker : array_like, shape (3,), default: (1, 0, 0)
         The point on the object whose trail is drawn.
-    t : array_like (F,), optional
+    t : array_like, shape (F,), optional
         Parameter values, shown above the panels ("t = 0.50", in the titles' font).
     size : (w, h) inches, optional
-        Default about 3.2 in per panel; frames are drawn at ``dpi`` (default
+        Default about 3.2 in per panel.
+    dpi : float, optional
+        Resolution the frames are drawn at (default
         :data:`~kinlab.plotting.ANIMATION_DPI`, the figures' resolution).
-    key_R : ndarray (K, 3, 3), optional
-        Keys, drawn as numbered points in every panel.
-    titles, colors : mapping name -> str, optional
-        Panel titles (default the names) and trail colours (default ``METHOD_COLORS``).
-    interval : float
+    interval : float, default: 100
         Milliseconds per frame.
+    lim : float, default: 1.05
+        Half-width of every panel's cube (see :func:`kinlab.plotting.setup_3d`).
+    view : tuple of float, default: (22, 35)
+        Camera ``(elev, azim)`` in degrees of every panel.
+    key_R : array_like, shape (K, 3, 3), optional
+        Keys, drawn as numbered points in every panel.
+    titles : mapping name -> str, optional
+        Panel titles (default the names).
+    colors : mapping name -> colour, optional
+        Trail colours (default ``METHOD_COLORS``, blue for other names).
+    zoom : float, default: 1.0
+        Zoom of the 3-D boxes (times 1.15); below 1 leaves more room around them.
+
+    Attributes
+    ----------
+    figure : matplotlib.figure.Figure
+        The figure the frames are drawn on (outside pyplot).
+    names : list of str
+        The panels' names, in the order of ``paths``.
+    n_frames : int
+        Number of frames F.
+
+    Raises
+    ------
+    ValueError
+        If the paths do not all have the same number of frames.
     """
 
     def __init__(self, paths: Mapping[str, np.ndarray], mesh, marker=(1.0, 0.0, 0.0), t=None, size=None,
@@ -519,12 +875,34 @@ class PoseAnimation:
             self._label.set_text(f"t = {self.t[f]:.2f}")
 
     def frame(self, f):
-        """Frame ``f`` as a PIL RGB image."""
+        """Frame ``f`` as a PIL RGB image.
+
+        Parameters
+        ----------
+        f : int
+            Frame index, ``0 <= f < n_frames``.
+
+        Returns
+        -------
+        PIL.Image.Image
+            The rendered frame (RGB).
+        """
         self._set_frame(f)
         return self._recorder.frame()
 
     def png(self, colors=256) -> bytes:
-        """The whole animation as an animated PNG (loops forever), frames sharing one palette."""
+        """The whole animation as an animated PNG (loops forever), frames sharing one palette.
+
+        Parameters
+        ----------
+        colors : int, default: 256
+            Size of the shared palette (see :func:`kinlab.plotting.blit.apng_bytes`).
+
+        Returns
+        -------
+        bytes
+            The APNG file, ``interval`` milliseconds per frame.
+        """
         return apng_bytes([self.frame(f) for f in range(self.n_frames)], self.interval, colors=colors)
 
     def _repr_png_(self):
@@ -538,6 +916,25 @@ def pose_animation(paths: Mapping[str, np.ndarray], mesh, marker=(1.0, 0.0, 0.0)
     """An object posed along paths, side by side, as a :class:`PoseAnimation` (animated PNG).
 
     Show it by leaving it at the end of a cell (or ``IPython.display.Image(anim.png())``).
+
+    Parameters
+    ----------
+    paths : mapping name -> array_like, shape (F, 3, 3)
+        Rotation matrices along each path, the same number of frames for every path.
+    mesh : tuple (faces, colors)
+        E.g. :func:`kinlab.plotting.airplane_mesh`.
+    marker : array_like, shape (3,), default: (1, 0, 0)
+        The point on the object whose trail is drawn.
+    t : array_like, shape (F,), optional
+        Parameter values, shown above the panels.
+    **kwargs
+        Passed to :class:`PoseAnimation` (``size``, ``dpi``, ``interval``, ``lim``, ``view``,
+        ``key_R``, ``titles``, ``colors``, ``zoom``).
+
+    Returns
+    -------
+    PoseAnimation
+        The animation (rendered lazily, when shown or by :meth:`PoseAnimation.png`).
     """
     return PoseAnimation(paths, mesh, marker, t, **kwargs)
 
@@ -547,7 +944,30 @@ def pose_animation(paths: Mapping[str, np.ndarray], mesh, marker=(1.0, 0.0, 0.0)
 # --------------------------------------------------------------------------------------
 
 class ProfileArtist:
-    """Lines of several quantities along t; ``update(t, curves)`` moves them."""
+    """Lines of several quantities along t; ``update(t, curves)`` moves them.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        2-D axes to draw into.
+    t : array_like, shape (N,)
+        The abscissa shared by every curve.
+    curves : mapping name -> array_like, shape (N,)
+        One line per entry, labelled with its name.
+    colors : mapping name -> colour, optional
+        Line colours; default ``METHOD_COLORS`` for method names, else matplotlib's cycle.
+    styles : mapping name -> str, optional
+        Line styles (default solid).
+    keys : float or sequence of float, optional
+        Values of t (key times) marked by dotted grey vertical lines.
+
+    Attributes
+    ----------
+    lines : dict
+        ``name -> matplotlib.lines.Line2D``.
+    key_lines : list of matplotlib.lines.Line2D
+        The vertical lines at the keys.
+    """
 
     def __init__(self, ax, t, curves: Mapping[str, np.ndarray], colors=None, styles=None, keys=None):
         self.ax = ax
@@ -563,6 +983,20 @@ class ProfileArtist:
                 self.key_lines.append(ax.axvline(k, color=COLORS["grey"], lw=1, ls=":", zorder=0))
 
     def update(self, t, curves: Mapping[str, np.ndarray]):
+        """Replace the data of some or all lines (the key lines stay).
+
+        Parameters
+        ----------
+        t : array_like, shape (N,)
+            New abscissa.
+        curves : mapping name -> array_like, shape (N,)
+            New values, for names given at construction.
+
+        Returns
+        -------
+        ProfileArtist
+            ``self``, for chaining.
+        """
         for name, y in curves.items():
             self.lines[name].set_data(t, y)
         return self
@@ -570,7 +1004,38 @@ class ProfileArtist:
 
 def plot_profiles(ax, t, curves: Mapping[str, np.ndarray], xlabel="t", ylabel="", title=None, keys=None,
                   colors=None, styles=None, legend=True, ylim=None):
-    """Plot several curves against ``t`` (one per method), with dotted lines at the key times."""
+    """Plot several curves against ``t`` (one per method), with dotted lines at the key times.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        2-D axes to draw into.
+    t : array_like, shape (N,)
+        The abscissa shared by every curve.
+    curves : mapping name -> array_like, shape (N,)
+        One line per entry, labelled with its name.
+    xlabel : str, default: "t"
+        Label of the x axis.
+    ylabel : str, default: ""
+        Label of the y axis.
+    title : str, optional
+        Axes title.
+    keys : float or sequence of float, optional
+        Key times, marked by dotted vertical lines.
+    colors : mapping name -> colour, optional
+        Line colours (default ``METHOD_COLORS`` for method names).
+    styles : mapping name -> str, optional
+        Line styles (default solid).
+    legend : bool, default: True
+        Add a legend (``ax.legend()``).
+    ylim : tuple of float, optional
+        ``(bottom, top)`` of the y axis.
+
+    Returns
+    -------
+    ProfileArtist
+        The lines; ``update(t, curves)`` moves them.
+    """
     art = ProfileArtist(ax, t, curves, colors, styles, keys)
     ax.set_xlabel(xlabel)
     ax.set_ylabel(ylabel)
@@ -585,7 +1050,32 @@ def plot_profiles(ax, t, curves: Mapping[str, np.ndarray], xlabel="t", ylabel=""
 
 def plot_angular_speed(ax, t, speeds: Mapping[str, np.ndarray], keys=None, degrees=True, title=None,
                        per="unit t", **kwargs):
-    """Angular speed (rad per unit t, shown in degrees by default) against ``t`` for each method."""
+    """Angular speed (rad per unit t, shown in degrees by default) against ``t`` for each method.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        2-D axes to draw into.
+    t : array_like, shape (N,)
+        The abscissa shared by every curve.
+    speeds : mapping name -> array_like, shape (N,)
+        Angular speed of each method [rad per unit of ``per``].
+    keys : float or sequence of float, optional
+        Key times, marked by dotted vertical lines.
+    degrees : bool, default: True
+        Plot in degrees (the speeds are converted from radians).
+    title : str, optional
+        Axes title (default ``"angular speed along the path"``).
+    per : str, default: "unit t"
+        Unit of the denominator in the y label (``"angular speed [deg per unit t]"``).
+    **kwargs
+        Passed to :func:`plot_profiles` (``xlabel``, ``colors``, ``styles``, ``legend``, ``ylim``).
+
+    Returns
+    -------
+    ProfileArtist
+        The lines (of the converted speeds); ``update(t, curves)`` moves them.
+    """
     curves = {k: (np.rad2deg(v) if degrees else np.asarray(v)) for k, v in speeds.items()}
     unit = "deg" if degrees else "rad"
     return plot_profiles(ax, t, curves, ylabel=f"angular speed [{unit} per {per}]",
@@ -602,16 +1092,32 @@ def draw_chain_strobe(ax, frames, every=10, color=COLORS["blue"], keys: Optional
 
     Parameters
     ----------
-    frames : ndarray (F, n + 1, 2)
+    ax : matplotlib.axes.Axes
+        2-D axes to draw into.
+    frames : array_like, shape (F, n + 1, 2)
         The chain's points at every frame.
-    every : int
-        Draw one ghost pose every ``every`` frames.
+    every : int, default: 10
+        Draw one ghost pose every ``every`` frames (frames ``0, every, 2 every, ...``;
+        those that are keys are drawn as keys instead).
+    color : colour, default: blue
+        Colour of the ghost poses and of the trail (the keys are black).
     keys : mapping frame index -> label, optional
-        Frames drawn bold (the key poses).
-    trail : bool
-        Draw the end point's path over all frames.
-    label_point : int
+        Frames drawn bold (the key poses), each annotated with its label.
+    trail : bool, default: True
+        Draw the end point's path over all frames (dashed).
+    label : str, optional
+        Legend label of the key poses (given to the first key only).
+    trail_label : str, optional
+        Legend label of the trail.
+    alpha_range : tuple of float, default: (0.18, 0.6)
+        Opacity of the first and of the last ghost pose (linear in between).
+    label_point : int, default: -1
         Which point of a key pose its label is written next to (default the end point).
+
+    Returns
+    -------
+    list of ChainArtist
+        The ghost poses, then the key poses (:class:`~kinlab.plotting.chains.ChainArtist`).
     """
     frames = np.asarray(frames, float)
     F = len(frames)
@@ -633,7 +1139,26 @@ def draw_chain_strobe(ax, frames, every=10, color=COLORS["blue"], keys: Optional
 
 
 def draw_floor(ax, y=0.0, xlim=(-1.0, 1.0), depth=0.15, label="floor"):
-    """A hatched floor below ``y`` (everything under it is inside the floor)."""
+    """A hatched floor below ``y`` (everything under it is inside the floor).
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        2-D axes to draw into.
+    y : float, default: 0.0
+        Height of the floor's surface (a horizontal line is drawn there).
+    xlim : tuple of float, default: (-1.0, 1.0)
+        ``(left, right)`` extent of the hatched band.
+    depth : float, default: 0.15
+        Thickness of the hatched band below ``y``.
+    label : str, default: "floor"
+        Legend label of the band.
+
+    Returns
+    -------
+    matplotlib.patches.Rectangle
+        The hatched band.
+    """
     r = Rectangle((xlim[0], y - depth), xlim[1] - xlim[0], depth, facecolor="#e8e0d0", edgecolor="#8a7a5a",
                   hatch="//", lw=1.2, zorder=0, label=label)
     ax.add_patch(r)
@@ -642,7 +1167,26 @@ def draw_floor(ax, y=0.0, xlim=(-1.0, 1.0), depth=0.15, label="floor"):
 
 
 def draw_wall(ax, x=1.0, ylim=(-1.0, 1.0), depth=0.15, label="wall"):
-    """A hatched wall beyond ``x`` (everything at larger x is inside the wall)."""
+    """A hatched wall beyond ``x`` (everything at larger x is inside the wall).
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        2-D axes to draw into.
+    x : float, default: 1.0
+        Position of the wall's surface (a vertical line is drawn there).
+    ylim : tuple of float, default: (-1.0, 1.0)
+        ``(bottom, top)`` extent of the hatched band.
+    depth : float, default: 0.15
+        Thickness of the hatched band beyond ``x``.
+    label : str, default: "wall"
+        Legend label of the band.
+
+    Returns
+    -------
+    matplotlib.patches.Rectangle
+        The hatched band.
+    """
     r = Rectangle((x, ylim[0]), depth, ylim[1] - ylim[0], facecolor="#e4e4ec", edgecolor="#6a6a8a",
                   hatch="\\\\", lw=1.2, zorder=0, label=label)
     ax.add_patch(r)
@@ -665,28 +1209,54 @@ def keyed_chain_figure(points, t, curves, kind="floor", at=0.0, keys=None, limit
                        ylabel="foot height [cm]", title_left="two keys, joint angles lerped",
                        title_right="the foot between the keys", fill=None, chain_color=COLORS["blue"],
                        curve_colors=None, size=(13.0, 5.6)):
-    """A keyframed planar chain against a floor or a wall (left) and the penetration along t
-    (right), with one legend below both panels, off the data (notebook 09).
+    """A keyframed planar chain against a floor or a wall and the penetration along t.
+
+    The chain (left) is drawn by :func:`draw_chain_strobe` (about 8 ghost poses, the keys
+    bold, the end point's path) against a floor or a wall; the curves (right) against
+    ``t``, with dotted lines at ``t[0]`` and ``t[-1]`` and a line at 0. One legend below both
+    panels, off the data (notebook 09).
 
     Parameters
     ----------
-    points : ndarray (F, n + 1, 2)
+    points : array_like, shape (F, n + 1, 2)
         The chain's points at every frame (metres), e.g. from
         :func:`kinlab.keyframing.planar_chain_points`.
-    t : (F,)
-    curves : mapping label -> (F,)
+    t : array_like, shape (F,)
+        The parameter (or time) of each frame, the abscissa of the right panel.
+    curves : mapping label -> array_like, shape (F,)
         What to plot on the right (e.g. the foot height in cm for each variant).
-    kind : {"floor", "wall"}
-        A floor at height ``at`` or a wall at ``x = at`` (metres).
+    kind : {"floor", "wall"}, default: "floor"
+        A floor at height ``at`` or a wall at ``x = at`` (metres); anything but
+        ``"floor"`` draws a wall (and a square at the shoulder, the origin).
+    at : float, default: 0.0
+        Height of the floor or x of the wall [m].
     keys : mapping frame index -> label, optional
         Frames drawn bold (default the first and the last).
+    limits : tuple of tuple of float, default: ((-0.75, 0.75), (-0.15, 1.0))
+        ``((xmin, xmax), (ymin, ymax))`` of the chain panel [m]; the floor spans the
+        first, the wall the second.
+    ylabel : str, default: "foot height [cm]"
+        Label of the y axis on the right.
+    title_left : str, default: "two keys, joint angles lerped"
+        Title of the chain panel.
+    title_right : str, default: "the foot between the keys"
+        Title of the curves panel.
     fill : str, optional
         The label of a curve to shade where it is beyond the constraint (below 0 for a
         floor, above 0 for a wall), labelled "inside the floor/wall".
+    chain_color : colour, default: blue
+        Colour of the ghost poses and of the end point's path.
+    curve_colors : mapping label -> colour, optional
+        Colours of the curves (and of the shading of ``fill``, vermillion by default).
+    size : tuple of float, default: (13.0, 5.6)
+        Figure ``(width, height)`` in inches.
 
     Returns
     -------
-    fig, (ax_chain, ax_curves)
+    fig : matplotlib.figure.Figure
+        The figure (made with pyplot).
+    axes : tuple of matplotlib.axes.Axes
+        ``(ax_chain, ax_curves)``, the left and the right panel.
     """
     use_style()
     points = np.asarray(points, float)
