@@ -72,7 +72,30 @@ UNITS = "units"
 
 def setup_2d(ax, xlim=None, ylim=None, title=None, xlabel=f"x [{UNITS}]", ylabel=f"y [{UNITS}]",
              origin=True):
-    """Equal-aspect, labelled 2-D axes; thin lines through the origin when ``origin``."""
+    """Equal-aspect, labelled 2-D axes; thin lines through the origin when ``origin``.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        The axes to set up (modified in place).
+    xlim : tuple of float, optional
+        ``(left, right)``; matplotlib's autoscaling when None.
+    ylim : tuple of float, optional
+        ``(bottom, top)``; matplotlib's autoscaling when None.
+    title : str, optional
+        Axes title.
+    xlabel : str, default: "x [units]"
+        Label of the x axis.
+    ylabel : str, default: "y [units]"
+        Label of the y axis.
+    origin : bool, default: True
+        Draw thin grey lines along ``x = 0`` and ``y = 0``.
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+        The same axes, for chaining.
+    """
     if xlim is not None:
         ax.set_xlim(*xlim)
     if ylim is not None:
@@ -89,7 +112,34 @@ def setup_2d(ax, xlim=None, ylim=None, title=None, xlabel=f"x [{UNITS}]", ylabel
 
 
 class PolygonArtist:
-    """A filled polygon; ``update(points)`` moves it with ``set_xy``."""
+    """A filled polygon; ``update(points)`` moves it with ``set_xy``.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        Axes to draw into.
+    points : array_like, shape (n, 2)
+        Vertices (the polygon is closed).
+    color : colour, default: blue
+        Colour of the edge and of the fill.
+    alpha : float, default: 0.55
+        Opacity of the fill only (the edge stays opaque).
+    label : str, optional
+        Legend label.
+    lw : float, default: 2.0
+        Edge width.
+    ls : str, default: "-"
+        Edge line style.
+    zorder : float, default: 2
+        Drawing order.
+    fill : bool, default: True
+        Fill the polygon (False: the outline only).
+
+    Attributes
+    ----------
+    patch : matplotlib.patches.Polygon
+        The drawn polygon.
+    """
 
     def __init__(self, ax, points, color=COLORS["blue"], alpha=0.55, label=None, lw=2.0, ls="-",
                  zorder=2, fill=True):
@@ -101,17 +151,78 @@ class PolygonArtist:
         ax.add_patch(self.patch)
 
     def update(self, points):
+        """Replace the vertices.
+
+        Parameters
+        ----------
+        points : array_like, shape (n, 2)
+            New vertices (any number).
+
+        Returns
+        -------
+        PolygonArtist
+            ``self``, for chaining.
+        """
         self.patch.set_xy(np.asarray(points, float))
         return self
 
 
 def draw_polygon(ax, points, **kwargs):
-    """Draw a closed polygon ``(n, 2)``; see :class:`PolygonArtist`."""
+    """Draw a closed polygon ``(n, 2)``; see :class:`PolygonArtist`.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        Axes to draw into.
+    points : array_like, shape (n, 2)
+        Vertices.
+    **kwargs
+        Passed to :class:`PolygonArtist` (``color``, ``alpha``, ``label``, ``lw``, ``ls``,
+        ``zorder``, ``fill``).
+
+    Returns
+    -------
+    PolygonArtist
+        The polygon; ``update(points)`` moves it.
+    """
     return PolygonArtist(ax, points, **kwargs)
 
 
 class PointsArtist:
-    """Markers with optional text labels; ``update(points)`` moves both."""
+    """Markers with optional text labels; ``update(points)`` moves both.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        Axes to draw into.
+    points : array_like, shape (n, 2) or (2,)
+        Positions of the markers.
+    labels : sequence of str, optional
+        Text next to each point (the first ``len(labels)`` points).
+    color : colour, default: black
+        Colour of the markers (white edge) and of the texts.
+    marker : str, default: "o"
+        Matplotlib marker.
+    ms : float, default: 8
+        Marker size.
+    offsets : array_like, shape (n, 2), optional
+        Position of each text relative to its point; default ``(0, 0.3)`` (above).
+    fontsize : float, default: 14
+        Font size of the texts.
+    zorder : float, default: 6
+        Drawing order of the markers (the texts are one above).
+    label : str, optional
+        Legend label of the markers.
+
+    Attributes
+    ----------
+    line : matplotlib.lines.Line2D
+        The markers.
+    texts : list of matplotlib.text.Text
+        The labels.
+    offsets : ndarray, shape (n, 2)
+        The text offsets (may be reassigned before :meth:`update`).
+    """
 
     def __init__(self, ax, points, labels: Optional[Sequence[str]] = None, color=COLORS["black"], marker="o",
                  ms=8, offsets=None, fontsize=14, zorder=6, label=None):
@@ -126,6 +237,18 @@ class PointsArtist:
         self.update(P)
 
     def update(self, points):
+        """Move the markers and their texts.
+
+        Parameters
+        ----------
+        points : array_like, shape (n, 2) or (2,)
+            New positions (at least as many as there are texts).
+
+        Returns
+        -------
+        PointsArtist
+            ``self``, for chaining.
+        """
         P = np.atleast_2d(np.asarray(points, float))
         self.line.set_data(P[:, 0], P[:, 1])
         for k, t in enumerate(self.texts):
@@ -134,12 +257,59 @@ class PointsArtist:
 
 
 def draw_points(ax, points, labels=None, **kwargs):
-    """Draw points ``(n, 2)`` with labels; see :class:`PointsArtist`."""
+    """Draw points ``(n, 2)`` with labels; see :class:`PointsArtist`.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        Axes to draw into.
+    points : array_like, shape (n, 2) or (2,)
+        Positions of the markers.
+    labels : sequence of str, optional
+        Text next to each point.
+    **kwargs
+        Passed to :class:`PointsArtist` (``color``, ``marker``, ``ms``, ``offsets``,
+        ``fontsize``, ``zorder``, ``label``).
+
+    Returns
+    -------
+    PointsArtist
+        The points; ``update(points)`` moves them.
+    """
     return PointsArtist(ax, points, labels, **kwargs)
 
 
 class ArrowArtist:
-    """An arrow from ``tail`` along ``vector``; ``update(tail, vector)`` moves it."""
+    """An arrow from ``tail`` along ``vector``; ``update(tail, vector)`` moves it.
+
+    The tip is at ``tail + vector`` exactly (no shrinking).
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        Axes to draw into.
+    tail : array_like, shape (2,)
+        Start of the arrow.
+    vector : array_like, shape (2,)
+        The arrow itself, from tail to tip.
+    color : colour, default: black
+        Colour of the arrow.
+    lw : float, default: 2.5
+        Line width.
+    ls : str, default: "-"
+        Line style.
+    label : str, optional
+        Legend label.
+    zorder : float, default: 4
+        Drawing order.
+    head : float, default: 18
+        Size of the head (matplotlib's ``mutation_scale``, in points).
+
+    Attributes
+    ----------
+    patch : matplotlib.patches.FancyArrowPatch
+        The drawn arrow.
+    """
 
     def __init__(self, ax, tail, vector, color=COLORS["black"], lw=2.5, ls="-", label=None, zorder=4,
                  head=18):
@@ -150,19 +320,82 @@ class ArrowArtist:
         ax.add_patch(self.patch)
 
     def update(self, tail, vector):
+        """Move the arrow.
+
+        Parameters
+        ----------
+        tail : array_like, shape (2,)
+            New start.
+        vector : array_like, shape (2,)
+            New arrow, from tail to tip.
+
+        Returns
+        -------
+        ArrowArtist
+            ``self``, for chaining.
+        """
         t = np.asarray(tail, float)
         self.patch.set_positions(tuple(t), tuple(t + np.asarray(vector, float)))
         return self
 
 
 def draw_arrow(ax, tail, vector, **kwargs):
-    """Draw an arrow; see :class:`ArrowArtist`."""
+    """Draw an arrow from ``tail`` to ``tail + vector``; see :class:`ArrowArtist`.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        Axes to draw into.
+    tail : array_like, shape (2,)
+        Start of the arrow.
+    vector : array_like, shape (2,)
+        The arrow, from tail to tip.
+    **kwargs
+        Passed to :class:`ArrowArtist` (``color``, ``lw``, ``ls``, ``label``, ``zorder``, ``head``).
+
+    Returns
+    -------
+    ArrowArtist
+        The arrow; ``update(tail, vector)`` moves it.
+    """
     return ArrowArtist(ax, tail, vector, **kwargs)
 
 
 class Frame2DArtist:
-    """The x and y axes of a 2-D frame ``M`` (3x3): arrows from ``M``'s origin along its
-    columns; ``update(M)`` moves them."""
+    """The x and y axes of a 2-D frame ``M`` (3x3); ``update(M)`` moves them.
+
+    Arrows from ``M``'s origin ``M[:2, 2]`` along its first two columns ``M[:2, 0]`` and
+    ``M[:2, 1]`` (homogeneous matrix, column vectors), scaled by ``length``; the labels sit
+    at ``1.25 * length`` along each axis.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        Axes to draw into.
+    M : array_like, shape (3, 3), default: identity
+        Homogeneous 2-D transform of the frame (to world).
+    length : float, default: 0.6
+        Length of the arrows for unit columns.
+    labels : tuple of str or None, default: ("x", "y")
+        Texts at the arrow tips; None draws none.
+    colors : sequence of 2 colours, default: the x and y of :data:`~kinlab.plotting.style.AXIS_COLORS`
+        Colours of the x and y arrows.
+    lw : float, default: 2.2
+        Arrow line width.
+    name : str, optional
+        Name of the frame, written just below and left of its origin.
+    fontsize : float, default: 12
+        Font size of the labels and the name.
+
+    Attributes
+    ----------
+    arrows : list of ArrowArtist
+        The x and y arrows.
+    texts : list of matplotlib.text.Text
+        The axis labels.
+    name : matplotlib.text.Text or None
+        The frame's name.
+    """
 
     def __init__(self, ax, M=np.eye(3), length=0.6, labels=("x", "y"), colors=AXIS_COLORS[:2], lw=2.2,
                  name=None, fontsize=12):
@@ -174,6 +407,18 @@ class Frame2DArtist:
         self.update(M)
 
     def update(self, M):
+        """Move the frame to the transform ``M``.
+
+        Parameters
+        ----------
+        M : array_like, shape (3, 3)
+            New homogeneous 2-D transform of the frame.
+
+        Returns
+        -------
+        Frame2DArtist
+            ``self``, for chaining.
+        """
         M = np.asarray(M, float)
         o = M[:2, 2]
         for k, a in enumerate(self.arrows):
@@ -186,17 +431,72 @@ class Frame2DArtist:
 
 
 def draw_frame_2d(ax, M=np.eye(3), **kwargs):
-    """Draw a 2-D frame; see :class:`Frame2DArtist`."""
+    """Draw a 2-D frame (its x and y axes as arrows); see :class:`Frame2DArtist`.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        Axes to draw into.
+    M : array_like, shape (3, 3), default: identity
+        Homogeneous 2-D transform of the frame.
+    **kwargs
+        Passed to :class:`Frame2DArtist` (``length``, ``labels``, ``colors``, ``lw``, ``name``,
+        ``fontsize``).
+
+    Returns
+    -------
+    Frame2DArtist
+        The frame; ``update(M)`` moves it.
+    """
     return Frame2DArtist(ax, M, **kwargs)
 
 
 class ArmArtist:
-    """The arm of :mod:`kinlab.arm`: B under A (so B can hide behind A), the points p, q
-    (on B) and r (on A), the hand end e, optionally the shoulder and elbow frames and a
-    dashed line showing an elbow gap.
+    """The arm of :mod:`kinlab.arm`, its pieces posed by their world matrices.
+
+    B under A (so B can hide behind A), the points p, q (on B) and r (on A), the hand end
+    e, optionally the shoulder and elbow frames and a dotted line showing an elbow gap.
 
     ``update_matrices(M_A, M_B)`` poses the pieces by their world matrices (any matrices,
     for the naive model and the construction steps); ``update(T, u, v)`` by the knobs.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        Axes to draw into.
+    M_A : array_like, shape (3, 3), default: identity
+        World matrix of the forearm A (homogeneous, column vectors).
+    M_B : array_like, shape (3, 3), default: identity
+        World matrix of the upper arm B.
+    points : bool, default: True
+        Draw and label the points p, q and r.
+    end : bool, default: True
+        Draw the hand end e as a star.
+    frames : bool, default: False
+        Draw the upper-arm frame (origin p) and the forearm frame (origin r).
+    gap : bool, default: True
+        Draw a dotted line from q to r, labelled with its length, when they are apart.
+    alpha : float, default: 0.6
+        Fill opacity of the pieces.
+    ghost : bool, default: False
+        Draw only the pieces' outlines, grey and dashed, and nothing else (a reference pose).
+    legend_labels : bool, default: True
+        Give the pieces and the hand end legend labels (never for a ghost).
+    fontsize : float, default: 14
+        Font size of the point labels (the gap's is one smaller).
+
+    Attributes
+    ----------
+    A, B : PolygonArtist
+        The forearm and the upper arm.
+    points, end : PointsArtist or None
+        The points p, q, r and the hand end.
+    frames : tuple of Frame2DArtist or None
+        Upper-arm and forearm frames.
+    world : dict
+        ``"p"``, ``"q"``, ``"r"``, ``"e"`` -> ndarray, shape (2,): the points in the world.
+    gap : float
+        ``|r - q|`` in the world, 0 for a proper arm.
     """
 
     def __init__(self, ax, M_A=np.eye(3), M_B=np.eye(3), points=True, end=True, frames=False, gap=True,
@@ -230,6 +530,20 @@ class ArmArtist:
         self.update_matrices(M_A, M_B)
 
     def update_matrices(self, M_A, M_B):
+        """Pose the pieces by their world matrices (``world`` and ``gap`` updated).
+
+        Parameters
+        ----------
+        M_A : array_like, shape (3, 3)
+            World matrix of the forearm A.
+        M_B : array_like, shape (3, 3)
+            World matrix of the upper arm B.
+
+        Returns
+        -------
+        ArmArtist
+            ``self``, for chaining.
+        """
         M_A, M_B = np.asarray(M_A, float), np.asarray(M_B, float)
         A, B = _arm.pose_pieces(M_A, M_B)
         self.A.update(A)
@@ -263,10 +577,33 @@ class ArmArtist:
         return self
 
     def update(self, T, u, v):
+        """Pose the arm by its knobs (:func:`kinlab.arm.matrices`).
+
+        Parameters
+        ----------
+        T : array_like, shape (2,)
+            Shoulder position (where p goes).
+        u : float
+            Shoulder angle [rad], counter-clockwise.
+        v : float
+            Elbow angle [rad], counter-clockwise.
+
+        Returns
+        -------
+        ArmArtist
+            ``self``, for chaining.
+        """
         return self.update_matrices(*_arm.matrices(T, u, v))
 
     def artists(self):
-        """Every matplotlib artist this object moves."""
+        """Every matplotlib artist this object moves.
+
+        Returns
+        -------
+        list of matplotlib.artist.Artist
+            The pieces' patches, the points and their texts, the hand end, the gap line
+            and text, the frames' arrows and texts (those that were drawn).
+        """
         out = [self.A.patch, self.B.patch]
         if self.points is not None:
             out += [self.points.line, *self.points.texts]
@@ -284,6 +621,28 @@ def draw_arm(ax, T=None, u=0.0, v=0.0, *, matrices=None, **kwargs):
     """Draw the arm posed by knobs ``T, u, v`` or by ``matrices=(M_A, M_B)``.
 
     Returns an :class:`ArmArtist` (``update(T, u, v)``, ``update_matrices(M_A, M_B)``).
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        Axes to draw into.
+    T : array_like, shape (2,), optional
+        Shoulder position; default the origin.
+    u : float, default: 0.0
+        Shoulder angle [rad].
+    v : float, default: 0.0
+        Elbow angle [rad].
+    matrices : tuple of array_like, shape (3, 3), optional
+        ``(M_A, M_B)``, world matrices of the forearm and the upper arm; they replace the
+        knobs when given (keyword only).
+    **kwargs
+        Passed to :class:`ArmArtist` (``points``, ``end``, ``frames``, ``gap``, ``alpha``,
+        ``ghost``, ``legend_labels``, ``fontsize``).
+
+    Returns
+    -------
+    ArmArtist
+        The arm.
     """
     if matrices is None:
         matrices = _arm.matrices((0.0, 0.0) if T is None else T, u, v)
@@ -291,7 +650,28 @@ def draw_arm(ax, T=None, u=0.0, v=0.0, *, matrices=None, **kwargs):
 
 
 def arm_limits(M_A, M_B, margin=0.5, include_origin=True):
-    """Equal-ish axis limits ``(xlim, ylim)`` that contain every pose of ``M_A, M_B (..., 3, 3)``."""
+    """Equal-ish axis limits ``(xlim, ylim)`` that contain every pose of ``M_A, M_B (..., 3, 3)``.
+
+    The bounding box of both pieces' outlines in every pose, grown by ``margin`` on each side.
+
+    Parameters
+    ----------
+    M_A : array_like, shape (..., 3, 3)
+        World matrices of the forearm A.
+    M_B : array_like, shape (..., 3, 3)
+        World matrices of the upper arm B (broadcast against ``M_A``).
+    margin : float, default: 0.5
+        Added on every side [units].
+    include_origin : bool, default: True
+        Make the box contain the origin too.
+
+    Returns
+    -------
+    xlim : tuple of float
+        ``(left, right)``.
+    ylim : tuple of float
+        ``(bottom, top)``.
+    """
     A, B = _arm.pose_pieces(M_A, M_B)
     P = np.concatenate([A.reshape(-1, 2), B.reshape(-1, 2)] + ([np.zeros((1, 2))] if include_origin else []))
     lo, hi = P.min(0) - margin, P.max(0) + margin
@@ -321,6 +701,28 @@ def arm_steps_figure(T, u, v, ncols=4, size=(15.0, 8.4)):
     Each panel shows A and B after the step, the previous pose dashed, the step's own
     matrix in the title and the accumulated matrices of A and B in a box. The eighth
     panel is the key. Returns ``(fig, axes, steps)``.
+
+    Parameters
+    ----------
+    T : array_like, shape (2,)
+        Shoulder position of the finished arm.
+    u : float
+        Shoulder angle of the finished arm [rad] (shown in degrees in the title).
+    v : float
+        Elbow angle of the finished arm [rad].
+    ncols : int, default: 4
+        Panels per row.
+    size : tuple of float, default: (15.0, 8.4)
+        Figure ``(width, height)`` in inches.
+
+    Returns
+    -------
+    fig : matplotlib.figure.Figure
+        The figure (made with pyplot).
+    axes : ndarray of matplotlib.axes.Axes
+        Every panel, flattened (the steps, the key, then unused panels, switched off).
+    steps : tuple of kinlab.arm.Step
+        The construction steps (:func:`kinlab.arm.construction_steps`).
     """
     use_style()
     steps = _arm.construction_steps(T, u, v)
@@ -371,19 +773,26 @@ class ArmStepsScene:
 
     Parameters
     ----------
-    ax : matplotlib Axes
-    T : (2,) float
+    ax : matplotlib.axes.Axes
+        Axes to draw into (limits fitted to every step, see :func:`arm_limits`).
+    T : array_like, shape (2,)
+        Shoulder position of the finished arm.
     u, v : float
         Knobs of the finished arm, **radians**.
+    fontsize : float, default: 13
+        Font size of the title and of the point labels (the box and legend are smaller).
 
     Attributes
     ----------
     steps, MA, MB
         The construction steps and the world matrices of A and B after each
-        (:func:`kinlab.arm.cumulative_matrices`).
-    title, box : matplotlib Text
+        (:func:`kinlab.arm.cumulative_matrices`), ``MA[k]`` after step ``k + 1``.
+    title, box : matplotlib.text.Text
+        The caption above the axes and the box of accumulated matrices.
     arm, ghost : ArmArtist
-    dynamic : list of artists
+        The arm and its pose before the step (dashed).
+    dynamic : list of matplotlib.artist.Artist
+        Every artist that :meth:`show` changes, in drawing order.
     """
 
     def __init__(self, ax, T, u, v, fontsize=13):
@@ -402,7 +811,24 @@ class ArmStepsScene:
                               key=lambda a: a.get_zorder())     # stable: the ghost under the arm
 
     def pose(self, x):
-        """``(M_A, M_B, k, f)`` at ``x``: ``k`` steps done, the fraction ``f`` of step ``k + 1``."""
+        """``(M_A, M_B, k, f)`` at ``x``: ``k`` steps done, the fraction ``f`` of step ``k + 1``.
+
+        Parameters
+        ----------
+        x : float
+            Position in the construction, clipped to ``[1, 7]`` (1: the start, 7: finished).
+
+        Returns
+        -------
+        M_A : ndarray, shape (3, 3)
+            World matrix of the forearm at ``x``.
+        M_B : ndarray, shape (3, 3)
+            World matrix of the upper arm at ``x``.
+        k : int
+            Number of steps done, ``floor(x)``.
+        f : float
+            Fraction of step ``k + 1`` done, in ``[0, 1)`` (0 after the last step).
+        """
         n = len(self.steps)
         x = float(np.clip(x, 1.0, n))
         k = int(np.floor(x + 1e-9))
@@ -413,7 +839,24 @@ class ArmStepsScene:
         return a @ self.MA[k - 1], b @ self.MB[k - 1], k, f
 
     def show(self, x):
-        """Pose every artist for the value ``x``; returns :meth:`pose`'s ``(M_A, M_B, k, f)``."""
+        """Pose every artist for the value ``x``; returns :meth:`pose`'s ``(M_A, M_B, k, f)``.
+
+        Parameters
+        ----------
+        x : float
+            Position in the construction, clipped to ``[1, 7]``.
+
+        Returns
+        -------
+        M_A : ndarray, shape (3, 3)
+            World matrix of the forearm at ``x``.
+        M_B : ndarray, shape (3, 3)
+            World matrix of the upper arm at ``x``.
+        k : int
+            Number of steps done.
+        f : float
+            Fraction of the next step done.
+        """
         M_A, M_B, k, f = self.pose(x)
         self.arm.update_matrices(M_A, M_B)
         before = k - 1 if f else max(k - 2, 0)          # the pose before the step on screen
@@ -444,13 +887,37 @@ def _arm_steps_figure(T, u, v, size, dpi):
 
 
 def arm_steps_animation(T, u, v, frames_per_step=3, hold=1, size=(7.0, 5.2), dpi=100, interval=220):
-    """The construction as a ``matplotlib.animation.FuncAnimation`` (for slides and
-    :func:`kinlab.plotting.animation_html`); the same picture as :func:`arm_steps_png`.
+    """The construction as a ``matplotlib.animation.FuncAnimation``; the same picture as :func:`arm_steps_png`.
 
-    Each step plays from 0 to its full amount in ``frames_per_step`` frames and is then
-    held for ``hold`` frames; the animation keeps its :class:`ArmStepsScene` as
-    ``anim.scene``. For a notebook, :func:`arm_steps_png` is much faster (it redraws only
-    the arm).
+    For slides and :func:`kinlab.plotting.animation_html`. Each step plays from 0 to its
+    full amount in ``frames_per_step`` frames and is then held for ``hold`` frames; the
+    animation keeps its :class:`ArmStepsScene` as ``anim.scene``. For a notebook,
+    :func:`arm_steps_png` is much faster (it redraws only the arm).
+
+    Parameters
+    ----------
+    T : array_like, shape (2,)
+        Shoulder position of the finished arm.
+    u : float
+        Shoulder angle of the finished arm [rad].
+    v : float
+        Elbow angle of the finished arm [rad].
+    frames_per_step : int, default: 3
+        Frames over which each step plays.
+    hold : int, default: 1
+        Frames showing the start, and extra frames holding each finished step.
+    size : tuple of float, default: (7.0, 5.2)
+        Figure ``(width, height)`` in inches.
+    dpi : float, default: 100
+        Figure resolution.
+    interval : float, default: 220
+        Milliseconds per frame.
+
+    Returns
+    -------
+    matplotlib.animation.FuncAnimation
+        The animation (its figure outside pyplot, so never shown as a still), with the
+        scene as ``anim.scene``.
     """
     fig, scene = _arm_steps_figure(T, u, v, size, dpi)
     xs = [1.0] * hold
@@ -460,6 +927,18 @@ def arm_steps_animation(T, u, v, frames_per_step=3, hold=1, size=(7.0, 5.2), dpi
     freeze_layout(fig)      # a fixed layout: saving then draws each frame once, not twice
 
     def frame(i):
+        """Show animation frame ``i``.
+
+        Parameters
+        ----------
+        i : int
+            Frame index.
+
+        Returns
+        -------
+        list of matplotlib.artist.Artist
+            The scene's changed artists.
+        """
         scene.show(xs[i])
         return scene.dynamic
 
@@ -478,9 +957,20 @@ def arm_steps_png(T, u, v, frames_per_step=4, step_ms=180, hold_ms=1200, size=(7
 
     Parameters
     ----------
-    T : (2,) float
+    T : array_like, shape (2,)
+        Shoulder position of the finished arm.
     u, v : float
         Knobs of the finished arm, radians.
+    frames_per_step : int, default: 4
+        Frames over which each step moves.
+    step_ms : float, default: 180
+        Milliseconds per moving frame.
+    hold_ms : float, default: 1200
+        Milliseconds for which the start and each finished step are shown.
+    size : tuple of float, default: (7.0, 5.2)
+        Figure ``(width, height)`` in inches.
+    dpi : float, default: 100
+        Resolution of the frames.
 
     Returns
     -------
@@ -502,17 +992,38 @@ def arm_poses_figure(poses, titles, ncols=3, size=None, limits=None, ghost=None,
                      legend=True):
     """Small multiples of arm poses given by matrices.
 
-    Parameters
-    ----------
-    poses : sequence of (M_A, M_B)
-    titles : sequence of str
-    ghost : (M_A, M_B), optional
-        A reference pose drawn dashed in every panel.
-    limits : (xlim, ylim), optional
-        Shared limits (default: fitted to all poses).
-
     Each panel marks an elbow gap, when there is one, with a dotted line and its length.
     Returns ``(fig, axes, artists)``.
+
+    Parameters
+    ----------
+    poses : sequence of tuple (M_A, M_B)
+        World matrices, shape (3, 3) each, of the forearm and the upper arm of each panel.
+    titles : sequence of str
+        Panel titles, one per pose.
+    ncols : int, default: 3
+        Panels per row (fewer when there are fewer poses).
+    size : tuple of float, optional
+        Figure ``(width, height)`` in inches; default fitted to the limits.
+    limits : (xlim, ylim), optional
+        Shared limits (default: fitted to all poses).
+    ghost : (M_A, M_B), optional
+        A reference pose drawn dashed in every panel.
+    frames : bool, default: False
+        Draw the upper-arm and forearm frames (see :class:`ArmArtist`).
+    suptitle : str, optional
+        Title of the figure.
+    legend : bool, default: True
+        One legend below the panels.
+
+    Returns
+    -------
+    fig : matplotlib.figure.Figure
+        The figure (made with pyplot).
+    axes : ndarray of matplotlib.axes.Axes
+        The panels in use, flattened, one per pose.
+    artists : list of ArmArtist
+        The arm of each panel (not the ghosts).
     """
     use_style()
     n = len(poses)
@@ -548,6 +1059,37 @@ def arm_overlay_figure(M_A, M_B, highlight=None, wall_x=None, target=None, title
     ``highlight`` (N bools) draws those poses in vermillion (e.g. the ones inside a wall);
     ``wall_x`` draws a wall filling ``x >= wall_x``; ``target`` marks a point (e.g. a hip).
     Returns ``(fig, ax)``.
+
+    Parameters
+    ----------
+    M_A : array_like, shape (N, 3, 3)
+        World matrices of the forearm A.
+    M_B : array_like, shape (N, 3, 3)
+        World matrices of the upper arm B.
+    highlight : array_like of bool, shape (N,), optional
+        Poses drawn in vermillion, their hand ends marked.
+    wall_x : float, optional
+        Draw a hatched wall filling ``x >= wall_x`` (the x limits are extended to show
+        at least 0.5 of it).
+    target : array_like, shape (2,), optional
+        A point marked with a green cross.
+    title : str, optional
+        Axes title.
+    size : tuple of float, default: (8.0, 6.0)
+        Figure ``(width, height)`` in inches.
+    limits : (xlim, ylim), optional
+        Axis limits (default: :func:`arm_limits` of all poses).
+    highlight_label : str, default: "highlighted poses"
+        Legend label of the highlighted hand ends.
+    path_label : str, default: "path of the hand end e"
+        Legend label of the hand end's path.
+
+    Returns
+    -------
+    fig : matplotlib.figure.Figure
+        The figure (made with pyplot).
+    ax : matplotlib.axes.Axes
+        Its axes.
     """
     use_style()
     M_A, M_B = np.asarray(M_A, float), np.asarray(M_B, float)
@@ -579,11 +1121,30 @@ def arm_overlay_figure(M_A, M_B, highlight=None, wall_x=None, target=None, title
 
 
 def workspace_figure(T=(0.0, 0.0), n=41, example=None, size=(11.0, 6.6)):
-    """Where the hand end can go: ``e`` for an ``n x n`` grid of ``(u, v)``, with the two
-    circles of radius ``|L1 - L2|`` and ``L1 + L2`` about the shoulder.
+    """Where the hand end can go: ``e`` for an ``n x n`` grid of ``(u, v)``, and the reach circles.
 
-    ``example = [(u1, v1), (u2, v2), ...]`` draws those poses on top (e.g. the two
-    elbow solutions that reach the same point). Returns ``(fig, ax)``.
+    The two circles of radius ``|L1 - L2|`` and ``L1 + L2`` about the shoulder bound the
+    workspace. ``example = [(u1, v1), (u2, v2), ...]`` draws those poses on top (e.g. the
+    two elbow solutions that reach the same point). Returns ``(fig, ax)``.
+
+    Parameters
+    ----------
+    T : array_like, shape (2,), default: (0.0, 0.0)
+        Shoulder position.
+    n : int, default: 41
+        Grid points per knob, ``u`` and ``v`` each evenly spaced over ``[-pi, pi]``.
+    example : sequence of tuple (u, v), optional
+        Poses drawn as shoulder-elbow-hand polylines, angles in radians (shown in degrees
+        in the legend).
+    size : tuple of float, default: (11.0, 6.6)
+        Figure ``(width, height)`` in inches.
+
+    Returns
+    -------
+    fig : matplotlib.figure.Figure
+        The figure (made with pyplot).
+    ax : matplotlib.axes.Axes
+        Its axes.
     """
     use_style()
     T = np.asarray(T, float)
@@ -650,22 +1211,42 @@ def shape_steps_figure(shape, sequences, titles, marks=None, ncols=3, size=None,
 
     Parameters
     ----------
-    shape : (n, 2)
+    shape : array_like, shape (n, 2)
         E.g. :data:`F_SHAPE`.
     sequences : list of lists of (3, 3)
         Panel ``k`` applies the product ``M1 @ M2 @ ... @ Mm`` of ``sequences[k]``; the
         figure draws the shape after each factor, **right-most first**, so the order in
         which a column-vector product acts is visible.
+    titles : sequence of str
+        Panel titles.
     marks : list of (2,) points, optional
         Points whose path (after each factor) is drawn, e.g. the origin or a pivot.
+    ncols : int, default: 3
+        Panels per row (fewer when there are fewer sequences).
+    size : tuple of float, optional
+        Figure ``(width, height)`` in inches; default fitted to the limits.
+    limits : (xlim, ylim), optional
+        Shared limits; default the bounding box of every shape drawn, the marks and the
+        origin, grown by 0.4.
+    colors : sequence of colours, optional
+        Colour of each panel's shapes (cycled); default blue, vermillion, green, purple.
+    suptitle : str, optional
+        Title of the figure.
     names : list of lists of str, optional
         Mathtext names of the factors of each sequence (``["M_1", ..., "M_6"]``, without
         dollars): each intermediate shape is then labelled "k: M_j", the k-th matrix to act.
-    numbers : bool
+    numbers : bool, default: True
         Number the intermediate shapes in the order the matrices act (they also get
         darker in that order).
 
-    Returns ``(fig, axes, finals)`` with ``finals[k]`` the product of panel ``k``.
+    Returns
+    -------
+    fig : matplotlib.figure.Figure
+        The figure (made with pyplot).
+    axes : ndarray of matplotlib.axes.Axes
+        The panels in use, flattened, one per sequence.
+    finals : list of ndarray, shape (3, 3)
+        ``finals[k]`` is the product of panel ``k``.
     """
     use_style()
     n = len(sequences)
@@ -714,6 +1295,27 @@ def points_directions_figure(M, point, direction, size=(12.5, 5.2)):
     correct) drawn from ``M P``, and, dashed, d transformed as if it were a point
     (w = 1), which picks up the translation. Returns ``(fig, axes, values)`` with the
     transformed point and both versions of the direction.
+
+    Parameters
+    ----------
+    M : array_like, shape (3, 3)
+        Homogeneous 2-D transform.
+    point : array_like, shape (2,)
+        The point P.
+    direction : array_like, shape (2,)
+        The direction d.
+    size : tuple of float, default: (12.5, 5.2)
+        Figure ``(width, height)`` in inches.
+
+    Returns
+    -------
+    fig : matplotlib.figure.Figure
+        The figure (made with pyplot).
+    axes : ndarray of matplotlib.axes.Axes, shape (2,)
+        The "before" and "after" panels.
+    values : dict
+        ``"MP"``: the transformed point; ``"Md (w=0)"``: the direction transformed as a
+        direction; ``"Md (w=1)"``: as a point (wrong). Each an ndarray, shape (2,).
     """
     use_style()
     M = np.asarray(M, float)
