@@ -67,6 +67,22 @@ def check_bone_name(name) -> str:
     comment line) or ``:`` (a section keyword), not ``end`` in any case (it would end the
     ``:hierarchy`` section), and encodable as UTF-8 (lone surrogates are not, except the
     ``surrogateescape`` ones that undecodable bytes of a file become).
+
+    Parameters
+    ----------
+    name : str
+        The candidate bone name.
+
+    Returns
+    -------
+    str
+        ``name`` itself, unchanged, when it is valid.
+
+    Raises
+    ------
+    ValueError
+        If ``name`` is not a non-empty ``str`` or breaks one of the rules above; the
+        message says which.
     """
     if not isinstance(name, str) or not name:
         raise ValueError(f"bone name must be a non-empty string, got {name!r}")
@@ -91,40 +107,67 @@ def euler_seq(axes: str) -> str:
 
     ``"XYZ"`` (the ASF's axis order, X applied first) is ``"xyz"``:
     ``R = R_z R_y R_x``.
+
+    Parameters
+    ----------
+    axes : str
+        An ASF axis order, a permutation of ``"XYZ"`` (the ``axis`` token of a bone or
+        the ``:root`` ``axis``). Not validated.
+
+    Returns
+    -------
+    str
+        The same letters in lower case: the extrinsic (fixed-axes) sequence that
+        :func:`kinlab.rotations.matrix_from_euler` takes.
     """
     return axes.lower()
 
 
+# The dataclass's generated __init__ takes the fields, which the AST-based numpydoc check
+# cannot see (no ``def __init__`` in the class body): hence the PR02 ignore.
 @dataclass(eq=False, frozen=True)
-class Bone:
+class Bone:  # numpydoc ignore=PR02
     """One ``begin ... end`` block of an ASF ``:bonedata`` section.
+
+    The fields are validated and normalised on construction (arrays copied to read-only
+    float64, dof tokens lower case, the axis order upper case) and the object is frozen.
 
     Parameters
     ----------
     name : str
-    direction : (3,) array_like
+        The bone's name, checked by :func:`check_bone_name` (``"root"`` is refused by
+        :class:`Skeleton`, not here).
+    direction : array_like, shape (3,)
         Rest-pose direction of the bone in the *world* frame (used as is, never
         re-normalised).
     length : float
-        Bone length in raw ASF units.
-    axis : (3,) array_like
+        Bone length in raw ASF units, finite and ``>= 0``.
+    axis : array_like, shape (3,), optional
         The ``axis ax ay az`` angles of the bone's local frame relative to the world
-        (degrees unless the ASF says ``angle rad``).
-    axis_order : str
-        The order token of the ``axis`` line (``"XYZ"``: the local frame is
-        ``C = R_z(az) R_y(ay) R_x(ax)``).
-    dof : tuple of str
+        (degrees unless the ASF says ``angle rad``). Default zero.
+    axis_order : str, optional
+        The order token of the ``axis`` line, a permutation of ``"XYZ"`` in any case
+        (default ``"XYZ"``: the local frame is ``C = R_z(az) R_y(ay) R_x(ax)``).
+    dof : tuple of str, optional
         The dof tokens in file order (``"rx"``, ``"ry"``, ``"rz"``; the spec also allows
-        ``"tx"``, ``"ty"``, ``"tz"``, ``"l"``). They fix the number and order of the AMC
-        values of this bone.
-    limits : tuple of (lo, hi)
-        One pair per dof as in the file (may be ``inf``), or empty when the file has no
-        ``limits``. Never used to clip.
-    id : int or None
+        ``"tx"``, ``"ty"``, ``"tz"``, ``"l"``), each at most once. They fix the number
+        and order of the AMC values of this bone. Default: none.
+    limits : tuple of (lo, hi), optional
+        One pair per dof as in the file (may be ``inf``, not NaN), or empty when the
+        file has no ``limits``. Never used to clip.
+    id : int or None, optional
         The optional ``id`` field.
-    extra : tuple of (str, tuple of str)
+    extra : tuple of (str, tuple of str), optional
         Other fields of the block (``bodymass``, ``cofmass``, ...) with their raw tokens,
         kept so that writing the skeleton keeps them.
+
+    Raises
+    ------
+    ValueError
+        If a field is invalid: a bad name, a direction or axis that is not 3 finite
+        numbers, a negative or non-finite length, an axis order that is not a
+        permutation of XYZ, an unknown or repeated dof, limits that do not match the
+        dof or hold NaN.
     """
 
     name: str
@@ -165,12 +208,25 @@ class Bone:
 
     @property
     def rotation_dof(self) -> Tuple[str, ...]:
-        """The rotation dof tokens, in file order."""
+        """The rotation dof tokens, in file order.
+
+        Returns
+        -------
+        tuple of str
+            The ``"rx"``, ``"ry"``, ``"rz"`` entries of :attr:`dof`.
+        """
         return tuple(d for d in self.dof if d in ROTATION_DOFS)
 
     @property
     def offset(self) -> np.ndarray:
-        """``length * direction``: the bone as a vector in the rest pose."""
+        """``length * direction``: the bone as a vector in the rest pose.
+
+        Returns
+        -------
+        ndarray, shape (3,)
+            World-frame rest-pose vector from the bone's start to its end, in raw ASF
+            length units.
+        """
         return self.length * self.direction
 
     def __eq__(self, other):
@@ -190,23 +246,32 @@ class Bone:
                 f" dof={' '.join(self.dof) or '-'})")
 
 
+# As for Bone: the dataclass's fields are the parameters of its generated __init__.
 @dataclass(eq=False, frozen=True)
-class Root:
+class Root:  # numpydoc ignore=PR02
     """The ASF ``:root`` section.
 
     Parameters
     ----------
-    order : tuple of str
-        The root channels in AMC order, e.g. ``("TX", "TY", "TZ", "RX", "RY", "RZ")``.
+    order : tuple of str, optional
+        The root channels in AMC order, default ``("TX", "TY", "TZ", "RX", "RY", "RZ")``
+        (any case; stored upper case, each at most once).
         The rotation tokens also give the order of evaluation: the first is applied
         first, so ``RX RY RZ`` means ``R = R_z R_y R_x``.
-    axis : str
-        Rotation order of ``orientation`` (``"XYZ"``).
-    position, orientation : (3,) array_like
-        Offsets of the root: the root is at ``position + (TX, TY, TZ)`` and its rest
-        orientation is ``O`` built from ``orientation`` in the ``axis`` order, so that
+    axis : str, optional
+        Rotation order of ``orientation``, a permutation of ``"XYZ"`` (default).
+    position, orientation : array_like, shape (3,), optional
+        Offsets of the root (default zero): the root is at ``position + (TX, TY, TZ)``
+        and its rest orientation is ``O`` built from ``orientation`` (angles in the
+        skeleton's angle unit) in the ``axis`` order, so that
         ``G_root = O @ M_root``. CMU files have both zero (the spec is ambiguous about
         ``orientation``; other readers ignore it or add it to the angles).
+
+    Raises
+    ------
+    ValueError
+        If ``order`` has an unknown or repeated channel, ``axis`` is not a permutation
+        of XYZ, or ``position`` / ``orientation`` are not 3 finite numbers.
     """
 
     order: Tuple[str, ...] = ("TX", "TY", "TZ", "RX", "RY", "RZ")
@@ -244,20 +309,23 @@ class Skeleton:
     Parameters
     ----------
     bones : iterable of Bone
-        The ``:bonedata`` blocks (their order is kept for writing).
+        The ``:bonedata`` blocks (their order is kept for writing). No bone may be
+        called ``"root"`` and no name may repeat.
     hierarchy : mapping parent -> sequence of children
         The ``:hierarchy`` lines; ``"root"`` is the root. Every bone must appear exactly
         once as a child, and every bone must be reachable from the root.
-    root : Root
-    name, version : str
-        The ``:name`` and ``:version`` lines.
-    units : mapping
+    root : Root, optional
+        The ``:root`` section (default ``Root()``: CMU channel order, zero offsets).
+    name, version : str, optional
+        The ``:name`` and ``:version`` lines (default ``"VICON"``, ``"1.10"``).
+    units : mapping, optional
         The ``:units`` section as in the file (``{"mass": 1.0, "length": 0.45,
-        "angle": "deg"}`` in CMU files). Kept, never applied (see
-        :data:`CMU_METRES_PER_UNIT`), except that ``angle rad`` makes the angles radians.
-    documentation : sequence of str
+        "angle": "deg"}`` in CMU files; default ``{"mass": 1.0, "length": 1.0,
+        "angle": "deg"}``). Kept, never applied (see :data:`CMU_METRES_PER_UNIT`),
+        except that ``angle rad`` makes the angles radians.
+    documentation : sequence of str, optional
         The ``:documentation`` lines.
-    skin : sequence of str
+    skin : sequence of str, optional
         The ``:skin`` lines, kept as text.
 
     Attributes
@@ -270,6 +338,15 @@ class Skeleton:
         length whose ``dof`` are the root channels (``tx ty tz rx ry rz``) and whose
         ``axis`` is the root ``orientation``. So ``sum(len(b.dof) for b in
         skeleton.bones.values())`` counts every knob of the skeleton.
+
+    Raises
+    ------
+    TypeError
+        If ``root`` is not a :class:`Root` or a bone is not a :class:`Bone`.
+    ValueError
+        If a bone is called ``"root"`` or defined twice, the hierarchy names an
+        undefined bone, gives a bone two parents or makes ``"root"`` a child, a bone is
+        not reachable from the root, or the units angle is neither ``deg`` nor ``rad``.
     """
 
     def __init__(self, bones: Iterable[Bone], hierarchy: Mapping[str, Sequence[str]], root: Root = None,
@@ -331,7 +408,24 @@ class Skeleton:
 
     # -- tree ---------------------------------------------------------------------
     def parent(self, name: str) -> Optional[str]:
-        """The parent bone's name (``None`` for ``"root"``)."""
+        """The parent bone's name (``None`` for ``"root"``).
+
+        Parameters
+        ----------
+        name : str
+            A bone name of the skeleton, or ``"root"``.
+
+        Returns
+        -------
+        str or None
+            The name of the parent bone (``"root"`` for the bones hanging from the
+            root), ``None`` for ``"root"`` itself.
+
+        Raises
+        ------
+        KeyError
+            If ``name`` is not a bone of the skeleton.
+        """
         if name == "root":
             return None
         try:
@@ -340,13 +434,45 @@ class Skeleton:
             raise KeyError(f"no bone {name!r} in the skeleton") from None
 
     def children(self, name: str) -> Tuple[str, ...]:
-        """The child bones, in hierarchy order."""
+        """The child bones, in hierarchy order.
+
+        Parameters
+        ----------
+        name : str
+            A bone name of the skeleton, or ``"root"``.
+
+        Returns
+        -------
+        tuple of str
+            The names of the direct children (empty for a leaf).
+
+        Raises
+        ------
+        KeyError
+            If ``name`` is not a bone of the skeleton.
+        """
         if name not in self.bones:
             raise KeyError(f"no bone {name!r} in the skeleton")
         return self.hierarchy.get(name, ())
 
     def chain(self, name: str) -> Tuple[str, ...]:
-        """The bones from the root down to ``name`` (both included)."""
+        """The bones from the root down to ``name`` (both included).
+
+        Parameters
+        ----------
+        name : str
+            A bone name of the skeleton, or ``"root"``.
+
+        Returns
+        -------
+        tuple of str
+            ``("root", ..., name)``, parents before children; ``("root",)`` for the root.
+
+        Raises
+        ------
+        KeyError
+            If ``name`` is not a bone of the skeleton.
+        """
         out = [name]
         while out[-1] != "root":
             out.append(self.parent(out[-1]))
@@ -354,32 +480,75 @@ class Skeleton:
 
     @property
     def file_order(self) -> Tuple[str, ...]:
-        """The bones in ``:bonedata`` order (root excluded)."""
+        """The bones in ``:bonedata`` order (root excluded).
+
+        Returns
+        -------
+        tuple of str
+            The bone names in the order of the ``bones`` given to the constructor.
+        """
         return self._file_order
 
     # -- dofs ---------------------------------------------------------------------
     @property
     def dof_bones(self) -> Tuple[str, ...]:
-        """``"root"`` and every bone with at least one dof: the keys of ``Motion.channels``."""
+        """``"root"`` and every bone with at least one dof: the keys of ``Motion.channels``.
+
+        Returns
+        -------
+        tuple of str
+            Those names in :attr:`bone_names` order (``"root"`` first).
+        """
         return tuple(n for n in self.bone_names if self.bones[n].dof)
 
     @property
     def num_dofs(self) -> int:
-        """Sum of the bones' dofs, root channels excluded."""
+        """Sum of the bones' dofs, root channels excluded.
+
+        Returns
+        -------
+        int
+            ``sum(len(b.dof))`` over every bone but the root.
+        """
         return sum(len(self.bones[n].dof) for n in self.bone_names[1:])
 
     @property
     def num_knobs(self) -> int:
-        """Every control knob: each bone dof plus the root's channels (6 for CMU)."""
+        """Every control knob: each bone dof plus the root's channels (6 for CMU).
+
+        Returns
+        -------
+        int
+            :attr:`num_dofs` plus ``len(root.order)``.
+        """
         return self.num_dofs + len(self.root.order)
 
     @property
     def degrees(self) -> bool:
-        """True unless the ``:units`` section says ``angle rad``."""
+        """True unless the ``:units`` section says ``angle rad``.
+
+        Returns
+        -------
+        bool
+            Whether the ASF's angles (bone ``axis``, root ``orientation``, limits) are
+            degrees.
+        """
         return str(self.units.get("angle", "deg")).lower() != "rad"
 
     def side(self, name: str) -> str:
-        """``"left"``, ``"right"`` or ``"centre"``: CMU names pair ``l*``/``r*`` bones."""
+        """``"left"``, ``"right"`` or ``"centre"``: CMU names pair ``l*``/``r*`` bones.
+
+        Parameters
+        ----------
+        name : str
+            A bone name (not checked against the skeleton).
+
+        Returns
+        -------
+        str
+            ``"left"`` for ``l<rest>`` and ``"right"`` for ``r<rest>`` when the mirrored
+            name (``r<rest>`` / ``l<rest>``) is also a bone, else ``"centre"``.
+        """
         if len(name) > 1 and name[0] in "lr":
             other = ("r" if name[0] == "l" else "l") + name[1:]
             if other in self.bones:
@@ -403,7 +572,21 @@ class Skeleton:
 
 
 def header_degrees(header, skeleton) -> bool:
-    """Whether AMC angles are degrees: ``:RADIANS`` / ``:DEGREES`` in the header, else the ASF's unit."""
+    """Whether AMC angles are degrees: ``:RADIANS`` / ``:DEGREES`` in the header, else the ASF's unit.
+
+    Parameters
+    ----------
+    header : iterable of str
+        AMC header lines (compared stripped and upper case); ``:RADIANS`` wins over
+        ``:DEGREES`` when both are present.
+    skeleton : Skeleton
+        The skeleton whose :attr:`Skeleton.degrees` decides when the header says neither.
+
+    Returns
+    -------
+    bool
+        True when the AMC angle channels are degrees, False when radians.
+    """
     flags = {h.strip().upper() for h in header}
     if ":RADIANS" in flags:
         return False
@@ -419,8 +602,24 @@ _LINE_BREAKS = "\n\r"
 def check_header(header) -> Tuple[str, ...]:
     """AMC header lines, validated: each starts with ``#`` or ``:``, none holds a line break.
 
-    Returns the lines stripped of surrounding blanks, blank lines dropped (what
-    :func:`~kinlab.mocap.parse_amc` reads back). ``ValueError`` names the first bad line.
+    Parameters
+    ----------
+    header : iterable of str
+        The header lines (a sequence of lines, not a single string).
+
+    Returns
+    -------
+    tuple of str
+        The lines stripped of surrounding blanks, blank lines dropped (what
+        :func:`~kinlab.mocap.parse_amc` reads back).
+
+    Raises
+    ------
+    TypeError
+        If ``header`` is a single ``str`` or ``bytes``, or a line is not a ``str``.
+    ValueError
+        If a line holds a line break, does not start with ``#`` or ``:``, or cannot be
+        written as UTF-8; the message names the first bad line.
     """
     if isinstance(header, (str, bytes)):
         raise TypeError(f"header must be a sequence of lines, got one {type(header).__name__} {header!r}: "
@@ -453,14 +652,18 @@ class Motion:
     Parameters
     ----------
     skeleton : Skeleton
-    channels : mapping name -> array_like (F, n)
+        The skeleton the channels drive.
+    channels : mapping name -> array_like, shape (F, n)
         ``"root"`` and each bone with dofs (``skeleton.dof_bones``), each an ``(F, n)``
         array of that bone's AMC values in its dof order (root: the ``order`` of the
-        ASF). Copied to float64. A 1-D array is taken as ``F`` frames of a 1-dof bone.
-    frame_numbers : array_like of int (F,), optional
+        ASF), all finite and with the same ``F``. Copied to float64. A 1-D array is
+        taken as ``F`` frames of a 1-dof bone. Angles in degrees unless the header (or
+        the skeleton) says radians; lengths in raw ASF units.
+    frame_numbers : array_like of int, shape (F,), optional
         The frame numbers written in the file (default ``1 .. F``).
-    fps : float
-        Frames per second (AMC files do not store it; CMU captured at 120).
+    fps : float, optional
+        Frames per second, positive (AMC files do not store it; CMU captured at 120,
+        the default).
     header : sequence of str, optional
         The header lines written before the first frame (comments and keywords such as
         ``:FULLY-SPECIFIED``, ``:DEGREES``). Default: ``:FULLY-SPECIFIED``, ``:DEGREES``
@@ -468,6 +671,17 @@ class Motion:
         ``#`` or ``:`` and hold no line break (anything else would be read back as a
         frame); blanks around a line are stripped and blank lines dropped, as the reader
         does, so a written motion reads back with the same header.
+
+    Raises
+    ------
+    TypeError
+        If ``skeleton`` is not a :class:`Skeleton`, or ``header`` is malformed (see
+        :func:`check_header`).
+    ValueError
+        If ``fps`` is not positive and finite, ``channels`` lacks a dof bone or has an
+        extra key, an array has the wrong shape, frame count or a non-finite value,
+        ``frame_numbers`` has the wrong shape or non-integer values, or a header line
+        is invalid.
 
     Examples
     --------
@@ -538,36 +752,115 @@ class Motion:
     @classmethod
     def from_arrays(cls, skeleton: Skeleton, channels: Mapping[str, object], frame_numbers=None,
                     fps: float = 120.0, header=None) -> "Motion":
-        """Build a motion from arrays (the same as the constructor; reads well in code)."""
+        """Build a motion from arrays (the same as the constructor; reads well in code).
+
+        Parameters
+        ----------
+        skeleton : Skeleton
+            The skeleton the channels drive.
+        channels : mapping name -> array_like, shape (F, n)
+            One array per ``skeleton.dof_bones`` entry, as for :class:`Motion`.
+        frame_numbers : array_like of int, shape (F,), optional
+            The frame numbers (default ``1 .. F``).
+        fps : float, optional
+            Frames per second (default 120).
+        header : sequence of str, optional
+            AMC header lines (default ``:FULLY-SPECIFIED`` and ``:DEGREES`` or
+            ``:RADIANS``).
+
+        Returns
+        -------
+        Motion
+            The new motion (raises as the constructor does).
+        """
         return cls(skeleton, channels, frame_numbers, fps, header)
 
     @classmethod
     def zeros(cls, skeleton: Skeleton, num_frames: int = 1, fps: float = 120.0) -> "Motion":
-        """``num_frames`` frames of the rest pose (every channel 0)."""
+        """``num_frames`` frames of the rest pose (every channel 0).
+
+        Parameters
+        ----------
+        skeleton : Skeleton
+            The skeleton the motion drives.
+        num_frames : int, optional
+            Number of frames ``F`` (default 1; 0 gives an empty motion).
+        fps : float, optional
+            Frames per second (default 120).
+
+        Returns
+        -------
+        Motion
+            A motion whose every channel array is ``zeros((F, n))``, with frame numbers
+            ``1 .. F`` and the default header.
+        """
         ch = {k: np.zeros((int(num_frames), len(skeleton.bones[k].dof))) for k in skeleton.dof_bones}
         return cls(skeleton, ch, fps=fps)
 
     @property
     def num_frames(self) -> int:
+        """The number of frames ``F``.
+
+        Returns
+        -------
+        int
+            ``len(frame_numbers)``.
+        """
         return int(self.frame_numbers.shape[0])
 
     @property
     def times(self) -> np.ndarray:
-        """Time of each frame in seconds, 0 at the first frame: ``arange(F) / fps``."""
+        """Time of each frame in seconds, 0 at the first frame: ``arange(F) / fps``.
+
+        Returns
+        -------
+        ndarray, shape (F,)
+            The times [s] (from the frame index, not from :attr:`frame_numbers`).
+        """
         return np.arange(self.num_frames) / self.fps
 
     @property
     def duration(self) -> float:
-        """Seconds from the first to the last frame."""
+        """Seconds from the first to the last frame.
+
+        Returns
+        -------
+        float
+            ``(F - 1) / fps`` [s], 0 for a motion of zero or one frame.
+        """
         return (self.num_frames - 1) / self.fps if self.num_frames else 0.0
 
     @property
     def degrees(self) -> bool:
-        """Whether the angle channels are degrees (``:RADIANS`` in the header says not)."""
+        """Whether the angle channels are degrees (``:RADIANS`` in the header says not).
+
+        Returns
+        -------
+        bool
+            :func:`header_degrees` of the header and the skeleton.
+        """
         return header_degrees(self.header, self.skeleton)
 
     def channel(self, bone: str, dof: str) -> np.ndarray:
-        """One channel ``(F,)``, e.g. ``motion.channel("lfemur", "rx")`` or ``("root", "ty")``."""
+        """One channel ``(F,)``, e.g. ``motion.channel("lfemur", "rx")`` or ``("root", "ty")``.
+
+        Parameters
+        ----------
+        bone : str
+            A bone with dofs, or ``"root"``.
+        dof : str
+            One of the bone's dof tokens (any case), e.g. ``"rx"``, ``"TY"``.
+
+        Returns
+        -------
+        ndarray, shape (F,)
+            The raw values of that channel, a view into :attr:`channels` (not a copy).
+
+        Raises
+        ------
+        KeyError
+            If ``bone`` is not a bone of the skeleton, or has no dof ``dof``.
+        """
         dofs = self.skeleton.bones[bone].dof
         d = dof.lower()
         if d not in dofs:
@@ -575,13 +868,33 @@ class Motion:
         return self.channels[bone][:, dofs.index(d)]
 
     def select(self, frames) -> "Motion":
-        """A new motion with the frames ``frames`` (a slice, indices or a boolean mask)."""
+        """A new motion with the frames ``frames`` (a slice, indices or a boolean mask).
+
+        Parameters
+        ----------
+        frames : slice, int, array_like of int or array_like of bool, shape (F,)
+            Which frames to keep, as frame *indices* (0-based, negative counts from the
+            end), not AMC frame numbers. A single int gives a one-frame motion.
+
+        Returns
+        -------
+        Motion
+            A motion with the same skeleton, fps and header, and the selected channels
+            and frame numbers (copied).
+        """
         idx = np.arange(self.num_frames)[frames]
         idx = np.atleast_1d(idx)
         return Motion(self.skeleton, {k: v[idx] for k, v in self.channels.items()},
                       self.frame_numbers[idx], self.fps, self.header)
 
     def copy(self) -> "Motion":
+        """A copy of the motion (channels and frame numbers copied, skeleton shared).
+
+        Returns
+        -------
+        Motion
+            An equal motion that shares no arrays with this one.
+        """
         return Motion(self.skeleton, self.channels, self.frame_numbers.copy(), self.fps, self.header)
 
     def __eq__(self, other):
