@@ -46,6 +46,22 @@ def axis_matrix(angles, order="XYZ", degrees=True) -> np.ndarray:
     """``C`` of an ASF ``axis`` line: the rotations in ``order``, the first applied first.
 
     ``axis_matrix((ax, ay, az), "XYZ") == R_z(az) @ R_y(ay) @ R_x(ax)``.
+
+    Parameters
+    ----------
+    angles : array_like, shape (..., 3)
+        The ``axis`` angles ``(ax, ay, az)``, indexed by axis x, y, z whatever the
+        order (not in the order's sequence).
+    order : str, optional
+        The ASF order token, a permutation of ``"XYZ"`` in upper case (default
+        ``"XYZ"``); its first letter is applied first.
+    degrees : bool, optional
+        Whether ``angles`` are degrees (default) or radians.
+
+    Returns
+    -------
+    ndarray, shape (..., 3, 3)
+        The rotation matrices ``C`` (acting on column vectors).
     """
     a = np.asarray(angles, dtype=np.float64)
     perm = [_AX.index(c) for c in order.lower()]
@@ -142,6 +158,14 @@ def _bone_rotations(skeleton: Skeleton, motion: Motion, names) -> Dict[str, np.n
 def root_layout(skeleton: Skeleton):
     """The root's rotation sequence and channel columns, as :func:`root_transform` reads them.
 
+    Rotation channels listed in x < y < z order (missing ones allowed) give ``"xyz"``;
+    other orders keep their order, a missing axis in the middle.
+
+    Parameters
+    ----------
+    skeleton : Skeleton
+        The skeleton whose ``root.order`` is read.
+
     Returns
     -------
     seq : str
@@ -173,13 +197,24 @@ def root_transform(skeleton: Skeleton, motion: Motion):
     Parameters
     ----------
     skeleton : Skeleton
+        The skeleton (its ``root`` section and angle unit).
     motion : Motion
-        Its root channels, ``(F, n)``.
+        Its root channels, ``(F, n)``, must fit ``skeleton``.
 
     Returns
     -------
     position : ndarray, shape (F, 3)
+        World position of the root in each frame, raw ASF length units.
     rotation : ndarray, shape (F, 3, 3)
+        Global rotation ``G_root`` of each frame (column vectors).
+
+    Raises
+    ------
+    TypeError
+        If ``motion`` is not a :class:`~kinlab.mocap.Motion`.
+    ValueError
+        If the motion's channels do not fit the skeleton, or a bone has a translation
+        dof (as :func:`forward_kinematics`).
     """
     _check_motion(skeleton, motion)
     F = motion.num_frames
@@ -225,13 +260,28 @@ class FKResult(Mapping):
     A mapping from ``"root"`` and each bone name to an ``(F, 3)`` array: the root's
     position and each bone's END point.
 
+    Parameters
+    ----------
+    skeleton : Skeleton
+        The skeleton the joints belong to.
+    joint_positions : ndarray, shape (J, F, 3)
+        Root position and bone end points, joints in ``skeleton.bone_names`` order (kept
+        as is, not copied; ``fk[name]`` is ``joint_positions[j]``).
+    joint_rotations : ndarray, shape (J, F, 3, 3)
+        Global rotation of each joint, same order (kept as is, not copied).
+    frame_numbers : array_like of int, shape (F,), optional
+        The frame numbers (default ``1 .. F``).
+    fps : float, optional
+        Frames per second (default 120).
+
     Attributes
     ----------
     names : tuple of str
         ``skeleton.bone_names`` (root first, parents before children).
-    positions : ndarray (F, J, 3)
-        All joints, in ``names`` order (``positions[k]`` is one frame's stick figure).
-    rotations : dict name -> ndarray (F, 3, 3)
+    positions : ndarray, shape (F, J, 3)
+        All joints, in ``names`` order (``positions[k]`` is one frame's stick figure); a
+        view of ``joint_positions``.
+    rotations : dict name -> ndarray, shape (F, 3, 3)
         Global rotation ``G`` of each bone (``"root"`` included); possibly strided views
         of one array (use ``np.ascontiguousarray`` if you need contiguous memory).
     parents : tuple of int
@@ -269,14 +319,48 @@ class FKResult(Mapping):
 
     @property
     def num_frames(self) -> int:
+        """The number of frames ``F``.
+
+        Returns
+        -------
+        int
+            The F axis length of the joint arrays.
+        """
         return self._P.shape[1]
 
     def index(self, name: str) -> int:
-        """Position of ``name`` in ``names`` (the J axis of ``positions``)."""
+        """Position of ``name`` in ``names`` (the J axis of ``positions``).
+
+        Parameters
+        ----------
+        name : str
+            ``"root"`` or a bone name.
+
+        Returns
+        -------
+        int
+            The joint index ``j``, so that ``positions[:, j]`` is ``self[name]``.
+
+        Raises
+        ------
+        KeyError
+            If ``name`` is not a joint.
+        """
         return self._index[name]
 
     def frame(self, k: int) -> np.ndarray:
-        """The ``(J, 3)`` joint positions of frame ordinal ``k`` (0-based)."""
+        """The ``(J, 3)`` joint positions of frame ordinal ``k`` (0-based).
+
+        Parameters
+        ----------
+        k : int
+            Frame index (0-based, negative counts from the end), not an AMC frame number.
+
+        Returns
+        -------
+        ndarray, shape (J, 3)
+            The joints of that frame in ``names`` order (a view, not a copy).
+        """
         return self._P[:, k]
 
     def moved(self, angle, offset=(0.0, 0.0)) -> "FKResult":
@@ -291,12 +375,18 @@ class FKResult(Mapping):
         ----------
         angle : float
             Radians, about +y.
-        offset : array_like, shape (2,)
-            ``(dx, dz)`` on the floor, raw length units.
+        offset : array_like, shape (2,), optional
+            ``(dx, dz)`` on the floor, raw length units (default no shift).
 
         Returns
         -------
         FKResult
+            A new result (new arrays) with the same skeleton, frame numbers and fps.
+
+        Raises
+        ------
+        ValueError
+            If ``offset`` does not have shape ``(2,)``.
         """
         d = np.asarray(offset, dtype=np.float64)
         if d.shape != (2,):
@@ -316,8 +406,10 @@ def forward_kinematics(skeleton: Skeleton, motion: Motion, root=None) -> FKResul
     Parameters
     ----------
     skeleton : Skeleton
+        The skeleton: bone directions, lengths, axes, hierarchy.
     motion : Motion
-        Its channels must fit ``skeleton`` (usually ``motion.skeleton is skeleton``).
+        Its channels must fit ``skeleton`` (usually ``motion.skeleton is skeleton``);
+        bones may have rotation dofs only.
     root : (position, rotation), optional
         World position ``(F, 3)`` and rotation ``(F, 3, 3)`` of the root to use instead
         of the root channels (for example a re-animated root before it is written back as
@@ -329,6 +421,14 @@ def forward_kinematics(skeleton: Skeleton, motion: Motion, root=None) -> FKResul
         ``fk["root"]`` the root position ``(F, 3)``; ``fk[name]`` the END point of each
         bone ``(F, 3)``; ``fk.rotations[name]`` its global rotation ``(F, 3, 3)``. Raw
         ASF length units (multiply by :data:`~kinlab.mocap.CMU_METRES_PER_UNIT` for metres).
+
+    Raises
+    ------
+    TypeError
+        If ``motion`` is not a :class:`~kinlab.mocap.Motion`, or ``root`` is not a pair.
+    ValueError
+        If the motion's channels do not fit the skeleton, a bone has a translation dof
+        (``tx ty tz l``), or ``root`` has the wrong shapes or non-finite values.
 
     Notes
     -----
@@ -395,7 +495,19 @@ def forward_kinematics(skeleton: Skeleton, motion: Motion, root=None) -> FKResul
 
 
 def rest_pose(skeleton: Skeleton) -> FKResult:
-    """FK of one frame with every channel 0: the ASF's rest pose, root at the origin."""
+    """FK of one frame with every channel 0: the ASF's rest pose, root at the origin.
+
+    Parameters
+    ----------
+    skeleton : Skeleton
+        The skeleton (root ``position`` and ``orientation`` are applied, so "at the
+        origin" holds for CMU files, whose root offsets are zero).
+
+    Returns
+    -------
+    FKResult
+        One frame (``F = 1``): ``fk[name][0]`` is the rest-pose end point of each bone.
+    """
     return forward_kinematics(skeleton, Motion.zeros(skeleton, 1))
 
 
@@ -404,6 +516,25 @@ def local_rotations(skeleton: Skeleton, motion: Motion) -> Dict[str, Optional[np
 
     ``None`` for bones without rotation dofs (``L = I``); the root is not included.
     ``G_b = G_parent @ L_b``.
+
+    Parameters
+    ----------
+    skeleton : Skeleton
+        The skeleton (bone axes and dofs).
+    motion : Motion
+        Its channels must fit ``skeleton``.
+
+    Returns
+    -------
+    dict of str to (ndarray, shape (F, 3, 3)) or None
+        Every bone but the root, in ``skeleton.bone_names`` order.
+
+    Raises
+    ------
+    TypeError
+        If ``motion`` is not a :class:`~kinlab.mocap.Motion`.
+    ValueError
+        If the motion's channels do not fit the skeleton, or a bone has a translation dof.
     """
     _check_motion(skeleton, motion)
     Ms = _bone_rotations(skeleton, motion, skeleton.bone_names[1:])
@@ -425,6 +556,25 @@ def rerooted_hierarchy(skeleton: Skeleton, new_root: str) -> Dict[str, Tuple[str
     The same bones and joints, the edges traversed from ``new_root`` outward (towards the
     old root the parent-child relation flips). Useful with
     :func:`kinlab.plotting.draw_tree`.
+
+    Parameters
+    ----------
+    skeleton : Skeleton
+        The skeleton whose tree is re-rooted.
+    new_root : str
+        The bone (or ``"root"``) to start from.
+
+    Returns
+    -------
+    dict of str to tuple of str
+        Each node with children, mapped to its children seen from ``new_root``
+        (``"root"`` is an ordinary node); leaves are not keys. For ``new_root="root"``
+        it equals ``skeleton.hierarchy``.
+
+    Raises
+    ------
+    KeyError
+        If ``new_root`` is not a bone of the skeleton.
     """
     if new_root not in skeleton.bones:
         raise KeyError(f"no bone {new_root!r} in the skeleton")
@@ -452,27 +602,39 @@ def forward_kinematics_rerooted(skeleton: Skeleton, motion: Motion, new_root: st
 
     The same joint angles, walked through the tree from ``new_root`` outward. Away from
     the old root the usual step is used (:math:`G_c = G_b L_c`,
-    :math:`e_c = e_b + G_c L_c d_c`); towards it each step is inverted:
-    :math:`G_p = G_b L_b^{-1}` and :math:`e_p = e_b - G_b\,(L_b\, d_b)` for the parent
-    ``p`` of ``b``. The old root's position and rotation come out of the traversal
-    instead of the AMC root channels, which are not used.
+    :math:`e_c = e_b + G_c\,(\ell_c\, d_c)`); towards it each step is inverted:
+    :math:`G_p = G_b L_b^{-1}` and :math:`e_p = e_b - G_b\,(\ell_b\, d_b)` for the parent
+    ``p`` of ``b``. Here :math:`L_b` is the local rotation (:func:`local_rotations`)
+    and :math:`\ell_b\, d_b` the bone's rest offset (length times direction). The old
+    root's position and rotation come out of the traversal instead of the AMC root
+    channels, which are not used.
 
     Parameters
     ----------
-    skeleton, motion
+    skeleton : Skeleton
         As for :func:`forward_kinematics`.
+    motion : Motion
+        As for :func:`forward_kinematics` (its root channels are not used).
     new_root : str
         The bone to start from.
-    position : array_like (3,) or (F, 3)
-        World position of the END point of ``new_root`` (for example a planted foot).
-    rotation : array_like (3, 3) or (F, 3, 3)
-        Global rotation ``G`` of ``new_root``.
+    position : array_like, shape (3,) or (F, 3)
+        World position of the END point of ``new_root`` (for example a planted foot),
+        raw ASF length units; one position is used for every frame.
+    rotation : array_like, shape (3, 3) or (F, 3, 3)
+        Global rotation ``G`` of ``new_root``; one matrix is used for every frame.
 
     Returns
     -------
     FKResult
         With ``position`` and ``rotation`` taken from :func:`forward_kinematics` of the
         same motion, every joint agrees with it to round-off.
+
+    Raises
+    ------
+    KeyError
+        If ``new_root`` is not a bone of the skeleton.
+    TypeError, ValueError
+        As :func:`local_rotations`, if the motion does not fit the skeleton.
     """
     if new_root not in skeleton.bones:
         raise KeyError(f"no bone {new_root!r} in the skeleton")
