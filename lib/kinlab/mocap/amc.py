@@ -63,6 +63,45 @@ def parse_amc(data, skeleton: Skeleton, fps: float = 120.0, path="<string>", tru
 
     A leading byte-order mark is ignored, and bytes starting with a UTF-16 byte-order
     mark are decoded as UTF-16.
+
+    Parameters
+    ----------
+    data : str or bytes-like
+        The content of an AMC file (``str``, ``bytes``, ``bytearray`` or
+        ``memoryview``), not a file name.
+    skeleton : Skeleton
+        The clip's skeleton (from :func:`~kinlab.mocap.read_asf`): it gives each bone's
+        dofs.
+    fps : float, optional
+        Frames per second, positive (AMC files do not record it; default 120).
+    path : str or path-like, optional
+        The name shown in error messages and warnings (default ``"<string>"``).
+    truncated : {"error", "drop"}, optional
+        What to do with data cut off in the middle of its last frame, as for
+        :func:`read_amc` (default ``"error"``).
+
+    Returns
+    -------
+    Motion
+        ``channels[name]`` is an ``(F, n)`` array of the values in dof order (raw
+        numbers: degrees unless the header says ``:RADIANS``, raw ASF length units);
+        ``frame_numbers`` as written; ``header`` the header lines.
+
+    Raises
+    ------
+    ParseError
+        For malformed data (as :func:`read_amc`), or a ``str`` that looks like an
+        ``.amc`` file name rather than the file's text.
+    TypeError
+        If ``data`` is not text or bytes, or ``skeleton`` is not a Skeleton.
+    ValueError
+        If ``fps`` is not a positive finite number or ``truncated`` is not one of
+        ``"error"``, ``"drop"``.
+
+    Warns
+    -----
+    TruncatedFileWarning
+        With ``truncated="drop"``, when the cut-off last frame was dropped.
     """
     return _parse_amc(data, skeleton, fps, path, truncated, stacklevel=3)
 
@@ -313,11 +352,13 @@ def read_amc(path, skeleton: Skeleton, fps: float = 120.0, truncated: str = "err
     Parameters
     ----------
     path : str or path-like
+        The AMC file to read.
     skeleton : Skeleton
         The clip's skeleton (from :func:`read_asf`): it gives each bone's dofs.
-    fps : float
-        Frames per second (AMC files do not record it; CMU captured at 120 Hz).
-    truncated : {"error", "drop"}
+    fps : float, optional
+        Frames per second (AMC files do not record it; CMU captured at 120 Hz, the
+        default).
+    truncated : {"error", "drop"}, optional
         What to do with a file cut off in the middle of its last frame (a copy or
         download that stopped early): ``"error"`` raises a :class:`ParseError` that says
         so and how many frames are complete; ``"drop"`` returns the complete frames and
@@ -347,6 +388,23 @@ def format_amc(motion: Motion) -> str:
 
     Values are written with ``repr`` (the shortest text that reads back as the same
     float), in the skeleton's bone order, after the motion's header lines.
+
+    Parameters
+    ----------
+    motion : Motion
+        The motion to format (its skeleton gives the bone order and dofs).
+
+    Returns
+    -------
+    str
+        The header lines, then for each frame its number and one line per dof bone.
+        A motion of zero frames gives only the header.
+
+    Raises
+    ------
+    ValueError
+        If a channel holds NaN or infinity, or the motion has no frames and no header
+        (the text would be empty, which :func:`parse_amc` refuses).
     """
     skel = motion.skeleton
     names = skel.dof_bones
@@ -372,5 +430,20 @@ def format_amc(motion: Motion) -> str:
 
 
 def write_amc(motion: Motion, path) -> None:
-    """Write ``motion`` as an AMC file (LF line ends); reading it gives it back exactly."""
+    """Write ``motion`` as an AMC file (LF line ends); reading it gives it back exactly.
+
+    Parameters
+    ----------
+    motion : Motion
+        The motion to write (see :func:`format_amc`).
+    path : str or path-like
+        The file to write (created or overwritten), UTF-8 encoded.
+
+    Raises
+    ------
+    ValueError
+        As :func:`format_amc` (nothing is written then).
+    OSError
+        When the file cannot be written.
+    """
     Path(path).write_bytes(format_amc(motion).encode("utf-8", "surrogateescape"))

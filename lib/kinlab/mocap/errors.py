@@ -13,6 +13,16 @@ class ParseError(ValueError):
     The message names the file and the 1-based line and says what was expected, e.g.
     ``"07_05.amc, line 12: bone 'lfemur' needs 3 values (rx ry rz), got 2"``.
 
+    Parameters
+    ----------
+    reason : str
+        What is wrong and what was expected, without the file and line.
+    path : str or path-like
+        The file as given to the reader (``"<string>"`` for text parsed from memory);
+        the message shows only its last component (:func:`display_name`).
+    line : int
+        1-based line number of the offending line.
+
     Attributes
     ----------
     path : str
@@ -35,7 +45,19 @@ class ParseError(ValueError):
 
 
 def display_name(path) -> str:
-    """The file name shown in messages: the last path component (``<string>`` as is)."""
+    """The file name shown in messages: the last path component (``<string>`` as is).
+
+    Parameters
+    ----------
+    path : str or path-like
+        The file as given to a reader, or a ``"<...>"`` placeholder.
+
+    Returns
+    -------
+    str
+        ``str(path)`` unchanged when it starts with ``<``, else its last path
+        component (the whole text when that is empty).
+    """
     s = str(path)
     if s.startswith("<"):
         return s
@@ -55,6 +77,28 @@ def decode_text(data: bytes, path, what: str) -> bytes:
     Windows Notepad writes a byte-order mark (UTF-8) or, saved as "Unicode", UTF-16 with
     one. ``what`` ("ASF" or "AMC") and ``path`` are used in the error for UTF-16 that does
     not decode.
+
+    Parameters
+    ----------
+    data : bytes
+        The raw content of the file.
+    path : str or path-like
+        The file's name, for the error message.
+    what : str
+        The kind of file, ``"ASF"`` or ``"AMC"``, for the error message.
+
+    Returns
+    -------
+    bytes
+        ``data`` without a leading UTF-8 byte-order mark; UTF-16 data (a UTF-16
+        byte-order mark first) re-encoded as UTF-8 (``surrogateescape``); anything else
+        unchanged, not validated as UTF-8.
+
+    Raises
+    ------
+    ParseError
+        If ``data`` starts with a UTF-16 byte-order mark but does not decode as UTF-16
+        (reported at line 1).
     """
     if data.startswith(_BOM):
         return data[len(_BOM):]
