@@ -32,7 +32,22 @@ _BONE_FIELDS = ("id", "name", "direction", "length", "axis", "dof", "limits")
 
 
 def split_lines(text: str) -> List[str]:
-    """Lines of ``text`` split at CRLF, CR or LF (and nothing else)."""
+    """Lines of ``text`` split at CRLF, CR or LF (and nothing else).
+
+    Unlike :meth:`str.splitlines`, form feeds, vertical tabs and Unicode line
+    separators stay inside their line.
+
+    Parameters
+    ----------
+    text : str
+        The text of a file.
+
+    Returns
+    -------
+    list of str
+        The lines without their line ends; a final line end gives a last empty string
+        (as :meth:`str.split` does).
+    """
     return text.replace("\r\n", "\n").replace("\r", "\n").split("\n")
 
 
@@ -91,6 +106,28 @@ def parse_asf(text, path="<string>") -> Skeleton:
     ``text`` is the file's content, as ``str`` or as ``bytes`` (UTF-8; undecodable bytes
     are kept with ``surrogateescape``). A leading byte-order mark is ignored, and bytes
     starting with a UTF-16 byte-order mark are decoded as UTF-16.
+
+    Parameters
+    ----------
+    text : str or bytes-like
+        The content of an ASF file (``str``, ``bytes``, ``bytearray`` or
+        ``memoryview``), not a file name.
+    path : str or path-like, optional
+        The name shown in error messages (default ``"<string>"``).
+
+    Returns
+    -------
+    Skeleton
+        Bones, directions, lengths, axes, dofs and limits exactly as in the text; the
+        ``:units`` section is kept but not applied.
+
+    Raises
+    ------
+    ParseError
+        For malformed text, naming the line and what was expected, or a ``str`` that
+        looks like an ``.asf`` file name rather than the file's text.
+    TypeError
+        If ``text`` is neither text nor bytes.
     """
     if isinstance(text, (bytes, bytearray, memoryview)):
         text = decode_text(bytes(text), path, "ASF").decode("utf-8", "surrogateescape")
@@ -122,7 +159,18 @@ def parse_asf(text, path="<string>") -> Skeleton:
     hier_end = None
 
     def next_keyword(k):
-        """Index of the next line starting with ':' at or after k."""
+        """Index of the next line starting with ':' at or after k.
+
+        Parameters
+        ----------
+        k : int
+            Index into the file's lines where the search starts.
+
+        Returns
+        -------
+        int
+            The index of that line, or the number of lines when there is none.
+        """
         while k < n and not lines[k].strip().startswith(":"):
             k += 1
         return k
@@ -436,6 +484,7 @@ def read_asf(path) -> Skeleton:
     Parameters
     ----------
     path : str or path-like
+        The ASF file to read.
 
     Returns
     -------
@@ -459,7 +508,22 @@ def _num(v: float) -> str:
 
 
 def format_asf(skeleton: Skeleton) -> str:
-    """The ASF text of ``skeleton`` (LF line ends); :func:`parse_asf` gives it back."""
+    """The ASF text of ``skeleton`` (LF line ends); :func:`parse_asf` gives it back.
+
+    Every section is written (``:units``, ``:documentation`` and ``:skin`` only when not
+    empty), the bones in :attr:`Skeleton.file_order` with their extra fields, numbers
+    with ``repr`` so that they read back as the same floats.
+
+    Parameters
+    ----------
+    skeleton : Skeleton
+        The skeleton to format.
+
+    Returns
+    -------
+    str
+        The text of the ASF file, ending with a line end.
+    """
     out = [":version " + skeleton.version, ":name " + skeleton.name]
     if skeleton.units:
         out.append(":units")
@@ -499,5 +563,18 @@ def format_asf(skeleton: Skeleton) -> str:
 
 
 def write_asf(skeleton: Skeleton, path) -> None:
-    """Write ``skeleton`` as an ASF file (LF line ends); reading it gives it back exactly."""
+    """Write ``skeleton`` as an ASF file (LF line ends); reading it gives it back exactly.
+
+    Parameters
+    ----------
+    skeleton : Skeleton
+        The skeleton to write (see :func:`format_asf`).
+    path : str or path-like
+        The file to write (created or overwritten), UTF-8 encoded.
+
+    Raises
+    ------
+    OSError
+        When the file cannot be written.
+    """
     Path(path).write_bytes(format_asf(skeleton).encode("utf-8", "surrogateescape"))
