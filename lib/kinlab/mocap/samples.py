@@ -44,7 +44,24 @@ CMU_ACKNOWLEDGEMENT = ("The data used in this project was obtained from mocap.cs
 
 
 def data_bytes(filename: str) -> bytes:
-    """The bytes of a file in ``kinlab/data`` (``"cmu/07.asf"`` for a CMU file)."""
+    """The bytes of a file in ``kinlab/data`` (``"cmu/07.asf"`` for a CMU file).
+
+    Parameters
+    ----------
+    filename : str
+        The file's path relative to ``kinlab/data``, with ``/`` separators, e.g.
+        ``"sample.asf"`` or ``"cmu/07_05.amc"``.
+
+    Returns
+    -------
+    bytes
+        The file's content, undecoded.
+
+    Raises
+    ------
+    OSError
+        If there is no such file (``FileNotFoundError``).
+    """
     return resources.files("kinlab").joinpath("data", *filename.split("/")).read_bytes()
 
 
@@ -55,7 +72,25 @@ def _cmu_name(name):
 
 
 def cmu_clip_path(name: str):
-    """Paths ``(asf, amc)`` of a bundled CMU clip (to read it as a student reads their own)."""
+    """Paths ``(asf, amc)`` of a bundled CMU clip (to read it as a student reads their own).
+
+    Parameters
+    ----------
+    name : str
+        A key of :data:`CMU_CLIPS`, e.g. ``"07_05"``.
+
+    Returns
+    -------
+    asf, amc : importlib.resources.abc.Traversable
+        The skeleton and motion files in ``kinlab/data/cmu`` (a :class:`pathlib.Path`
+        when the package is installed as ordinary files), for
+        :func:`~kinlab.mocap.read_asf` and :func:`~kinlab.mocap.read_amc`.
+
+    Raises
+    ------
+    ValueError
+        If ``name`` is not a bundled clip.
+    """
     asf, amc = _cmu_name(name)[:2]
     root = resources.files("kinlab").joinpath("data", "cmu")
     return root.joinpath(asf), root.joinpath(amc)
@@ -76,6 +111,21 @@ def cmu_skeleton(name: str):
     """The skeleton (ASF) of a bundled CMU clip, e.g. ``cmu_skeleton("07_05")`` is ``07.asf``.
 
     Shared by every call: treat it as read-only.
+
+    Parameters
+    ----------
+    name : str
+        A key of :data:`CMU_CLIPS`, e.g. ``"07_05"``.
+
+    Returns
+    -------
+    Skeleton
+        The subject's skeleton, parsed once and cached.
+
+    Raises
+    ------
+    ValueError
+        If ``name`` is not a bundled clip.
     """
     return _cmu_skeleton(_cmu_name(name)[0])
 
@@ -98,6 +148,11 @@ def cmu_clip(name: str):
         A fresh copy of the clip (changing it does not change later calls), raw file
         units (:data:`~kinlab.mocap.CMU_METRES_PER_UNIT` converts to metres).
 
+    Raises
+    ------
+    ValueError
+        If ``name`` is not a bundled clip.
+
     Examples
     --------
     >>> skel, walk = cmu_clip("07_05")
@@ -117,8 +172,13 @@ def sample_skeleton():
     """The bundled CMU-like skeleton (31 bones with CMU names, tree and dofs).
 
     Its numbers come from the body proportions in :mod:`kinlab.mocap.synth`, not from any
-    CMU file. Returns a :class:`~kinlab.mocap.Skeleton` (shared by every call: treat it
-    as read-only).
+    CMU file.
+
+    Returns
+    -------
+    Skeleton
+        The skeleton of ``kinlab/data/sample.asf``, parsed once and shared by every
+        call: treat it as read-only.
     """
     return _skeleton()
 
@@ -134,13 +194,18 @@ def sample_motion(name: str = "walk"):
 
     Parameters
     ----------
-    name : str
-        ``"walk"`` or ``"jog"`` (see :data:`SAMPLE_MOTIONS`).
+    name : str, optional
+        ``"walk"`` (default) or ``"jog"`` (see :data:`SAMPLE_MOTIONS`).
 
     Returns
     -------
     Motion
         A fresh copy (changing it does not change later calls).
+
+    Raises
+    ------
+    ValueError
+        If ``name`` is not a sample motion.
     """
     if name not in SAMPLE_MOTIONS:
         raise ValueError(f"no sample motion {name!r}; choose one of {', '.join(SAMPLE_MOTIONS)}")
