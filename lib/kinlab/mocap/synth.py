@@ -4,8 +4,8 @@ Run ``python -m kinlab.mocap.synth`` to rewrite ``kinlab/data/sample.asf``,
 ``sample_walk.amc`` and ``sample_jog.amc``; ``tests/test_mocap_samples.py`` regenerates
 them in memory and compares them byte for byte with the committed files.
 
-The skeleton
-------------
+.. rubric:: The skeleton
+
 CMU's 31 bone names, tree, dof sets and axis conventions (in every bone's local frame
 the y axis points back along the bone, the x axis is the main hinge axis: the left-right
 axis for legs and spine), with numbers computed here from body proportions: segment
@@ -16,8 +16,8 @@ Lengths are raw units of ``1 / 0.45`` inch, so :data:`~kinlab.mocap.CMU_METRES_P
 converts them to metres exactly as for CMU data. The right side is the mirror image of
 the left (the mirror ``x -> -x`` maps the left frame ``C`` to ``M C M``).
 
-The motion
-----------
+.. rubric:: The motion
+
 Procedural, the way games animate walkers: the feet are planned first and the legs reach
 them by inverse kinematics, so the stance foot never slides.
 
@@ -220,6 +220,19 @@ def make_skeleton(stature: float = STATURE) -> Skeleton:
 
     The numbers are rounded as CMU's (6 decimals for directions and axes, 5 significant
     places for lengths), so the skeleton is exactly what its ASF text says.
+
+    Parameters
+    ----------
+    stature : float, optional
+        The subject's height in metres (default :data:`STATURE`); every segment length
+        is a fixed fraction of it.
+
+    Returns
+    -------
+    Skeleton
+        CMU's 31 bones, tree and dof sets (with limits, the right side mirrored from the
+        left), lengths in raw units of ``1 / 0.45`` inch, angles in degrees, ``:name
+        kinlab-sample``.
     """
     geo = _rest_geometry(stature)
     bones = []
@@ -259,6 +272,26 @@ def periodic_pchip(phases, values) -> Callable[[np.ndarray], np.ndarray]:
 
     Fritsch-Carlson slopes: no overshoot between keys, flat runs stay flat. ``phases`` in
     ``[0, 1)``, increasing. Returns ``f(p)`` for any array of phases.
+
+    Parameters
+    ----------
+    phases : array_like, shape (K,)
+        The key phases, at least 2, strictly increasing within ``[0, 1)``.
+    values : array_like, shape (K,)
+        The curve's value at each key; after the last key the curve runs back to the
+        first value at phase ``phases[0] + 1``.
+
+    Returns
+    -------
+    callable
+        ``f(p)``: takes an array_like of phases of any shape (taken modulo 1) and
+        returns an ndarray of the same shape.
+
+    Raises
+    ------
+    ValueError
+        If the phases are not increasing within ``[0, 1)``, fewer than 2, or do not
+        match ``values`` in shape.
     """
     x = np.asarray(phases, dtype=float)
     y = np.asarray(values, dtype=float)
@@ -275,6 +308,18 @@ def periodic_pchip(phases, values) -> Callable[[np.ndarray], np.ndarray]:
     m[0], m[-1] = m[-2], m[1]
 
     def f(p):
+        """The curve at phases ``p``.
+
+        Parameters
+        ----------
+        p : array_like
+            Phases, any shape; only ``p mod 1`` matters.
+
+        Returns
+        -------
+        ndarray
+            The values, same shape as ``p``.
+        """
         p = np.mod(np.asarray(p, dtype=float), 1.0)
         i = np.clip(np.searchsorted(xe, p, side="right") - 1, 0, len(xe) - 2)
         hh = h[i]
@@ -286,8 +331,10 @@ def periodic_pchip(phases, values) -> Callable[[np.ndarray], np.ndarray]:
     return f
 
 
+# As for kinlab.mocap.Bone: the dataclass's fields are the parameters of its generated
+# __init__, which the AST-based numpydoc check cannot see (hence the PR02 ignore).
 @dataclass(frozen=True)
-class Gait:
+class Gait:  # numpydoc ignore=PR02
     """The parameters of one gait (lengths in metres, angles in degrees, times in seconds).
 
     The gait phase ``p`` runs from 0 (left heel strike) to 1; the right foot is half a
@@ -297,6 +344,55 @@ class Gait:
     floor between steps (a flight phase) and the hip follows a ballistic arc; otherwise it
     is as high as the stance leg allows with its knee bent by ``knee`` (keys over the
     stance), which makes it rise and fall over the planted foot like an inverted pendulum.
+
+    Parameters
+    ----------
+    name : str
+        The gait's name (used in the clip's header and in error messages).
+    cycle : float
+        Seconds per cycle (two steps).
+    stance : float
+        Fraction of the cycle a foot is on the floor (below 0.5: a flight phase).
+    speed : float
+        Speed of the hip centre along the path [m/s].
+    placement : float
+        Phase at which the hip passes over the planted ankle.
+    knee : tuple of (phase, degrees)
+        Knee flexion of the supporting leg over the stance, phases in ``[0, stance)``.
+    pitch : tuple of (phase, degrees)
+        The sole's pitch to the floor over the cycle (toes up positive), phases in
+        ``[0, 1)``, for :func:`periodic_pchip`.
+    toe_pivot : float, optional
+        Pitch at which the sole starts to roll over the toe tip.
+    swing_lift : float, optional
+        Ankle lift in swing above the smooth toe-off to heel-strike curve [m].
+    swing_shape : (float, float), optional
+        Exponents ``(a, b)``: the lift is ``~ s^a (1 - s)^b`` over the swing (``s`` from
+        0 to 1).
+    toe_relax : float, optional
+        Fraction of the swing in which the toes straighten.
+    step_width : float, optional
+        Distance between the feet's centre lines [m].
+    sway : float, optional
+        Sideways sway of the pelvis towards the stance side [m].
+    pelvis_tilt : float, optional
+        Mean anterior tilt of the pelvis.
+    pelvis_tilt_amp : float, optional
+        Amplitude of the tilt, which oscillates twice per cycle.
+    obliquity : float, optional
+        Pelvic list amplitude (the stance side up).
+    pelvis_yaw : float, optional
+        Pelvic rotation amplitude (the leading leg's side forward).
+    trunk_lean : float, optional
+        Forward lean of the trunk.
+    thorax_counter : float, optional
+        Factor by which the thorax turns against the pelvis.
+    arm_swing : float, optional
+        Shoulder swing amplitude, opposite to the legs.
+    arm_drop : float, optional
+        Angle from the T-pose down towards the sides.
+    elbow : (float, float), optional
+        Elbow flexion ``(mean, amplitude)`` (more when the arm is forward).
     """
 
     name: str
@@ -529,6 +625,37 @@ def synthesize(skel: Skeleton, gait: Gait, duration: float, heading: Callable[[n
     (a ballistic arc in flight); the legs reach the feet by two-bone IK
     (:func:`kinlab.ik.two_bone_ik`, knees towards the toes); the arms and spine swing by
     the phase. ``start`` is the hip centre's (x, z) at the first frame, in metres.
+
+    Parameters
+    ----------
+    skel : Skeleton
+        A skeleton with CMU's bone names and dofs (:func:`make_skeleton`).
+    gait : Gait
+        The gait, e.g. :data:`WALK` or :data:`JOG`.
+    duration : float
+        Length of the clip in seconds.
+    heading : callable
+        ``heading(t)``: takes an ndarray of times [s] (also before 0 and after
+        ``duration``) and returns the walking direction in degrees, same shape (0 along
+        +z, positive turning left, towards +x).
+    start : (float, float), optional
+        The hip centre's ``(x, z)`` at the first frame [m] (default the origin).
+    phase0 : float, optional
+        Gait phase of the left foot at ``t = 0`` (0 = left heel strike).
+    fps : float, optional
+        Frames per second (default :data:`FPS`).
+
+    Returns
+    -------
+    Motion
+        ``round(duration * fps) + 1`` frames numbered from 1, channels in degrees and raw
+        ASF length units (root values rounded to 3 decimals, the others to 2), with a
+        ``# kinlab sample clip`` comment, ``:FULLY-SPECIFIED`` and ``:DEGREES`` header.
+
+    Raises
+    ------
+    ValueError
+        If a leg cannot reach its planted foot (steps too long for the leg).
     """
     F = int(round(duration * fps)) + 1
     t = np.arange(F) / fps
@@ -613,7 +740,15 @@ def synthesize(skel: Skeleton, gait: Gait, duration: float, heading: Callable[[n
 
 # -- the bundled files ----------------------------------------------------------------
 def sample_texts() -> Dict[str, str]:
-    """``{file name: text}`` of the bundled skeleton and clips, computed from scratch."""
+    """``{file name: text}`` of the bundled skeleton and clips, computed from scratch.
+
+    Returns
+    -------
+    dict of str to str
+        ``"sample.asf"`` (:func:`make_skeleton`), ``"sample_walk.amc"`` (5 s of
+        :data:`WALK` turning left by 120 degrees) and ``"sample_jog.amc"`` (3 s of
+        :data:`JOG` on a right-hand curve), the clips made on the skeleton as written.
+    """
     asf = format_asf(make_skeleton())
     skel = parse_asf(asf, "sample.asf")  # the clips are made on the skeleton as written
     walk = synthesize(skel, WALK, 5.0, lambda t: _turn(t, 1.0, 4.2, 120.0), start=(0.0, 0.0), phase0=0.3)
@@ -622,12 +757,30 @@ def sample_texts() -> Dict[str, str]:
 
 
 def data_dir() -> Path:
-    """``kinlab/data`` of this checkout."""
+    """``kinlab/data`` of this checkout.
+
+    Returns
+    -------
+    pathlib.Path
+        The absolute path of the ``data`` folder next to the ``kinlab.mocap`` package.
+    """
     return Path(__file__).resolve().parents[1] / "data"
 
 
 def write_samples(directory=None) -> Dict[str, int]:
-    """Write the bundled files into ``directory`` (default :func:`data_dir`); returns their sizes."""
+    """Write the bundled files into ``directory`` (default :func:`data_dir`); returns their sizes.
+
+    Parameters
+    ----------
+    directory : str or path-like, optional
+        Where to write (created if missing); existing files of the same names are
+        overwritten.
+
+    Returns
+    -------
+    dict of str to int
+        Each file name (as in :func:`sample_texts`) and its size in bytes (UTF-8).
+    """
     d = Path(directory) if directory is not None else data_dir()
     d.mkdir(parents=True, exist_ok=True)
     sizes = {}
@@ -639,6 +792,18 @@ def write_samples(directory=None) -> Dict[str, int]:
 
 
 def main(argv=None):
+    """Command line ``python -m kinlab.mocap.synth [--out DIR]``: rewrite the bundled files.
+
+    Parameters
+    ----------
+    argv : list of str, optional
+        The arguments (default ``sys.argv[1:]``).
+
+    Returns
+    -------
+    int
+        The exit status, 0. Each file's name and size are printed.
+    """
     ap = argparse.ArgumentParser(description="Rewrite kinlab's bundled sample skeleton and clips.")
     ap.add_argument("--out", help="directory (default: kinlab/data of this checkout)")
     args = ap.parse_args(argv)
