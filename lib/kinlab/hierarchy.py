@@ -54,14 +54,25 @@ class Node:
     ----------
     name : str
         Unique within the tree (world transforms are returned by name).
-    local : None, array_like (d+1, d+1), or callable
-        The node's transform relative to its parent: ``None`` for the identity, a
-        constant matrix, or ``local(knobs) -> (..., d+1, d+1)``.
-    children : sequence of Node
-    geometry : array_like (n, d), optional
-        Points of a primitive in the node's own coordinates (a polygon, a polyline).
+    local : None, array_like, shape (d+1, d+1), or callable, optional
+        The node's transform relative to its parent: ``None`` for the identity
+        (default), a constant 3x3 (2-D) or 4x4 (3-D) homogeneous matrix, or
+        ``local(knobs) -> (..., d+1, d+1)``, called with the knobs mapping.
+    children : sequence of Node, optional
+        The child nodes, appended in order (as :meth:`add`).
+    geometry : array_like, shape (n, d), optional
+        Points of a primitive in the node's own coordinates (a polygon, a polyline),
+        ``d`` 2 or 3.
     label : str, optional
         Text for drawings (matplotlib mathtext allowed); defaults to ``name``.
+
+    Raises
+    ------
+    ValueError
+        If ``name`` is not a non-empty string, a constant ``local`` is not a 3x3 or
+        4x4 matrix, or ``geometry`` is not of shape ``(n, 2)`` or ``(n, 3)``.
+    TypeError
+        If a child is not a :class:`Node`.
     """
 
     def __init__(self, name: str, local: Local = None, children: Sequence["Node"] = (),
@@ -88,7 +99,23 @@ class Node:
 
     # -- building -------------------------------------------------------------------
     def add(self, child: "Node") -> "Node":
-        """Append ``child`` and return it (so chains read ``a.add(b).add(c)``)."""
+        """Append ``child`` and return it (so chains read ``a.add(b).add(c)``).
+
+        Parameters
+        ----------
+        child : Node
+            The node to append as the last child (not copied).
+
+        Returns
+        -------
+        Node
+            ``child`` itself.
+
+        Raises
+        ------
+        TypeError
+            If ``child`` is not a :class:`Node`.
+        """
         if not isinstance(child, Node):
             raise TypeError(f"children must be Node objects, got {type(child).__name__}")
         self.children.append(child)
@@ -96,16 +123,37 @@ class Node:
 
     @property
     def is_leaf(self) -> bool:
+        """Whether the node has no children.
+
+        Returns
+        -------
+        bool
+            True for a node without children.
+        """
         return not self.children
 
     @property
     def kind(self) -> str:
-        """``"primitive"`` for a leaf carrying geometry, else ``"transform"``."""
+        """``"primitive"`` for a leaf carrying geometry, else ``"transform"``.
+
+        Returns
+        -------
+        str
+            ``"primitive"`` or ``"transform"``.
+        """
         return "primitive" if self.is_leaf and self.geometry is not None else "transform"
 
     # -- walking --------------------------------------------------------------------
     def walk(self) -> Iterator[Tuple["Node", Optional["Node"]]]:
-        """Pre-order ``(node, parent)`` pairs: every parent before its children."""
+        """Pre-order ``(node, parent)`` pairs: every parent before its children.
+
+        Yields
+        ------
+        node : Node
+            This node first, then its subtrees in the order of the children.
+        parent : Node or None
+            The node's parent (``None`` for this node, the root of the walk).
+        """
         stack: List[Tuple[Node, Optional[Node]]] = [(self, None)]
         while stack:
             node, parent = stack.pop()
@@ -113,7 +161,18 @@ class Node:
             stack.extend((c, node) for c in reversed(node.children))
 
     def nodes(self) -> Dict[str, "Node"]:
-        """``{name: node}`` in pre-order; raises ``ValueError`` on a repeated name."""
+        """``{name: node}`` in pre-order; raises ``ValueError`` on a repeated name.
+
+        Returns
+        -------
+        dict of str to Node
+            Every node of the subtree, keyed by name, in :meth:`walk` order.
+
+        Raises
+        ------
+        ValueError
+            If two nodes have the same name.
+        """
         out: Dict[str, Node] = {}
         for node, _ in self.walk():
             if node.name in out:
@@ -122,18 +181,61 @@ class Node:
         return out
 
     def find(self, name: str) -> "Node":
-        """The node called ``name`` (``KeyError`` listing the names when missing)."""
+        """The node called ``name`` (``KeyError`` listing the names when missing).
+
+        Parameters
+        ----------
+        name : str
+            The name of a node of this subtree.
+
+        Returns
+        -------
+        Node
+            That node.
+
+        Raises
+        ------
+        KeyError
+            If there is no such node (the message lists the names).
+        ValueError
+            If two nodes have the same name.
+        """
         found = self.nodes().get(name)
         if found is None:
             raise KeyError(f"no node named {name!r}; the tree has {list(self.nodes())}")
         return found
 
     def children_map(self) -> Dict[str, List[str]]:
-        """``{name: [child names]}`` for every inner node (the input of ``draw_tree``)."""
+        """``{name: [child names]}`` for every inner node (the input of ``draw_tree``).
+
+        Returns
+        -------
+        dict of str to list of str
+            Each node with children, mapped to its children's names in order; leaves
+            are not keys.
+        """
         return {n.name: [c.name for c in n.children] for n, _ in self.walk() if n.children}
 
     def path_to(self, name: str) -> List["Node"]:
-        """The nodes from this root down to ``name``, both included."""
+        """The nodes from this root down to ``name``, both included.
+
+        Parameters
+        ----------
+        name : str
+            The name of a node of this subtree.
+
+        Returns
+        -------
+        list of Node
+            ``[self, ..., node]``, parents before children.
+
+        Raises
+        ------
+        KeyError
+            If there is no such node.
+        ValueError
+            If two nodes have the same name.
+        """
         parents: Dict[str, Optional[Node]] = {}
         for node, parent in self.walk():
             parents[node.name] = parent
@@ -146,7 +248,26 @@ class Node:
 
     # -- transforms -----------------------------------------------------------------
     def local_matrix(self, knobs: Optional[Mapping] = None):
-        """This node's local transform for ``knobs`` (``None`` means the identity)."""
+        """This node's local transform for ``knobs`` (``None`` means the identity).
+
+        Parameters
+        ----------
+        knobs : mapping, optional
+            Passed to a callable ``local`` (default an empty dict); ignored otherwise.
+
+        Returns
+        -------
+        ndarray, shape (..., d+1, d+1), or None
+            ``None`` for the identity, the constant matrix as given, or the result of
+            ``local(knobs)`` as float array.
+
+        Raises
+        ------
+        KeyError
+            If ``local`` needs a knob that ``knobs`` lacks (the message names it).
+        ValueError
+            If ``local(knobs)`` does not return ``(..., 3, 3)`` or ``(..., 4, 4)``.
+        """
         if self.local is None or not callable(self.local):
             return self.local
         try:
@@ -170,9 +291,17 @@ class Node:
 
         Returns
         -------
-        dict name -> ndarray (..., d+1, d+1)
+        dict name -> ndarray, shape (..., d+1, d+1)
             ``world[child] = world[parent] @ local(child)``; the leading dimensions are
             those of the knob stacks (nodes above every knob are not broadcast).
+
+        Raises
+        ------
+        KeyError
+            If a local transform needs a knob that ``knobs`` lacks.
+        ValueError
+            If two nodes have the same name, 3x3 and 4x4 transforms are mixed, or the
+            tree has neither transforms nor geometry (no dimension).
         """
         self.nodes()  # checks that names are unique
         locals_ = {node.name: node.local_matrix(knobs) for node, _ in self.walk()}
@@ -191,16 +320,50 @@ class Node:
         return world
 
     def world_matrix(self, name: str, knobs: Optional[Mapping] = None) -> np.ndarray:
-        """The world transform of one node (the product along its path)."""
+        """The world transform of one node (the product along its path).
+
+        Parameters
+        ----------
+        name : str
+            The name of a node of this subtree.
+        knobs : mapping, optional
+            Values passed to callable local transforms (stacks allowed).
+
+        Returns
+        -------
+        ndarray, shape (..., d+1, d+1)
+            :func:`chain` of :meth:`path_to` ``(name)``: the same as
+            ``world_transforms(knobs)[name]``.
+
+        Raises
+        ------
+        KeyError
+            If there is no such node, or a knob is missing.
+        ValueError
+            If every local transform on the path is the identity and no node on the
+            path has geometry (see :func:`chain`).
+        """
         path = self.path_to(name)
         return chain(path, knobs)
 
     def world_geometry(self, knobs: Optional[Mapping] = None) -> Dict[str, np.ndarray]:
         """Geometry of every node that has some, in world coordinates.
 
+        Parameters
+        ----------
+        knobs : mapping, optional
+            Values passed to callable local transforms (stacks allowed).
+
         Returns
         -------
-        dict name -> ndarray (..., n, d)
+        dict name -> ndarray, shape (..., n, d)
+            Each node's ``geometry`` moved by its world transform; the leading
+            dimensions are those of that transform (the knob stacks).
+
+        Raises
+        ------
+        KeyError, ValueError
+            As :meth:`world_transforms`.
         """
         world = self.world_transforms(knobs)
         out = {}
@@ -221,10 +384,30 @@ class Node:
 
     # -- showing --------------------------------------------------------------------
     def render(self) -> str:
-        """The tree as indented text (one node a line), e.g. for ``print``."""
+        """The tree as indented text (one node a line), e.g. for ``print``.
+
+        Returns
+        -------
+        str
+            This node's name, then each descendant under ``├──`` / ``└──`` branches;
+            leaves with geometry are marked ``[primitive]``.
+        """
         lines: List[str] = []
 
         def visit(node, prefix, last, top):
+            """Append the lines of ``node``'s subtree to ``lines``.
+
+            Parameters
+            ----------
+            node : Node
+                The subtree's root.
+            prefix : str
+                The indentation (with the parents' branch lines) of ``node``'s line.
+            last : bool
+                Whether ``node`` is its parent's last child (``└──`` rather than ``├──``).
+            top : bool
+                Whether ``node`` is the root of the rendering (no branch, no prefix).
+            """
             text = node.name + (" [primitive]" if node.kind == "primitive" else "")
             lines.append(text if top else prefix + ("└── " if last else "├── ") + text)
             ext = "" if top else prefix + ("    " if last else "│   ")
@@ -243,6 +426,27 @@ def chain(nodes: Sequence[Node], knobs: Optional[Mapping] = None) -> np.ndarray:
 
     Identity locals are skipped; raises ``ValueError`` when every local is the identity
     and no geometry tells the dimension.
+
+    Parameters
+    ----------
+    nodes : sequence of Node
+        The nodes, outermost first (e.g. :meth:`Node.path_to`); they need not be a path
+        of one tree.
+    knobs : mapping, optional
+        Values passed to callable local transforms (stacks allowed).
+
+    Returns
+    -------
+    ndarray, shape (..., d+1, d+1)
+        The product; ``eye(d+1)`` when every local is the identity, ``d`` taken from
+        the geometry of the last such node that has some.
+
+    Raises
+    ------
+    KeyError
+        If a local transform needs a knob that ``knobs`` lacks.
+    ValueError
+        If every local is the identity and no node has geometry.
     """
     out = None
     size = None
