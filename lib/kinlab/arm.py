@@ -1,7 +1,7 @@
 r"""The lecture's minimal 2-D jointed object: forearm A, upper arm B, and how to build it.
 
-Pieces and points (each in the piece's **own**, untransformed coordinates)
--------------------------------------------------------------------------
+.. rubric:: Pieces and points (each in the piece's **own**, untransformed coordinates)
+
 * **B**, the upper arm, :data:`UPPER_ARM`: the shoulder point :data:`p` and the elbow
   point :data:`q`, ``|q - p| = UPPER_LENGTH = 2.0``.
 * **A**, the forearm, :data:`FOREARM`: its elbow point :data:`r` and its far (hand) end
@@ -9,8 +9,8 @@ Pieces and points (each in the piece's **own**, untransformed coordinates)
 
 Untransformed, the two pieces overlap ("B is hiding behind A"), as on the slides.
 
-Control knobs
--------------
+.. rubric:: Control knobs
+
 * ``T`` shape ``(..., 2)``: shoulder position, the point where ``p`` ends up;
 * ``u`` shape ``(...)``: shoulder angle (A and B rotate together about p);
 * ``v`` shape ``(...)``: elbow angle (A rotates about r, which stays attached to q).
@@ -96,8 +96,8 @@ def capsule(a, b, ra, rb, n=12):
         The ends of the segment (the piece's own coordinates).
     ra, rb : float
         Radius of the rounded end at ``a`` and at ``b``.
-    n : int
-        Points on each rounded end.
+    n : int, optional
+        Points on each rounded end (default 12).
 
     Returns
     -------
@@ -135,7 +135,23 @@ def _vec2(t, name):
 
 
 def rotation(a):
-    """Homogeneous 2-D rotation ``R(a)`` about the origin, shape ``(..., 3, 3)``."""
+    """Homogeneous 2-D rotation ``R(a)`` about the origin, shape ``(..., 3, 3)``.
+
+    Parameters
+    ----------
+    a : array_like, shape (...)
+        Angle in radians, counter-clockwise.
+
+    Returns
+    -------
+    ndarray, shape (..., 3, 3)
+        ``[[cos a, -sin a, 0], [sin a, cos a, 0], [0, 0, 1]]`` (column vectors).
+
+    Raises
+    ------
+    ValueError
+        If an angle is not finite.
+    """
     return homogeneous(rotation_2d(_angle(a, "the angle")))
 
 
@@ -144,14 +160,21 @@ def upper_arm_matrix(T, u):
 
     Parameters
     ----------
-    T : array_like (..., 2)
+    T : array_like, shape (..., 2)
         Shoulder position.
-    u : array_like (...)
+    u : array_like, shape (...)
         Shoulder angle, radians.
 
     Returns
     -------
-    ndarray (..., 3, 3)
+    ndarray, shape (..., 3, 3)
+        The homogeneous matrix taking B's own coordinates to the world; leading
+        dimensions those of ``T`` and ``u`` broadcast.
+
+    Raises
+    ------
+    ValueError
+        If ``T`` is not of shape ``(..., 2)`` or ``u`` is not finite.
     """
     T = _vec2(T, "T")
     return translation(T) @ rotation(_angle(u, "u")) @ translation(-p)
@@ -162,6 +185,21 @@ def elbow_matrix(v):
 
     Read right to left: bring r to the origin, rotate by the elbow angle, move r onto q.
     Shape ``(..., 3, 3)``.
+
+    Parameters
+    ----------
+    v : array_like, shape (...)
+        Elbow angle, radians.
+
+    Returns
+    -------
+    ndarray, shape (..., 3, 3)
+        The homogeneous matrix taking A's own coordinates to B's.
+
+    Raises
+    ------
+    ValueError
+        If ``v`` is not finite.
     """
     return translation(q) @ rotation(_angle(v, "v")) @ translation(-r)
 
@@ -171,19 +209,50 @@ def forearm_matrix(T, u, v):
 
     Parameters
     ----------
-    T : array_like (..., 2)
-    u, v : array_like (...)
+    T : array_like, shape (..., 2)
+        Shoulder position.
+    u, v : array_like, shape (...)
         Shoulder and elbow angles, radians.
 
     Returns
     -------
-    ndarray (..., 3, 3)
+    ndarray, shape (..., 3, 3)
+        The homogeneous matrix taking A's own coordinates to the world; leading
+        dimensions those of the knobs broadcast.
+
+    Raises
+    ------
+    ValueError
+        If ``T`` is not of shape ``(..., 2)`` or an angle is not finite.
     """
     return upper_arm_matrix(T, u) @ elbow_matrix(v)
 
 
 def matrices(T, u, v) -> Tuple[np.ndarray, np.ndarray]:
-    """``(M_A, M_B)`` for the knobs, each ``(..., 3, 3)`` (leading dimensions broadcast)."""
+    """``(M_A, M_B)`` for the knobs, each ``(..., 3, 3)`` (leading dimensions broadcast).
+
+    Parameters
+    ----------
+    T : array_like, shape (..., 2)
+        Shoulder position: where the shoulder point ``p`` ends up.
+    u : array_like, shape (...)
+        Shoulder angle, radians, counter-clockwise.
+    v : array_like, shape (...)
+        Elbow angle, radians, counter-clockwise.
+
+    Returns
+    -------
+    M_A : ndarray, shape (..., 3, 3)
+        World matrix of the forearm A (:func:`forearm_matrix`).
+    M_B : ndarray, shape (..., 3, 3)
+        World matrix of the upper arm B (:func:`upper_arm_matrix`), broadcast to the
+        shape of ``M_A``.
+
+    Raises
+    ------
+    ValueError
+        If ``T`` is not of shape ``(..., 2)`` or an angle is not finite.
+    """
     M_B = upper_arm_matrix(T, u)
     M_A = M_B @ elbow_matrix(v)
     M_B = np.broadcast_to(M_B, M_A.shape).copy() if M_B.shape != M_A.shape else M_B
@@ -193,9 +262,18 @@ def matrices(T, u, v) -> Tuple[np.ndarray, np.ndarray]:
 def joint_positions(T, u, v):
     """World positions of shoulder (``M_B p``), elbow (``M_A r``) and hand end (``M_A e``).
 
+    Parameters
+    ----------
+    T : array_like, shape (..., 2)
+        Shoulder position: where the shoulder point ``p`` ends up.
+    u : array_like, shape (...)
+        Shoulder angle, radians, counter-clockwise.
+    v : array_like, shape (...)
+        Elbow angle, radians, counter-clockwise.
+
     Returns
     -------
-    ndarray (..., 3, 2)
+    ndarray, shape (..., 3, 2)
         Rows: shoulder, elbow, hand end.
     """
     M_A, M_B = matrices(T, u, v)
@@ -206,6 +284,20 @@ def end_effector(T, u, v):
     r"""World position of A's hand end: :math:`\mathbf T + 2(\cos u, \sin u) + 1.5(\cos(u+v), \sin(u+v))`.
 
     Computed as ``M_A e``; shape ``(..., 2)``.
+
+    Parameters
+    ----------
+    T : array_like, shape (..., 2)
+        Shoulder position: where the shoulder point ``p`` ends up.
+    u : array_like, shape (...)
+        Shoulder angle, radians, counter-clockwise.
+    v : array_like, shape (...)
+        Elbow angle, radians, counter-clockwise.
+
+    Returns
+    -------
+    ndarray, shape (..., 2)
+        The hand end in world coordinates.
     """
     return transform_points(forearm_matrix(T, u, v), e)
 
@@ -214,12 +306,39 @@ def elbow_gap(M_A, M_B):
     """Distance between A's elbow point and B's, ``|M_A r - M_B q|``, shape ``(...)``.
 
     Zero for a hierarchy (the elbow is attached); positive when the model falls apart.
+
+    Parameters
+    ----------
+    M_A : array_like, shape (..., 3, 3)
+        World matrix of the forearm A.
+    M_B : array_like, shape (..., 3, 3)
+        World matrix of the upper arm B (leading dimensions broadcast with ``M_A``'s).
+
+    Returns
+    -------
+    ndarray, shape (...)
+        The distance between the two elbow points in world units.
     """
     return np.linalg.norm(transform_points(M_A, r) - transform_points(M_B, q), axis=-1)
 
 
 def pose_pieces(M_A, M_B):
-    """World outlines ``(A (..., n, 2), B (..., m, 2))`` of the two pieces."""
+    """World outlines ``(A (..., n, 2), B (..., m, 2))`` of the two pieces.
+
+    Parameters
+    ----------
+    M_A : array_like, shape (..., 3, 3)
+        World matrix of the forearm A.
+    M_B : array_like, shape (..., 3, 3)
+        World matrix of the upper arm B.
+
+    Returns
+    -------
+    A : ndarray, shape (..., n, 2)
+        :data:`FOREARM` moved by ``M_A``.
+    B : ndarray, shape (..., m, 2)
+        :data:`UPPER_ARM` moved by ``M_B``.
+    """
     M_A, M_B = as_float(M_A), as_float(M_B)
     return (transform_points(M_A[..., None, :, :], FOREARM), transform_points(M_B[..., None, :, :], UPPER_ARM))
 
@@ -229,6 +348,26 @@ def part_matrix(anchor, position, angle):
 
     The part's point ``anchor`` goes to ``position`` and the part is turned by ``angle``
     about it. Shape ``(..., 3, 3)``.
+
+    Parameters
+    ----------
+    anchor : array_like, shape (..., 2)
+        The point of the part (its own coordinates) that is placed.
+    position : array_like, shape (..., 2)
+        Where ``anchor`` goes in the world.
+    angle : array_like, shape (...)
+        The part's world angle, radians, counter-clockwise.
+
+    Returns
+    -------
+    ndarray, shape (..., 3, 3)
+        The homogeneous matrix from the part's own coordinates to the world.
+
+    Raises
+    ------
+    ValueError
+        If ``anchor`` or ``position`` is not of shape ``(..., 2)`` or ``angle`` is not
+        finite.
     """
     return translation(_vec2(position, "position")) @ rotation(_angle(angle, "angle")) @ translation(
         -_vec2(anchor, "anchor"))
@@ -241,9 +380,23 @@ def naive_matrices(T, u, elbow, phi):
     world position ``elbow`` of its point r and its world angle ``phi``. Nothing ties
     A to B: change ``T`` or ``u`` alone and the elbow separates (see :func:`elbow_gap`).
 
+    Parameters
+    ----------
+    T : array_like, shape (..., 2)
+        World position of B's shoulder point ``p``.
+    u : array_like, shape (...)
+        World angle of B, radians.
+    elbow : array_like, shape (..., 2)
+        World position of A's elbow point ``r``.
+    phi : array_like, shape (...)
+        World angle of A, radians.
+
     Returns
     -------
-    (M_A, M_B) : ndarrays (..., 3, 3)
+    M_A : ndarray, shape (..., 3, 3)
+        ``part_matrix(r, elbow, phi)``.
+    M_B : ndarray, shape (..., 3, 3)
+        ``part_matrix(p, T, u)``.
     """
     return part_matrix(r, elbow, phi), part_matrix(p, T, u)
 
@@ -280,7 +433,20 @@ class Step:
     B: np.ndarray
 
     def matrix(self, s=1.0):
-        """The step's matrix done to the fraction ``s`` in [0, 1] (for animations)."""
+        """The step's matrix done to the fraction ``s`` in [0, 1] (for animations).
+
+        Parameters
+        ----------
+        s : array_like, shape (...), optional
+            How much of the step is done: 0 the identity, 1 (default) the whole step
+            (``s * amount`` is translated or rotated).
+
+        Returns
+        -------
+        ndarray, shape (..., 3, 3)
+            The partial translation or rotation (the identity for the "start" step);
+            leading dimensions those of ``s`` and ``amount`` broadcast.
+        """
         s = as_float(s)
         if self.kind == "translate":
             return translation(s[..., None] * self.amount)
@@ -289,7 +455,21 @@ class Step:
         return np.broadcast_to(np.eye(3), s.shape + (3, 3)).copy()
 
     def partial(self, s=1.0):
-        """``(matrix for A, matrix for B)`` at the fraction ``s`` of this step."""
+        """``(matrix for A, matrix for B)`` at the fraction ``s`` of this step.
+
+        Parameters
+        ----------
+        s : array_like, shape (...), optional
+            How much of the step is done, in [0, 1] (default 1).
+
+        Returns
+        -------
+        A : ndarray, shape (..., 3, 3)
+            :meth:`matrix` ``(s)`` if the step moves A, else the identity (a read-only
+            broadcast view).
+        B : ndarray, shape (..., 3, 3)
+            The same for B.
+        """
         M = self.matrix(s)
         eye = np.broadcast_to(np.eye(3), M.shape)
         return (M if "A" in self.moves else eye), (M if "B" in self.moves else eye)
@@ -302,6 +482,26 @@ def construction_steps(T, u, v) -> Tuple[Step, ...]:
     A and B together (translate by -p, rotate by u, translate by T). Step 1 is the start.
     Multiplying the step matrices newest-on-the-left gives :func:`forearm_matrix` and
     :func:`upper_arm_matrix` (see :func:`cumulative_matrices`).
+
+    Parameters
+    ----------
+    T : array_like, shape (..., 2)
+        Shoulder position: where the shoulder point ``p`` ends up.
+    u : array_like, shape (...)
+        Shoulder angle, radians, counter-clockwise.
+    v : array_like, shape (...)
+        Elbow angle, radians, counter-clockwise.
+
+    Returns
+    -------
+    tuple of Step
+        The seven steps, numbered 1 to 7; each step's ``A`` and ``B`` have the shape
+        ``(..., 3, 3)`` of the knobs broadcast.
+
+    Raises
+    ------
+    ValueError
+        If ``T`` is not of shape ``(..., 2)`` or an angle is not finite.
     """
     T = _vec2(T, "T")
     u = _angle(u, "u")
@@ -310,6 +510,18 @@ def construction_steps(T, u, v) -> Tuple[Step, ...]:
     eye = np.broadcast_to(np.eye(3), lead + (3, 3))
 
     def full(M):
+        """``M`` broadcast to the knobs' leading shape.
+
+        Parameters
+        ----------
+        M : ndarray, shape (..., 3, 3)
+            A step matrix.
+
+        Returns
+        -------
+        ndarray, shape (lead..., 3, 3)
+            A read-only broadcast view.
+        """
         return np.broadcast_to(M, lead + (3, 3))
 
     specs = [
@@ -341,9 +553,18 @@ def cumulative_matrices(steps) -> Tuple[np.ndarray, np.ndarray]:
     ``after[k] = step[k] @ after[k-1]``: each new step multiplies on the **left**,
     because it is applied after everything before it.
 
+    Parameters
+    ----------
+    steps : sequence of Step
+        The steps in order, e.g. :func:`construction_steps`; their matrices must have
+        one shape.
+
     Returns
     -------
-    (M_A, M_B) : ndarrays (len(steps), ..., 3, 3)
+    M_A : ndarray, shape (len(steps), ..., 3, 3)
+        World matrix of A after each step (the last is :func:`forearm_matrix`).
+    M_B : ndarray, shape (len(steps), ..., 3, 3)
+        World matrix of B after each step (the last is :func:`upper_arm_matrix`).
     """
     MA, MB = [], []
     A = B = None
@@ -369,6 +590,18 @@ def tree(grouped: bool = False):
     ``grouped=True`` is the slide's "other point of view": a *shoulder* node
     ``T(T) R(u) T(-p)`` above B and an *elbow* node ``T(q) R(v) T(-r)`` above A.
     Knobs are passed as ``{"T": (..., 2), "u": (...), "v": (...)}``.
+
+    Parameters
+    ----------
+    grouped : bool, optional
+        Whether to build the two-node "other point of view" (default False: one node
+        per transform).
+
+    Returns
+    -------
+    Node
+        The root of a new tree (``"T(T)"``, or ``"shoulder"`` when grouped) whose
+        leaves ``"A"`` and ``"B"`` carry :data:`FOREARM` and :data:`UPPER_ARM`.
     """
     A = Node("A", geometry=FOREARM, label="A (forearm)")
     B = Node("B", geometry=UPPER_ARM, label="B (upper arm)")
