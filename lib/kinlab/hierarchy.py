@@ -332,8 +332,10 @@ class Node:
         Returns
         -------
         ndarray, shape (..., d+1, d+1)
-            :func:`chain` of :meth:`path_to` ``(name)``: the same as
-            ``world_transforms(knobs)[name]``.
+            :func:`chain` of :meth:`path_to` ``(name)``: equal to
+            ``world_transforms(knobs)[name]`` whenever this succeeds (unlike
+            :meth:`world_transforms`, it takes the dimension of an all-identity path
+            only from geometry on that path).
 
         Raises
         ------
