@@ -1,7 +1,7 @@
 r"""Homogeneous 2-D and 3-D transforms.
 
-Conventions (the same everywhere in kinlab)
--------------------------------------------
+The conventions, the same everywhere in kinlab:
+
 * **Column vectors.** A transform acts as ``p' = M @ p``. In a product
   ``M1 @ M2 @ M3 @ p`` the right-most matrix, ``M3``, is applied first.
 * **Right-handed axes, active rotations.** ``rotation_z(pi/2)`` turns the point
@@ -62,6 +62,12 @@ def translation(t):
     Returns
     -------
     ndarray, shape (..., n+1, n+1)
+        The homogeneous translation matrices.
+
+    Raises
+    ------
+    ValueError
+        If the last dimension of ``t`` is not 2 or 3.
 
     Examples
     --------
@@ -89,11 +95,18 @@ def scaling(s, dim=None):
     s : array_like, shape (..., n) with n = 2 or 3, or a scalar / shape (...) with ``dim``
         Scale factors per axis; a scalar (or a stack of scalars) scales uniformly.
     dim : {2, 3}, optional
-        Required when ``s`` holds uniform factors.
+        Required when ``s`` holds uniform factors: the dimension n of the space, and ``s``
+        then has shape ``(...)``.
 
     Returns
     -------
     ndarray, shape (..., n+1, n+1)
+        The homogeneous scaling matrices.
+
+    Raises
+    ------
+    ValueError
+        If ``dim`` is not 2 or 3, or, without ``dim``, the last dimension of ``s`` is not 2 or 3.
 
     Examples
     --------
@@ -141,10 +154,12 @@ def rotation_x(a):
     Parameters
     ----------
     a : array_like, shape (...)
+        Angle(s) in radians.
 
     Returns
     -------
     ndarray, shape (..., 3, 3)
+        The rotation matrices (column-vector convention, ``p' = R @ p``).
     """
     return _axis_rotation(a, 1, 2)
 
@@ -157,10 +172,12 @@ def rotation_y(a):
     Parameters
     ----------
     a : array_like, shape (...)
+        Angle(s) in radians.
 
     Returns
     -------
     ndarray, shape (..., 3, 3)
+        The rotation matrices (column-vector convention, ``p' = R @ p``).
     """
     return _axis_rotation(a, 2, 0)
 
@@ -173,10 +190,12 @@ def rotation_z(a):
     Parameters
     ----------
     a : array_like, shape (...)
+        Angle(s) in radians.
 
     Returns
     -------
     ndarray, shape (..., 3, 3)
+        The rotation matrices (column-vector convention, ``p' = R @ p``).
     """
     return _axis_rotation(a, 0, 1)
 
@@ -189,10 +208,12 @@ def rotation_2d(a):
     Parameters
     ----------
     a : array_like, shape (...)
+        Angle(s) in radians.
 
     Returns
     -------
     ndarray, shape (..., 2, 2)
+        The rotation matrices (column-vector convention, ``p' = R @ p``).
     """
     a = as_float(a)
     c, s = np.cos(a), np.sin(a)
@@ -213,6 +234,11 @@ def homogeneous(R, t=None):
     -------
     ndarray, shape (..., n+1, n+1)
         Leading dimensions of ``R`` and ``t`` broadcast.
+
+    Raises
+    ------
+    ValueError
+        If ``R`` is not square 2 x 2 or 3 x 3, or ``t`` does not have n components.
     """
     R = as_float(R)
     if R.ndim < 2 or R.shape[-1] != R.shape[-2] or R.shape[-1] not in (2, 3):
@@ -230,7 +256,22 @@ def homogeneous(R, t=None):
 
 
 def split_homogeneous(M):
-    """Split ``M (..., n+1, n+1)`` into its linear part ``(..., n, n)`` and translation ``(..., n)``."""
+    """Split homogeneous matrices into their linear part and translation.
+
+    The inverse of :func:`homogeneous`; the last row of ``M`` is not checked.
+
+    Parameters
+    ----------
+    M : array_like, shape (..., n+1, n+1)
+        Homogeneous transforms.
+
+    Returns
+    -------
+    R : ndarray, shape (..., n, n)
+        Linear part (a view of ``M`` when it is already a float array).
+    t : ndarray, shape (..., n)
+        Translation.
+    """
     M = as_float(M)
     n = M.shape[-1] - 1
     return M[..., :n, :n], M[..., :n, n]
@@ -242,11 +283,14 @@ def to_homogeneous(P, w=1.0):
     Parameters
     ----------
     P : array_like, shape (..., n)
-    w : float
+        Points or directions.
+    w : float, default 1.0
+        The appended coordinate.
 
     Returns
     -------
     ndarray, shape (..., n+1)
+        ``P`` with ``w`` appended along the last axis.
     """
     P = as_float(P)
     return np.concatenate([P, np.full(P.shape[:-1] + (1,), float(w))], axis=-1)
@@ -255,7 +299,20 @@ def to_homogeneous(P, w=1.0):
 def from_homogeneous(Ph):
     """Divide by ``w`` and drop it: ``(x, y, z, w) -> (x/w, y/w, z/w)``.
 
-    Raises ``ValueError`` for ``w = 0``: a direction is not a point.
+    Parameters
+    ----------
+    Ph : array_like, shape (..., n+1)
+        Points in homogeneous coordinates.
+
+    Returns
+    -------
+    ndarray, shape (..., n)
+        The Cartesian points.
+
+    Raises
+    ------
+    ValueError
+        For ``w = 0`` anywhere: a direction is not a point.
     """
     Ph = as_float(Ph)
     w = Ph[..., -1:]
@@ -270,12 +327,19 @@ def transform_points(M, P):
     Parameters
     ----------
     M : array_like, shape (..., n+1, n+1)
+        Homogeneous transforms; the last row is assumed to be ``(0, ..., 0, 1)`` (not checked).
     P : array_like, shape (..., n)
-        Leading dimensions broadcast against those of ``M``.
+        Points. Leading dimensions broadcast against those of ``M``.
 
     Returns
     -------
     ndarray, shape (..., n)
+        The transformed points ``R @ p + t``.
+
+    Raises
+    ------
+    ValueError
+        If ``P`` does not have n components.
     """
     M = as_float(M)
     P = as_float(P)
@@ -290,11 +354,19 @@ def transform_vectors(M, V):
     Parameters
     ----------
     M : array_like, shape (..., n+1, n+1)
+        Homogeneous transforms.
     V : array_like, shape (..., n)
+        Directions. Leading dimensions broadcast against those of ``M``.
 
     Returns
     -------
     ndarray, shape (..., n)
+        The transformed directions ``R @ v``.
+
+    Raises
+    ------
+    ValueError
+        If ``V`` does not have n components.
     """
     M = as_float(M)
     V = as_float(V)
@@ -318,6 +390,7 @@ def invert_rigid(M):
     Returns
     -------
     ndarray, shape (..., n+1, n+1)
+        The inverse transforms.
     """
     R, t = split_homogeneous(M)
     Rt = np.swapaxes(R, -1, -2)
@@ -334,10 +407,12 @@ def rotation_about_point(R, pivot):
     R : array_like, shape (..., n, n)
         Rotation (n = 2 or 3).
     pivot : array_like, shape (..., n)
+        The fixed point c. Leading dimensions broadcast against those of ``R``.
 
     Returns
     -------
     ndarray, shape (..., n+1, n+1)
+        Homogeneous transforms that leave ``pivot`` in place.
     """
     R = as_float(R)
     c = as_float(pivot)
@@ -345,7 +420,24 @@ def rotation_about_point(R, pivot):
 
 
 def compose(*Ms):
-    """The product ``M1 @ M2 @ ... @ Mk``: applied to a point, ``Mk`` acts first."""
+    """The product ``M1 @ M2 @ ... @ Mk``: applied to a point, ``Mk`` acts first.
+
+    Parameters
+    ----------
+    *Ms : array_like, shape (..., m, m)
+        One or more matrices (homogeneous transforms or linear parts), multiplied with ``@``
+        so that leading dimensions broadcast.
+
+    Returns
+    -------
+    ndarray, shape (..., m, m)
+        The product.
+
+    Raises
+    ------
+    ValueError
+        If no matrix is given.
+    """
     if not Ms:
         raise ValueError("compose needs at least one matrix")
     out = as_float(Ms[0])
@@ -355,5 +447,16 @@ def compose(*Ms):
 
 
 def is_right_handed(axes):
-    """True where the columns of ``axes (..., 3, 3)`` form a right-handed frame (det > 0)."""
+    """True where the columns of ``axes`` form a right-handed frame (det > 0).
+
+    Parameters
+    ----------
+    axes : array_like, shape (..., 3, 3)
+        Frames whose columns are the x, y and z axes.
+
+    Returns
+    -------
+    bool or ndarray of bool, shape (...)
+        ``det(axes) > 0``.
+    """
     return np.linalg.det(as_float(axes)) > 0
