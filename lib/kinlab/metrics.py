@@ -90,7 +90,16 @@ def point_cloud_alignment(P, Q, weights=None):
 
     Returns
     -------
-    theta, x0, z0 : ndarray, shape (...)
+    theta : ndarray, shape (...)
+        Rotation about +y, radians in ``(-pi, pi]``.
+    x0, z0 : ndarray, shape (...)
+        Translation on the floor, in the clouds' length units.
+
+    Raises
+    ------
+    ValueError
+        If the clouds are not ``(..., N, 3)`` with the same N, or the weights are not N
+        finite non-negative numbers that are not all zero.
     """
     P = check_last(as_float(P), (3,), "P")
     Q = check_last(as_float(Q), (3,), "Q")
@@ -112,7 +121,24 @@ def point_cloud_alignment(P, Q, weights=None):
 
 
 def apply_floor_transform(Q, theta, x0, z0):
-    """``R_y(theta) q + (x0, 0, z0)`` for points ``Q (..., N, 3)`` and transforms of shape ``(...)``."""
+    """Move points by floor transforms: ``R_y(theta) q + (x0, 0, z0)``.
+
+    The transform of :func:`point_cloud_alignment`, applied to every point of ``Q``.
+
+    Parameters
+    ----------
+    Q : array_like, shape (..., N, 3)
+        Points (y up).
+    theta : array_like, shape (...)
+        Rotation about +y, radians.
+    x0, z0 : array_like, shape (...)
+        Translation on the floor, in the points' length units.
+
+    Returns
+    -------
+    ndarray, shape (..., N, 3)
+        The moved points; leading dimensions broadcast.
+    """
     Q = check_last(as_float(Q), (3,), "Q")
     R = rotation_y(theta)
     t = np.stack([as_float(x0), np.zeros_like(as_float(x0)), as_float(z0)], -1)
@@ -122,7 +148,20 @@ def apply_floor_transform(Q, theta, x0, z0):
 def point_cloud_distance(P, Q, weights=None):
     r"""Kovar & Gleicher's distance: :math:`\min_{\theta, x_0, z_0} \sum_i w_i \|p_i - T\,q_i\|^2`.
 
-    Parameters and shapes as :func:`point_cloud_alignment`; returns ``(...)``.
+    ``T`` is the floor transform (rotation about +y, translation in x and z) of
+    :func:`point_cloud_alignment`.
+
+    Parameters
+    ----------
+    P, Q : array_like, shape (..., N, 3)
+        Point clouds (y up), corresponding point by point; leading dimensions broadcast.
+    weights : array_like, shape (N,) or (..., N), optional
+        Non-negative weights (default 1).
+
+    Returns
+    -------
+    ndarray, shape (...)
+        The weighted sum of squared distances after the alignment (length units squared).
     """
     P = as_float(P)
     theta, x0, z0 = point_cloud_alignment(P, Q, weights)
@@ -150,6 +189,16 @@ def joint_names(skeleton):
     The root is left out on purpose: its rotation holds the heading, which an evaluation
     function must ignore; its height, roll and pitch have their own metric
     (:func:`root_distance`).
+
+    Parameters
+    ----------
+    skeleton : Skeleton
+        The skeleton of a clip (:class:`kinlab.mocap.Skeleton`).
+
+    Returns
+    -------
+    tuple of str
+        Bone names, in the skeleton's dof order.
     """
     return tuple(n for n in skeleton.dof_bones if n != "root" and skeleton.bones[n].rotation_dof)
 
@@ -160,8 +209,21 @@ def joint_rotations(motion, joints=None):
     Parameters
     ----------
     motion : Motion
+        The clip, with ``F`` frames.
     joints : sequence of str, optional
-        Default :func:`joint_names`.
+        The J joints, in this order; default :func:`joint_names`.
+
+    Returns
+    -------
+    ndarray, shape (F, J, 3, 3)
+        Local rotation of each joint in each frame.
+
+    Raises
+    ------
+    TypeError
+        If ``motion`` has no skeleton.
+    ValueError
+        If a joint has no rotation dof.
     """
     skel = _skeleton_of(motion)
     joints = joint_names(skel) if joints is None else tuple(joints)
@@ -184,7 +246,7 @@ def joint_angles(Ra, Rb, check=True):
     Ra, Rb : array_like, shape (..., J, 3, 3)
         Rotation stacks (for example two frames of :func:`joint_rotations`); leading
         dimensions broadcast.
-    check : bool
+    check : bool, default True
         Refuse matrices that are not rotations (``ValueError``, see
         :func:`kinlab.rotations.check_rotation_matrix`; the tolerance, 1e-6, passes
         rotations built by forward kinematics): for a reflection such as
@@ -213,12 +275,19 @@ def joint_angle_distance(Ra, Rb, weights=None, check=True):
         Rotation stacks; leading dimensions broadcast.
     weights : array_like, shape (J,), optional
         Default 1 for every joint (see :func:`joint_weights` for other choices).
-    check : bool
+    check : bool, default True
         Refuse matrices that are not rotations, as :func:`joint_angles`.
 
     Returns
     -------
     ndarray, shape (...)
+        Sum of squared joint angles (``rad^2``).
+
+    Raises
+    ------
+    ValueError
+        If the weights are not J finite non-negative numbers, or (with ``check``) a matrix
+        is not a rotation.
     """
     th = joint_angles(Ra, Rb, check=check)
     w = _joint_weight_vector(weights, th.shape[-1])
@@ -254,10 +323,24 @@ def joint_weights(skeleton, scheme="subtree", joints=None):
     The weights are scaled to average 1 over the joints, so that the three schemes give
     distances of the same order.
 
+    Parameters
+    ----------
+    skeleton : Skeleton
+        The skeleton whose bone lengths give the weights.
+    scheme : {"subtree", "length", "uniform"}, default "subtree"
+        The weighting scheme (see :data:`JOINT_WEIGHT_SCHEMES`).
+    joints : sequence of str, optional
+        The joints to weigh; default :func:`joint_names`.
+
     Returns
     -------
     ndarray, shape (J,)
         In the order of ``joints`` (default :func:`joint_names`).
+
+    Raises
+    ------
+    ValueError
+        For an unknown ``scheme``, or when every chosen joint has a zero-length bone.
     """
     if scheme not in JOINT_WEIGHT_SCHEMES:
         raise ValueError(f"scheme must be one of {JOINT_WEIGHT_SCHEMES}, got {scheme!r}")
@@ -287,14 +370,18 @@ def weighted_joint_angle_distance(Ra, Rb, skeleton, scheme="subtree", joints=Non
     Ra, Rb : array_like, shape (..., J, 3, 3)
         Rotation stacks of the joints ``joints`` (default :func:`joint_names`), in that order.
     skeleton : Skeleton
-    scheme : {"subtree", "length", "uniform"}
+        The skeleton whose bone lengths give the weights.
+    scheme : {"subtree", "length", "uniform"}, default "subtree"
+        The weighting scheme of :func:`joint_weights`.
     joints : sequence of str, optional
-    check : bool
+        The J joints of ``Ra`` and ``Rb``; default :func:`joint_names`.
+    check : bool, default True
         Refuse matrices that are not rotations, as :func:`joint_angles`.
 
     Returns
     -------
     ndarray, shape (...)
+        Weighted sum of squared joint angles (``rad^2``).
     """
     return joint_angle_distance(Ra, Rb, joint_weights(skeleton, scheme, joints), check=check)
 
@@ -320,6 +407,12 @@ def root_features(motion):
     Returns
     -------
     ndarray, shape (F, 3)
+        Height (length units), pitch and roll (radians) per frame.
+
+    Raises
+    ------
+    TypeError
+        If ``motion`` is neither a Motion nor an FKResult.
     """
     if isinstance(motion, FKResult):
         pos, G = motion["root"], motion.rotations["root"]
@@ -351,6 +444,16 @@ def root_distance(fa, fb, weights=None):
         The units differ, so choose them for your data: for CMU's raw units
         (5.6 cm) ``(1, 1, 1)`` makes 5.6 cm of height as bad as 57 deg of tilt;
         ``(1, (0.1 / 0.056444 / np.deg2rad(10)) ** 2, ...)`` makes 10 cm match 10 deg.
+
+    Returns
+    -------
+    ndarray, shape (...)
+        The weighted sum; leading dimensions of ``fa`` and ``fb`` broadcast.
+
+    Raises
+    ------
+    ValueError
+        If the weights are not three finite non-negative numbers.
     """
     fa = check_last(as_float(fa), (3,), "fa")
     fb = check_last(as_float(fb), (3,), "fb")
@@ -384,6 +487,25 @@ def window_point_clouds(clip, window, joints=None):
     motion's direction and speed). ``clip`` is a Motion, an FKResult or ``(F, J, 3)``
     positions; ``joints`` picks some joints by name (default all). Use
     ``np.tile(joint_weights, window)`` as the matching point weights.
+
+    Parameters
+    ----------
+    clip : Motion, FKResult or array_like, shape (F, J, 3)
+        The clip, or its joint positions.
+    window : int
+        Frames per window, ``1 <= window <= F``.
+    joints : sequence of str, optional
+        Joint names to keep (not for a positions array); default all.
+
+    Returns
+    -------
+    ndarray, shape (F - window + 1, window * J, 3)
+        One cloud per window, frame after frame.
+
+    Raises
+    ------
+    ValueError
+        If ``window`` is not a whole number in ``[1, F]``.
     """
     P = _positions(clip, joints)
     k = _check_window(window, P.shape[0])
@@ -427,13 +549,19 @@ def intervals(mask, min_length=1):
     Parameters
     ----------
     mask : array_like of bool, shape (F,)
-    min_length : int
+        One value per frame.
+    min_length : int, default 1
         Shorter runs are left out.
 
     Returns
     -------
     starts, stops : ndarray of int, shape (n,)
         Run ``r`` covers ``mask[starts[r]:stops[r]]``.
+
+    Raises
+    ------
+    ValueError
+        If ``mask`` is not 1-D.
 
     Examples
     --------
@@ -478,11 +606,12 @@ def planted_phases(clip, joint, speed=0.3, min_duration=0.1, scale=None):
     Parameters
     ----------
     clip : Motion or FKResult
+        The clip, or its forward kinematics.
     joint : str
         A joint name (the END point of that bone), e.g. ``"ltoes"``, the tip of the left foot.
-    speed : float
+    speed : float, default 0.3
         Metres per second (after ``scale``).
-    min_duration : float
+    min_duration : float, default 0.1
         Seconds.
     scale : float, optional
         Metres per length unit (default :data:`kinlab.mocap.CMU_METRES_PER_UNIT`).
@@ -499,7 +628,17 @@ def planted_phases(clip, joint, speed=0.3, min_duration=0.1, scale=None):
 
 
 class FootSkate(NamedTuple):
-    """How far a joint slides while planted, one entry per planted phase (:func:`foot_skate`)."""
+    """How far a joint slides while planted, one entry per planted phase (:func:`foot_skate`).
+
+    Attributes
+    ----------
+    start, stop : ndarray of int, shape (n,)
+        Frames of each phase (stop exclusive).
+    slide : ndarray, shape (n,)
+        Largest floor distance from the first measured frame, metres.
+    height : ndarray, shape (n,)
+        Mean height of the joint in the phase, metres.
+    """
 
     start: np.ndarray
     stop: np.ndarray
@@ -521,10 +660,12 @@ def foot_skate(clip, joint, speed=0.3, min_duration=0.1, trim=0.1, scale=None):
     Parameters
     ----------
     clip : Motion or FKResult
+        The clip, or its forward kinematics.
     joint : str
-    speed, min_duration, scale
+        A joint name (the END point of that bone), e.g. ``"ltoes"``.
+    speed, min_duration, scale : float
         As for :func:`planted_phases`.
-    trim : float
+    trim : float, default 0.1
         Seconds left out at each end of a phase.
 
     Returns
@@ -562,12 +703,14 @@ def fit_floor(clip, joints=("lfoot", "ltoes", "rfoot", "rtoes"), speed=0.3, scal
     Parameters
     ----------
     clip : Motion or FKResult
-    joints : sequence of str
-    speed : float
+        The clip, or its forward kinematics.
+    joints : sequence of str, default ("lfoot", "ltoes", "rfoot", "rtoes")
+        The joints (END points of those bones) that touch the floor.
+    speed : float, default 0.3
         Metres per second.
     scale : float, optional
         Metres per length unit (default CMU's).
-    min_spread : float
+    min_spread : float, default 0.25
         Metres.
 
     Returns
@@ -575,6 +718,11 @@ def fit_floor(clip, joints=("lfoot", "ltoes", "rfoot", "rtoes"), speed=0.3, scal
     ndarray, shape (3,)
         ``(a, b, c)``, metres: the floor is ``y = a + b x + c z`` (see :func:`floor_height`);
         its tilt is ``atan(hypot(b, c))``.
+
+    Raises
+    ------
+    ValueError
+        If fewer than three frames have a joint slower than ``speed``.
     """
     fk = _fk_of(clip, "fit_floor")
     P = np.stack([fk[n] for n in joints]) * _scale(scale)          # (n, F, 3)
@@ -593,7 +741,20 @@ def fit_floor(clip, joints=("lfoot", "ltoes", "rfoot", "rtoes"), speed=0.3, scal
 
 
 def floor_height(floor, x, z):
-    """Height of the floor ``y = a + b x + c z`` above ``(x, z)``; ``floor`` None means ``y = 0``."""
+    """Height of the floor ``y = a + b x + c z`` above ``(x, z)``; ``floor`` None means ``y = 0``.
+
+    Parameters
+    ----------
+    floor : None or array_like, shape (3,)
+        The coefficients ``(a, b, c)`` (for example from :func:`fit_floor`), or None.
+    x, z : array_like
+        Floor coordinates; their shapes broadcast.
+
+    Returns
+    -------
+    ndarray
+        The floor's y above each ``(x, z)``, in the units of ``floor`` (and of x, z).
+    """
     if floor is None:
         return np.zeros(np.broadcast_shapes(np.shape(x), np.shape(z)))
     a, b, c = check_last(as_float(floor), (3,), "floor")
@@ -613,6 +774,7 @@ def foot_contacts(clip, height=0.06, speed=0.5, scale=None, feet=None, min_durat
     Parameters
     ----------
     clip : Motion or FKResult
+        The clip, or its forward kinematics.
     height : float
         Metres (after ``scale``) above the floor; default 6 cm.
     speed : float
@@ -627,6 +789,18 @@ def foot_contacts(clip, height=0.06, speed=0.5, scale=None, feet=None, min_durat
         The floor ``y = a + b x + c z`` in metres: ``None`` is ``y = 0``; ``"fit"``
         estimates it from the clip (:func:`fit_floor`), for captures whose floor is not
         at ``y = 0`` or not level.
+
+    Returns
+    -------
+    ndarray of bool, shape (F, n_feet)
+        One column per foot, in the order of ``feet``.
+
+    Raises
+    ------
+    TypeError
+        If ``clip`` is neither a Motion nor an FKResult.
+    ValueError
+        If ``floor`` is a string other than ``"fit"``.
     """
     fk = _fk_of(clip, "foot_contacts")
     s = _scale(scale)
@@ -648,7 +822,23 @@ def foot_contacts(clip, height=0.06, speed=0.5, scale=None, feet=None, min_durat
 
 
 def contact_distance(ca, cb):
-    """Number of feet whose contact state differs, shape ``(...)`` (from ``(..., n_feet)`` bools)."""
+    """Number of feet whose contact state differs.
+
+    Parameters
+    ----------
+    ca, cb : array_like of bool, shape (..., n_feet)
+        Contact states (rows of :func:`foot_contacts`); leading dimensions broadcast.
+
+    Returns
+    -------
+    ndarray of float, shape (...)
+        The count, as a float.
+
+    Raises
+    ------
+    ValueError
+        If the two have different numbers of feet.
+    """
     ca = np.asarray(ca, dtype=bool)
     cb = np.asarray(cb, dtype=bool)
     if ca.shape[-1:] != cb.shape[-1:]:
@@ -793,10 +983,22 @@ def distance_matrix(a, b=None, metric="point_cloud", window=1, progress=None, fr
         second (decided from the sizes, so the same call behaves the same every time).
     frame_weights : array_like (window,), optional
         Weights of the window's frames (default 1 each).
+    **options
+        The options of ``metric`` (see :data:`METRICS`), passed to the per-frame features
+        (:func:`joint_rotations`, :func:`joint_weights`, :func:`foot_contacts`) or to the
+        point-cloud sums.
 
     Returns
     -------
     ndarray, shape (Fa - window + 1, Fb - window + 1)
+        ``D[i, j]``, in the units of the metric.
+
+    Raises
+    ------
+    ValueError
+        For an unknown metric, a bad window or frame weights, or clips that do not match.
+    TypeError
+        For an option the metric does not take, or a clip of the wrong type.
     """
     if metric not in METRICS:
         raise ValueError(f"metric must be one of {', '.join(METRICS)}, got {metric!r}")
@@ -902,7 +1104,15 @@ def _point_cloud_blocks(Pa, Pb, u, v, k, D, starts, rows, bar):
 # -- transition candidates ------------------------------------------------------------------
 
 class TransitionCandidates(NamedTuple):
-    """Local minima of a distance matrix, best first: frame ``i`` of ``a`` to frame ``j`` of ``b``."""
+    """Local minima of a distance matrix, best first: frame ``i`` of ``a`` to frame ``j`` of ``b``.
+
+    Attributes
+    ----------
+    i, j : ndarray of int, shape (n,)
+        Row and column of each candidate.
+    distance : ndarray, shape (n,)
+        ``D[i, j]``, ascending.
+    """
 
     i: np.ndarray
     j: np.ndarray
@@ -930,11 +1140,13 @@ def transition_candidates(D, threshold, radius=5, band=0):
 
     Parameters
     ----------
-    D : array_like (Na, Nb)
+    D : array_like, shape (Na, Nb)
+        A distance matrix (for example from :func:`distance_matrix`); NaN counts as infinite.
     threshold : float
-    radius : int
+        Only entries below it are candidates.
+    radius : int, default 5
         Half-size of the neighbourhood (frames).
-    band : int
+    band : int, default 0
         Ignore pairs with ``|i - j| < band`` (use it for a clip against itself, whose
         diagonal is trivially 0).
 
@@ -942,6 +1154,11 @@ def transition_candidates(D, threshold, radius=5, band=0):
     -------
     TransitionCandidates
         Arrays ``i``, ``j``, ``distance``, sorted by distance (ties by ``i``, then ``j``).
+
+    Raises
+    ------
+    ValueError
+        If ``D`` is not 2-D or ``radius`` is not a non-negative whole number.
     """
     D = as_float(D)
     if D.ndim != 2:
