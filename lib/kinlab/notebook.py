@@ -28,6 +28,11 @@ def setup(sympy=False):
     Sets NumPy printing (6 decimals, no ``np.float64(...)`` wrappers, tiny values shown
     as 0), the projector-friendly matplotlib style of :mod:`kinlab.plotting`, and, with
     ``sympy=True``, sympy's MathJax printing (LaTeX text rather than PNG images).
+
+    Parameters
+    ----------
+    sympy : bool, default False
+        Also set up sympy's printing (imports sympy, about 1 s).
     """
     np.set_printoptions(precision=6, suppress=True, legacy="1.25")
     use_style()
@@ -43,7 +48,25 @@ def _clean(x, digits):
 
 
 def fmt(x, digits=4):
-    """A number or array rounded to ``digits`` decimals, as text, without ``-0``."""
+    """A number or array rounded to ``digits`` decimals, as text, without ``-0``.
+
+    Parameters
+    ----------
+    x : float or array_like
+        The value(s).
+    digits : int, default 4
+        Decimals shown (always that many: fixed-point).
+
+    Returns
+    -------
+    str
+        The number, or the array as ``np.array2string`` prints it (comma-separated).
+
+    Examples
+    --------
+    >>> fmt(-0.00001)
+    '0.0000'
+    """
     r = _clean(x, digits)
     if r.ndim == 0:
         return f"{float(r):.{digits}f}"
@@ -51,7 +74,21 @@ def fmt(x, digits=4):
 
 
 def deg(x, digits=2):
-    """Radians shown as degrees: ``deg(np.pi / 4) == '45.00°'``."""
+    """Radians shown as degrees: ``deg(np.pi / 4) == '45.00°'``.
+
+    Parameters
+    ----------
+    x : float or array_like
+        Angle(s) in radians.
+    digits : int, default 2
+        Decimals shown.
+
+    Returns
+    -------
+    str
+        The angle in degrees with a ``°`` sign; an array is printed as
+        ``np.array2string`` does, followed by `` °``.
+    """
     r = _clean(np.rad2deg(x), digits)
     if r.ndim == 0:
         return f"{float(r):.{digits}f}°"
@@ -63,6 +100,18 @@ def roundoff(x, tol=1e-12):
 
     Round-off-level errors differ in their last digits between machines; printing a bound
     keeps the committed outputs comparable.
+
+    Parameters
+    ----------
+    x : float or array_like
+        Errors; their largest absolute value is shown.
+    tol : float, default 1e-12
+        Below it the value counts as round-off.
+
+    Returns
+    -------
+    str
+        ``'< 1e-12 (round-off)'`` (with ``tol``), or ``max|x|`` in 3 significant digits.
     """
     m = float(np.max(np.abs(x)))
     if m < tol:
@@ -71,12 +120,39 @@ def roundoff(x, tol=1e-12):
 
 
 def matrix_latex(M, digits=4):
-    """LaTeX ``bmatrix`` of a numeric matrix, rounded, without ``-0``."""
+    """LaTeX ``bmatrix`` of a numeric matrix, rounded, without ``-0``.
+
+    Trailing zeros are dropped from each entry (``0.5``, not ``0.5000``).
+
+    Parameters
+    ----------
+    M : array_like, shape (m, n) or (m,)
+        The matrix; a 1-D array is shown as a column.
+    digits : int, default 4
+        Decimals at most.
+
+    Returns
+    -------
+    str
+        LaTeX source ``\\begin{bmatrix} ... \\end{bmatrix}``.
+    """
     M = _clean(M, digits)
     if M.ndim == 1:
         M = M[:, None]
 
     def entry(v):
+        """One entry as LaTeX text.
+
+        Parameters
+        ----------
+        v : float
+            The rounded entry.
+
+        Returns
+        -------
+        str
+            ``v`` with at most ``digits`` decimals, trailing zeros dropped.
+        """
         s = f"{v:.{digits}f}".rstrip("0").rstrip(".")
         return "0" if s in ("-0", "") else s
 
@@ -85,13 +161,31 @@ def matrix_latex(M, digits=4):
 
 
 def show_matrix(M, name=None, digits=4):
-    """Display a numeric matrix as LaTeX (``name = [...]``)."""
+    """Display a numeric matrix as LaTeX (``name = [...]``).
+
+    Parameters
+    ----------
+    M : array_like, shape (m, n) or (m,)
+        The matrix, as for :func:`matrix_latex`.
+    name : str, optional
+        LaTeX shown before ``=``; no ``name =`` when omitted.
+    digits : int, default 4
+        Decimals at most.
+    """
     body = matrix_latex(M, digits)
     display(Math((f"{name} = " if name else "") + body))
 
 
 def table(rows, headers):
-    """Display rows as a Markdown table (compared as text by nbval)."""
+    """Display rows as a Markdown table (compared as text by nbval).
+
+    Parameters
+    ----------
+    rows : iterable of sequence
+        The table's rows; every cell is shown with ``str``.
+    headers : sequence
+        The column headers.
+    """
     head = "| " + " | ".join(map(str, headers)) + " |"
     sep = "|" + "|".join("---" for _ in headers) + "|"
     body = ["| " + " | ".join(map(str, r)) + " |" for r in rows]
@@ -135,7 +229,14 @@ class uses_your:
 
 
 def versions():
-    """Versions of the stack, as a dict (for the environment check cell)."""
+    """Versions of the stack, as a dict (for the environment check cell).
+
+    Returns
+    -------
+    dict of str to str
+        ``"python"`` and the installed version of kinlab, numpy, sympy, matplotlib,
+        ipywidgets, jupyterlab, ipykernel and nbval (``"not installed"`` when missing).
+    """
     out = {"python": platform.python_version()}
     for pkg in ["kinlab", "numpy", "sympy", "matplotlib", "ipywidgets", "jupyterlab", "ipykernel", "nbval"]:
         try:
@@ -148,9 +249,12 @@ def versions():
 def check_environment():
     """Check that the stack imports and its versions are in the ranges kinlab declares.
 
-    Returns a list of problems (empty when all is well): missing packages, versions
-    outside the ranges in kinlab's metadata, or an ipywidgets without its front-end
-    package.
+    Returns
+    -------
+    list of str
+        The problems (empty when all is well): missing packages, versions outside the
+        ranges in kinlab's metadata, imports that fail, or an ipywidgets without its
+        front-end package.
     """
     problems = []
     for req in md.requires("kinlab") or []:
