@@ -103,10 +103,12 @@ def twist_yaw(R):
     Parameters
     ----------
     R : array_like, shape (..., 3, 3)
+        Rotation matrices (not checked).
 
     Returns
     -------
     ndarray, shape (...)
+        Heading in radians, in ``(-pi, pi]``.
     """
     q = _R.quaternion_from_matrix(check_last(as_float(R), (3, 3), "R"), check=False)
     return wrap(2.0 * np.arctan2(q[..., 2], q[..., 0]))
@@ -120,9 +122,9 @@ def yaw_of(R, method="yxz", check=True):
     ----------
     R : array_like, shape (..., 3, 3)
         Root rotations (world from body).
-    method : {"yxz", "yzx", "swing-twist"}
-        The yaw definition (module docstring).
-    check : bool
+    method : {"yxz", "yzx", "swing-twist"}, default "yxz"
+        The yaw definition (module docstring); ``"euler"`` is accepted for ``"yxz"``.
+    check : bool, default True
         Refuse matrices that are not rotations (``ValueError``, see
         :func:`kinlab.rotations.check_rotation_matrix`; its tolerance, 1e-6, passes
         the round-off of matrices built from AMC channels): a reflection or a scaled
@@ -132,6 +134,12 @@ def yaw_of(R, method="yxz", check=True):
     -------
     ndarray, shape (...)
         Radians in ``(-pi, pi]``.
+
+    Raises
+    ------
+    ValueError
+        For an unknown ``method``, a wrong shape, or (with ``check``) a matrix that is
+        not a rotation.
     """
     method = _method(method)
     R = check_last(as_float(R), (3, 3), "R")
@@ -156,11 +164,21 @@ def yaw_roll_pitch(R):
     Parameters
     ----------
     R : array_like, shape (..., 3, 3)
+        Root rotations (world from body); not checked for being rotations.
 
     Returns
     -------
-    yaw, roll, pitch : ndarray, shape (...)
-        Radians; ``roll`` in ``[-pi/2, pi/2]``.
+    yaw : ndarray, shape (...)
+        Heading about the world's +y, radians.
+    roll : ndarray, shape (...)
+        Rotation about the body's forward axis z, radians in ``[-pi/2, pi/2]``.
+    pitch : ndarray, shape (...)
+        Rotation about the body's left axis x, radians (0 at the lock).
+
+    Raises
+    ------
+    ValueError
+        If ``R`` does not have shape ``(..., 3, 3)``.
     """
     # psi = atan2(-R20, R00), phi = asin(R10), theta = atan2(-R12, R11); at |R10| = 1 the
     # intrinsic "YZX" decomposition of kinlab.rotations sets the third angle to 0.
@@ -178,11 +196,14 @@ def split_yaw(R, method="yxz"):
     Parameters
     ----------
     R : array_like, shape (..., 3, 3)
-    method : {"yxz", "yzx", "swing-twist"}
+        Root rotations (world from body); checked for being rotations, as in :func:`yaw_of`.
+    method : {"yxz", "yzx", "swing-twist"}, default "yxz"
+        The yaw definition (module docstring).
 
     Returns
     -------
     yaw : ndarray, shape (...)
+        The heading of :func:`yaw_of`, radians in ``(-pi, pi]``.
     rest : ndarray, shape (..., 3, 3)
         :math:`R_y(-\psi) R`: for ``"yxz"`` it is :math:`R_x(\theta) R_z(\phi)` (its
         forward axis has no sideways component), for ``"yzx"`` :math:`R_z(\phi) R_x(\theta)`,
@@ -203,12 +224,15 @@ def swing_twist(q, axis=(0.0, 1.0, 0.0)):
     ----------
     q : array_like, shape (..., 4)
         Unit quaternions.
-    axis : array_like, shape (3,)
-        Unit twist axis (+y by default).
+    axis : array_like, shape (3,), default (0, 1, 0)
+        Twist axis (+y by default); normalised here.
 
     Returns
     -------
-    twist, swing : ndarray, shape (..., 4)
+    twist : ndarray, shape (..., 4)
+        Unit quaternions ``[s, x, y, z]`` of rotations about ``axis``.
+    swing : ndarray, shape (..., 4)
+        Unit quaternions of rotations about axes perpendicular to ``axis``.
 
     Raises
     ------
@@ -238,7 +262,8 @@ def rest_angles(rest, method="yxz"):
     Parameters
     ----------
     rest : array_like, shape (..., 3, 3)
-    method : {"yxz", "swing-twist"}
+        Remainder rotations (the ``rest`` of :func:`split_yaw` with the same ``method``).
+    method : {"yxz", "swing-twist"}, default "yxz"
         ``"yxz"``: ``(pitch, roll)`` with :math:`R_\text{rest} = R_x(\theta) R_z(\phi)`
         (:math:`\theta = \operatorname{asin}(-R_{12})`, :math:`\phi = \operatorname{atan2}(R_{10}, R_{11})`);
         ``"swing-twist"``: the swing's rotation vector ``(w_x, w_z)`` (its y part is 0).
@@ -247,6 +272,12 @@ def rest_angles(rest, method="yxz"):
     Returns
     -------
     ndarray, shape (..., 2)
+        ``(pitch, roll)`` or ``(w_x, w_z)``, radians.
+
+    Raises
+    ------
+    ValueError
+        For ``method="yzx"`` or an unknown method.
     """
     method = _method(method)
     rest = check_last(as_float(rest), (3, 3), "rest")
@@ -272,10 +303,13 @@ def yaw_deltas(yaw):
     Parameters
     ----------
     yaw : array_like, shape (..., F)
+        Headings of F frames along the last axis, radians (wrapped or not).
 
     Returns
     -------
     ndarray, shape (..., F-1)
+        Entry ``k-1`` is the change from frame ``k-1`` to frame ``k``, radians in
+        ``(-pi, pi]``.
     """
     yaw = as_float(yaw)
     return wrap(np.diff(yaw, axis=-1))
@@ -294,6 +328,7 @@ def rotate_xz(psi, xz):
     Returns
     -------
     ndarray, shape (..., 2)
+        The rotated vectors ``(x, z)``.
     """
     psi = as_float(psi)
     xz = check_last(as_float(xz), (2,), "xz")
@@ -324,6 +359,11 @@ def heading_deltas(yaw, xz):
         The step ``(sideways, forward)`` as the character saw it at frame ``k-1``: its
         second component is along the heading, its first to the character's left
         (+x in the rest pose).
+
+    Raises
+    ------
+    ValueError
+        If the shapes are not ``(F,)`` and ``(F, 2)``.
     """
     yaw = as_float(yaw)
     xz = check_last(as_float(xz), (2,), "xz")
@@ -343,17 +383,26 @@ def integrate_heading(delta_yaw, delta_xz, start_yaw=0.0, start_xz=(0.0, 0.0)):
     Parameters
     ----------
     delta_yaw : array_like, shape (F-1,)
+        Heading changes, radians, as :func:`heading_deltas` returns them.
     delta_xz : array_like, shape (F-1, 2)
-    start_yaw : float
+        Floor steps in the previous frame's heading frame, as :func:`heading_deltas`
+        returns them.
+    start_yaw : float, default 0.0
         Heading of the first frame, radians.
-    start_xz : array_like, shape (2,)
-        Floor position of the first frame.
+    start_xz : array_like, shape (2,), default (0, 0)
+        Floor position ``(x, z)`` of the first frame.
 
     Returns
     -------
     yaw : ndarray, shape (F,)
         Integrated heading, *not* wrapped (it keeps counting turns).
     xz : ndarray, shape (F, 2)
+        Integrated floor path ``(x, z)``; ``xz[0]`` is ``start_xz``.
+
+    Raises
+    ------
+    ValueError
+        If the shapes are not ``(F-1,)`` and ``(F-1, 2)``, or ``start_xz`` is not ``(2,)``.
     """
     dy = as_float(delta_yaw)
     dxz = check_last(as_float(delta_xz), (2,), "delta_xz")
@@ -396,11 +445,19 @@ def root_transform(motion):
     Parameters
     ----------
     motion : Motion
+        A clip of F frames (its ``skeleton`` gives the root's layout).
 
     Returns
     -------
     position : ndarray, shape (F, 3)
+        Root position in the world, raw length units.
     rotation : ndarray, shape (F, 3, 3)
+        Root rotation ``G`` (world from body).
+
+    Raises
+    ------
+    TypeError
+        If ``motion`` is not a :class:`kinlab.mocap.Motion`.
     """
     if not isinstance(motion, Motion):
         raise TypeError(f"motion must be a kinlab.mocap.Motion (from read_amc), got {type(motion).__name__}")
@@ -423,14 +480,24 @@ def root_channels(skeleton, position, rotation, degrees=True):
     Parameters
     ----------
     skeleton : Skeleton
+        The clip's skeleton; its root's ``order`` gives the Euler sequence and the column of
+        each channel, its ``position`` and ``orientation`` the offsets.
     position : array_like, shape (F, 3)
+        Root world positions, raw length units.
     rotation : array_like, shape (F, 3, 3)
-    degrees : bool
+        Root world rotations ``G``.
+    degrees : bool, default True
         Angles in degrees (AMC files) or radians.
 
     Returns
     -------
     ndarray, shape (F, 6)
+        The six root values of every frame, in the columns of the root's ``order``.
+
+    Raises
+    ------
+    ValueError
+        If the root does not have all six channels, or the shapes are wrong.
     """
     # CMU: RY = asin(-M20), RX = atan2(M21, M22), RZ = atan2(M10, M00); at |M20| = 1
     # kinlab.rotations.euler_from_matrix sets the third angle (RZ) to 0.
@@ -517,34 +584,80 @@ class WashedMotion:
 
     @property
     def skeleton(self):
-        """The clip's skeleton."""
+        """The clip's skeleton.
+
+        Returns
+        -------
+        Skeleton
+            ``motion.skeleton``.
+        """
         return self.motion.skeleton
 
     @property
     def channels(self):
-        """Every non-root channel ``{name: (F, n)}``, as in the AMC file (degrees)."""
+        """Every non-root channel ``{name: (F, n)}``, as in the AMC file (degrees).
+
+        Returns
+        -------
+        dict of str to ndarray
+            Bone name to its channels ``(F, n)``, the root left out.
+        """
         return {k: v for k, v in self.motion.channels.items() if k != "root"}
 
     @property
     def frame_numbers(self) -> np.ndarray:
+        """The clip's AMC frame numbers ``(F,)``.
+
+        Returns
+        -------
+        ndarray of int, shape (F,)
+            As in :attr:`motion`.
+        """
         return self.motion.frame_numbers
 
     @property
     def fps(self) -> float:
+        """The clip's frame rate, frames per second.
+
+        Returns
+        -------
+        float
+            As in :attr:`motion`.
+        """
         return self.motion.fps
 
     @property
     def header(self):
+        """The clip's AMC header lines.
+
+        Returns
+        -------
+        tuple of str
+            As in :attr:`motion`.
+        """
         return self.motion.header
 
     @property
     def num_frames(self) -> int:
+        """The number of frames F.
+
+        Returns
+        -------
+        int
+            ``len(height)``.
+        """
         return int(self.height.shape[0])
 
     @property
     def rest_angles(self) -> np.ndarray:
-        """``(F, 2)`` yaw-free angles of :attr:`rest` in radians (:func:`rest_angles`; for
-        ``"yzx"`` the ``(pitch, roll)`` of :func:`yaw_roll_pitch`)."""
+        """``(F, 2)`` yaw-free angles of :attr:`rest` in radians.
+
+        Returns
+        -------
+        ndarray, shape (F, 2)
+            :func:`rest_angles` of :attr:`rest` with :attr:`method`; for ``"yzx"`` the
+            ``(pitch, roll)`` of :func:`yaw_roll_pitch`.
+        """
         if self.method == "yzx":
             _, roll, pitch = yaw_roll_pitch(self.rest)
             return np.stack([pitch, roll], axis=-1)
@@ -552,16 +665,51 @@ class WashedMotion:
 
     @property
     def turn_rate(self) -> np.ndarray:
-        """Heading change per second ``(F-1,)``, radians per second."""
+        """Heading change per second ``(F-1,)``, radians per second.
+
+        Returns
+        -------
+        ndarray, shape (F-1,)
+            ``delta_yaw * fps``.
+        """
         return self.delta_yaw * self.fps
 
     def heading(self, start_yaw=None):
-        """The integrated (unwrapped) heading ``(F,)`` from ``start_yaw`` (default: the original)."""
+        """The integrated (unwrapped) heading ``(F,)`` from ``start_yaw`` (default: the original).
+
+        Parameters
+        ----------
+        start_yaw : float, optional
+            Heading of the first frame, radians; default :attr:`start_yaw`.
+
+        Returns
+        -------
+        ndarray, shape (F,)
+            Radians, not wrapped.
+        """
         s = self.start_yaw if start_yaw is None else start_yaw
         return float(s) + np.concatenate([[0.0], np.cumsum(self.delta_yaw)])
 
     def with_deltas(self, delta_yaw=None, delta_xz=None) -> "WashedMotion":
-        """A copy with other deltas (for example a slower turn: ``w.with_deltas(0.5 * w.delta_yaw)``)."""
+        """A copy with other deltas (for example a slower turn: ``w.with_deltas(0.5 * w.delta_yaw)``).
+
+        Parameters
+        ----------
+        delta_yaw : array_like, shape (F-1,), optional
+            New heading changes, radians; default: unchanged.
+        delta_xz : array_like, shape (F-1, 2), optional
+            New floor steps in the heading frame; default: unchanged.
+
+        Returns
+        -------
+        WashedMotion
+            The copy (the other fields shared with this one).
+
+        Raises
+        ------
+        ValueError
+            If a new delta does not keep its shape.
+        """
         dy = self.delta_yaw if delta_yaw is None else np.asarray(delta_yaw, dtype=float)
         dxz = self.delta_xz if delta_xz is None else np.asarray(delta_xz, dtype=float)
         if dy.shape != self.delta_yaw.shape or dxz.shape != self.delta_xz.shape:
@@ -583,12 +731,19 @@ def wash(motion, method="yxz") -> WashedMotion:
     motion : Motion
         A clip whose root has six channels (every CMU file); the root transform is built
         from the ASF root's ``order`` (CMU: ``M = R_z(RZ) R_y(RY) R_x(RX)``).
-    method : {"yxz", "yzx", "swing-twist"}
+    method : {"yxz", "yzx", "swing-twist"}, default "yxz"
         The yaw definition (see the module docstring). Playback is exact with each.
 
     Returns
     -------
     WashedMotion
+        The deltas, the start heading and floor position, the heights and the remainder
+        rotations of the clip (see :class:`WashedMotion` for the fields and their shapes).
+
+    Raises
+    ------
+    ValueError
+        If the root does not have six channels, or the clip has no frames.
 
     Examples
     --------
@@ -615,9 +770,10 @@ def reanimate_root(washed: WashedMotion, start_yaw=None, start_xz=None):
     Parameters
     ----------
     washed : WashedMotion
+        A washed clip of F frames (from :func:`wash`).
     start_yaw : float, optional
         Heading of the first frame, radians (default: the original).
-    start_xz : array_like (2,), optional
+    start_xz : array_like, shape (2,), optional
         Root ``(x, z)`` of the first frame (default: the original).
 
     Returns
@@ -626,6 +782,11 @@ def reanimate_root(washed: WashedMotion, start_yaw=None, start_xz=None):
         :math:`(x'_k, y_k, z'_k)`: the integrated floor path at the original heights.
     rotation : ndarray, shape (F, 3, 3)
         :math:`G'_k = R_y(\psi'_k)\,R_{\text{rest},k}`.
+
+    Raises
+    ------
+    TypeError
+        If ``washed`` is not a :class:`WashedMotion`.
     """
     if not isinstance(washed, WashedMotion):
         raise TypeError(f"reanimate needs a WashedMotion (from wash), got {type(washed).__name__}")
@@ -650,10 +811,11 @@ def reanimate(washed: WashedMotion, start_yaw=None, start_xz=None) -> Motion:
     Parameters
     ----------
     washed : WashedMotion
+        A washed clip (from :func:`wash`).
     start_yaw : float, optional
-        Heading of the first frame, radians.
-    start_xz : array_like (2,), optional
-        Root ``(x, z)`` of the first frame.
+        Heading of the first frame, radians (default: the original).
+    start_xz : array_like, shape (2,), optional
+        Root ``(x, z)`` of the first frame (default: the original).
 
     Returns
     -------
@@ -686,13 +848,22 @@ def splice(a, b, method="yxz"):
     a, b : Motion
         Two clips on the same skeleton, at the same frame rate; ``b`` needs at least
         two frames.
-    method : {"yxz", "yzx", "swing-twist"}
+    method : {"yxz", "yzx", "swing-twist"}, default "yxz"
+        The yaw definition used for both clips (module docstring).
 
     Returns
     -------
     Motion
         ``a.num_frames + b.num_frames`` frames, numbered on from ``a``'s first frame
         number, with ``a``'s header.
+
+    Raises
+    ------
+    TypeError
+        If ``a`` or ``b`` is not a Motion.
+    ValueError
+        If the clips differ in skeleton, frame rate or angle unit, or ``b`` has fewer than
+        two frames.
     """
     for name, m in (("a", a), ("b", b)):
         if not isinstance(m, Motion):
@@ -739,9 +910,10 @@ class WashReport:
     rigid_error : float
         Largest FK difference between the clip re-animated from ``start_yaw``/``start_xz``
         and the original moved rigidly there.
-    start_yaw, start_xz :
-        The new start used for ``moved``.
+    start_yaw, start_xz : float, ndarray (2,)
+        The new start used for ``moved_root``.
     washed : WashedMotion
+        The washed clip.
     raw_ry : ndarray (F,)
         The AMC ``RY`` channel, radians.
     moved_root : (ndarray (F, 3), ndarray (F, 3, 3))
@@ -762,10 +934,28 @@ class WashReport:
     moved_root: tuple
 
     def rows(self):
-        """``(quantity, value)`` rows: angles in degrees, errors as bounds when at round-off."""
+        """``(quantity, value)`` rows: angles in degrees, errors as bounds when at round-off.
+
+        Returns
+        -------
+        list of tuple of (str, str)
+            The rows of the report, ready for :func:`kinlab.notebook.table`.
+        """
         d = np.rad2deg
 
         def err(x):
+            """An error as text: ``'< 1e-09 (round-off)'`` below 1e-9, else 3 significant digits.
+
+            Parameters
+            ----------
+            x : float
+                The error.
+
+            Returns
+            -------
+            str
+                The text.
+            """
             return "< 1e-09 (round-off)" if x < 1e-9 else f"{x:.3g}"
 
         return [("frames (seconds)", f"{self.frames} ({self.seconds:.2f} s)"),
@@ -788,6 +978,7 @@ def wash_report(motion, wash_fn: Optional[Callable] = None, reanimate_fn: Option
     Parameters
     ----------
     motion : Motion
+        A clip whose root has six channels.
     wash_fn : callable, optional
         ``wash_fn(motion) -> WashedMotion`` (the student's own; default :func:`wash`).
     reanimate_fn : callable, optional
@@ -795,12 +986,13 @@ def wash_report(motion, wash_fn: Optional[Callable] = None, reanimate_fn: Option
         (the student's own; default :func:`reanimate_root`).
     start_yaw : float, optional
         New heading of the first frame (default: a quarter turn left of the original).
-    start_xz : array_like (2,)
-        New floor position of the first frame.
+    start_xz : array_like, shape (2,), default (0, 0)
+        New floor position of the first frame, raw units.
 
     Returns
     -------
     WashReport
+        The measurements, the washed clip and the moved root.
     """
     wash_fn = wash if wash_fn is None else wash_fn
     root_fn = reanimate_root if reanimate_fn is None else reanimate_fn
