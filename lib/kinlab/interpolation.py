@@ -60,8 +60,22 @@ __all__ = [
 
 
 def lerp(a, b, t):
-    """Linear interpolation ``(1 - t) a + t b`` of vectors ``(..., n)`` (``t (...)`` broadcasts
-    against the leading dimensions). For quaternions this is the chord, not a unit quaternion."""
+    """Linear interpolation ``(1 - t) a + t b`` of vectors.
+
+    For quaternions this is the chord, not a unit quaternion (see :func:`nlerp`).
+
+    Parameters
+    ----------
+    a, b : array_like, shape (..., n)
+        The end points (``t = 0`` gives ``a``, ``t = 1`` gives ``b``).
+    t : array_like, shape (...)
+        Interpolation parameter; broadcasts against the leading dimensions of the keys.
+
+    Returns
+    -------
+    ndarray, shape (..., n)
+        The interpolated vectors.
+    """
     a = as_float(a)
     b = as_float(b)
     t = as_float(t)
@@ -87,14 +101,16 @@ def nlerp(q1, q2, t, shortest=True):
     Parameters
     ----------
     q1, q2 : array_like, shape (..., 4)
-        Unit quaternions.
+        Unit quaternions ``[s, x, y, z]`` (``ValueError`` if not unit).
     t : array_like, shape (...)
-    shortest : bool
+        Interpolation parameter; broadcasts against the keys' leading dimensions.
+    shortest : bool, default True
         Flip ``q2`` to the near side (``q1 . q2 >= 0``) first, so the path is the short way.
 
     Returns
     -------
     ndarray, shape (..., 4)
+        Unit quaternions.
 
     Raises
     ------
@@ -168,12 +184,18 @@ def slerp(q1, q2, t, shortest=True):
     t : array_like, shape (...)
         Broadcasts against the keys' leading dimensions; values outside [0, 1]
         extrapolate along the same great circle.
-    shortest : bool
+    shortest : bool, default True
         ``False`` skips the flip: with ``q1 . q2 < 0`` the path goes the long way round.
 
     Returns
     -------
     ndarray, shape (..., 4)
+        Unit quaternions along the great arc.
+
+    Raises
+    ------
+    ValueError
+        If a key is not a unit quaternion.
 
     Examples
     --------
@@ -195,6 +217,18 @@ def slerp_naive(q1, q2, t):
     For teaching only: it returns NaN when the keys are equal or so close that
     ``q1 . q2`` rounds to 1 (``sin(theta) = 0``), and goes the long way when
     ``q1 . q2 < 0``. Use :func:`slerp`.
+
+    Parameters
+    ----------
+    q1, q2 : array_like, shape (..., 4)
+        Quaternions ``[s, x, y, z]`` (not checked for unit length).
+    t : array_like, shape (...)
+        Interpolation parameter; broadcasts against the keys' leading dimensions.
+
+    Returns
+    -------
+    ndarray, shape (..., 4)
+        The formula's value (NaN where it is 0 / 0).
     """
     q1 = _Q.as_quaternion(q1, "q1")
     q2 = _Q.as_quaternion(q2, "q2")
@@ -210,6 +244,18 @@ def lerp_matrices(R1, R2, t):
     The result is in general **not** a rotation: its determinant and singular values
     change along ``t`` (for two rotations about one axis ``Delta`` apart,
     ``det = 1 - 2t(1-t)(1 - cos Delta)``). Notebook 04 shows the damage.
+
+    Parameters
+    ----------
+    R1, R2 : array_like, shape (..., n, n)
+        The key matrices.
+    t : array_like, shape (...)
+        Interpolation parameter; broadcasts against the keys' leading dimensions.
+
+    Returns
+    -------
+    ndarray, shape (..., n, n)
+        The entry-wise interpolated matrices.
     """
     R1 = as_float(R1)
     R2 = as_float(R2)
@@ -222,6 +268,18 @@ def polar_lerp(R1, R2, t):
 
     For keys less than 180 deg apart this follows the geodesic (its midpoint is the
     geodesic midpoint) but not at constant speed.
+
+    Parameters
+    ----------
+    R1, R2 : array_like, shape (..., 3, 3)
+        Key rotation matrices.
+    t : array_like, shape (...)
+        Interpolation parameter; broadcasts against the keys' leading dimensions.
+
+    Returns
+    -------
+    ndarray, shape (..., 3, 3)
+        Rotation matrices: the nearest rotation to each interpolated matrix.
     """
     return _R.nearest_rotation(lerp_matrices(R1, R2, t))
 
@@ -234,8 +292,11 @@ def lerp_euler(e1, e2, t, seq, degrees=False):
     e1, e2 : array_like, shape (..., 3)
         Angles in the convention ``seq`` (see :mod:`kinlab.rotations`).
     t : array_like, shape (...)
+        Interpolation parameter; broadcasts against the keys' leading dimensions.
     seq : str
-    degrees : bool
+        Euler sequence, e.g. ``"xyz"`` (fixed axes) or ``"XYZ"`` (moving axes).
+    degrees : bool, default False
+        The angles are in degrees (else radians).
 
     Returns
     -------
@@ -259,15 +320,23 @@ def piecewise_lerp_euler(key_angles, t, seq, degrees=False):
     Parameters
     ----------
     key_angles : array_like, shape (K, 3)
+        Euler angles of the K >= 2 keys.
     t : array_like, shape (...)
         In ``[0, K-1]`` (clipped).
     seq : str
         Convention (see :mod:`kinlab.rotations`).
-    degrees : bool
+    degrees : bool, default False
+        The angles are in degrees (else radians).
 
     Returns
     -------
     ndarray, shape ``t.shape + (3, 3)``
+        Rotation matrices.
+
+    Raises
+    ------
+    ValueError
+        If ``key_angles`` is not ``(K, 3)`` with ``K >= 2``, or ``t`` is not finite.
     """
     E = check_last(as_float(key_angles), (3,), "key_angles")
     if E.ndim != 2 or len(E) < 2:
@@ -293,12 +362,16 @@ def axis_angle_interpolate_pairs(axis1, angle1, axis2, angle2, t):
     axis1, axis2 : array_like, shape (..., 3)
         Axes (normalised here).
     angle1, angle2 : array_like, shape (...)
+        Angles about the axes, radians.
     t : array_like, shape (...)
+        Interpolation parameter (``k`` on the slides); broadcasts.
 
     Returns
     -------
     axis : ndarray, shape (..., 3)
+        Unit axes :math:`A_k`.
     angle : ndarray, shape (...)
+        Angles :math:`\theta_k`, radians.
     """
     a1 = _R.unit_axis(axis1)
     a2 = _R.unit_axis(axis2)
@@ -327,11 +400,14 @@ def axis_angle_interpolate(R1, R2, t):
     Parameters
     ----------
     R1, R2 : array_like, shape (..., 3, 3)
+        Key rotation matrices.
     t : array_like, shape (...)
+        Interpolation parameter; broadcasts against the keys' leading dimensions.
 
     Returns
     -------
     ndarray, shape (..., 3, 3)
+        Rotation matrices.
     """
     ax1, th1 = _R.axis_angle_from_matrix(R1)
     ax2, th2 = _R.axis_angle_from_matrix(R2)
@@ -367,9 +443,24 @@ def piecewise_slerp(keys, t):
 
     Continuous, but the angular velocity jumps at every interior key.
 
+    Parameters
+    ----------
+    keys : array_like, shape (K, 4)
+        Unit quaternions, ``K >= 2``; signs are aligned first so that consecutive keys
+        have a non-negative dot product (the short way between keys).
+    t : array_like, shape (...)
+        In ``[0, K-1]``; key ``i`` is at ``t = i``. Values outside extrapolate the first
+        or last segment.
+
     Returns
     -------
     ndarray, shape ``t.shape + (4,)``
+        Unit quaternions.
+
+    Raises
+    ------
+    ValueError
+        If ``keys`` is not ``(K, 4)`` unit quaternions with ``K >= 2``, or ``t`` is not finite.
     """
     q = _aligned_keys(keys)
     i, h = _segments(len(q), t)
@@ -382,7 +473,22 @@ def squad_controls(keys):
     .. math:: s_i = q_i \exp\!\Big(-\tfrac14\big(\log(q_i^{-1}q_{i+1}) + \log(q_i^{-1}q_{i-1})\big)\Big),
               \qquad s_0 = q_0,\; s_{K-1} = q_{K-1}
 
-    Returns the sign-aligned keys and the controls, both ``(K, 4)``.
+    Parameters
+    ----------
+    keys : array_like, shape (K, 4)
+        Unit quaternions, ``K >= 2``.
+
+    Returns
+    -------
+    keys : ndarray, shape (K, 4)
+        The keys with signs aligned (consecutive dot products non-negative).
+    controls : ndarray, shape (K, 4)
+        The inner control points :math:`s_i`.
+
+    Raises
+    ------
+    ValueError
+        If ``keys`` is not ``(K, 4)`` unit quaternions with ``K >= 2``.
     """
     q = _aligned_keys(keys)
     qc = _Q.conjugate(q)
@@ -416,6 +522,12 @@ def squad(keys, t):
     Returns
     -------
     ndarray, shape ``t.shape + (4,)``
+        Unit quaternions.
+
+    Raises
+    ------
+    ValueError
+        If ``keys`` is not ``(K, 4)`` unit quaternions with ``K >= 2``, or ``t`` is not finite.
     """
     q, s = squad_controls(keys)
     i, h = _segments(len(q), t)
@@ -438,12 +550,19 @@ def angular_velocity(q, t, frame="world"):
         Unit quaternions or rotation matrices sampled along the path, ``T >= 2``.
     t : array_like, shape (T,)
         Increasing parameter values of the samples.
-    frame : {"world", "body"}
+    frame : {"world", "body"}, default "world"
+        Express the angular velocity in world or in body coordinates.
 
     Returns
     -------
     ndarray, shape (..., T, 3)
         Radians per unit of ``t``.
+
+    Raises
+    ------
+    ValueError
+        For fewer than two samples, ``t`` of the wrong shape or not strictly increasing,
+        or an unknown ``frame``.
     """
     q = as_float(q)
     if q.ndim >= 3 and q.shape[-2:] == (3, 3):
@@ -471,7 +590,20 @@ def angular_velocity(q, t, frame="world"):
 
 
 def angular_speed(path, t):
-    """Magnitude of :func:`angular_velocity` (rad per unit ``t``), shape ``(..., T)``."""
+    """Magnitude of :func:`angular_velocity` (rad per unit ``t``), shape ``(..., T)``.
+
+    Parameters
+    ----------
+    path : array_like, shape (..., T, 4) or (..., T, 3, 3)
+        Unit quaternions or rotation matrices sampled along the path, ``T >= 2``.
+    t : array_like, shape (T,)
+        Increasing parameter values of the samples.
+
+    Returns
+    -------
+    ndarray, shape (..., T)
+        Radians per unit of ``t``.
+    """
     w = angular_velocity(path, t)
     return np.sqrt(np.einsum("...i,...i->...", w, w))
 
@@ -496,14 +628,21 @@ def angular_velocity_jumps(path, t, h=1e-5, frame="world"):
         for times of shape ``(...)``, for example ``lambda t: squad(keys, t)``.
     t : array_like, shape (K,)
         Times at which to measure the jump.
-    h : float
+    h : float, default 1e-5
         Step of the one-sided differences.
-    frame : {"world", "body"}
+    frame : {"world", "body"}, default "world"
+        Express the angular velocities in world or in body coordinates.
 
     Returns
     -------
     ndarray, shape (K, 3)
         Radians per unit of ``t``.
+
+    Raises
+    ------
+    ValueError
+        For ``t`` not 1-D, ``h <= 0``, an unknown ``frame``, or ``path`` not returning
+        unit quaternions or rotation matrices.
     """
     t = np.atleast_1d(as_float(t))
     if t.ndim != 1:
