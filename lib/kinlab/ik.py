@@ -78,19 +78,61 @@ class TwoLinkSolution:
 
     @property
     def clamp_distance(self) -> np.ndarray:
-        """How far the reached point is from the requested target (0 where reachable)."""
+        """How far the reached point is from the requested target (0 where reachable).
+
+        Returns
+        -------
+        ndarray, shape (...)
+            Distances, in the units of the link lengths.
+        """
         return np.linalg.norm(self.requested - self.target, axis=-1)
 
     def solution(self, elbow: str = "down") -> np.ndarray:
-        """The ``(shoulder, elbow)`` angles of one solution: ``"down"`` or ``"up"``."""
+        """The ``(shoulder, elbow)`` angles of one solution: ``"down"`` or ``"up"``.
+
+        Parameters
+        ----------
+        elbow : {"down", "up"}, default "down"
+            Which solution.
+
+        Returns
+        -------
+        ndarray, shape (..., 2)
+            :attr:`elbow_down` or :attr:`elbow_up`, radians.
+
+        Raises
+        ------
+        ValueError
+            For any other ``elbow``.
+        """
         if elbow not in ("down", "up"):
             raise ValueError(f"elbow must be 'down' or 'up', got {elbow!r}")
         return self.elbow_down if elbow == "down" else self.elbow_up
 
     @property
     def status(self):
-        """A one-line description per target (a string for a single target)."""
+        """A one-line description per target (a string for a single target).
+
+        Returns
+        -------
+        str or ndarray of str (object dtype), shape (...)
+            ``"reachable"``, or ``"out of reach: ..."`` with the clamp distance.
+        """
         def one(ok, d):
+            """The description of one target.
+
+            Parameters
+            ----------
+            ok : bool
+                The target was reachable.
+            d : float
+                Its clamp distance.
+
+            Returns
+            -------
+            str
+                The description.
+            """
             return "reachable" if ok else f"out of reach: clamped to the nearest reachable point ({d:.3g} away)"
         ok = np.asarray(self.reachable)
         d = np.asarray(self.clamp_distance)
@@ -114,13 +156,13 @@ def two_link(target, l1, l2, base=(0.0, 0.0), warn=True) -> TwoLinkSolution:
 
     Parameters
     ----------
-    target : array_like (..., 2)
+    target : array_like, shape (..., 2)
         Targets for the end of the second link.
     l1, l2 : float
         Link lengths (upper arm, forearm), positive.
-    base : array_like (2,)
+    base : array_like, shape (2,), default (0, 0)
         Position of the shoulder.
-    warn : bool
+    warn : bool, default True
         Warn with :class:`UnreachableTargetWarning` when a target is out of reach.
 
     Returns
@@ -130,7 +172,17 @@ def two_link(target, l1, l2, base=(0.0, 0.0), warn=True) -> TwoLinkSolution:
         nearest reachable point, on the same ray from the base, and flagged in
         ``reachable``: the arm then points straight at the target (fully stretched or
         fully folded). At the base itself with ``l1 != l2`` every direction is equally
-        near; +x is used.
+        near; +x is used. Shoulder angles are wrapped to ``[-pi, pi)``.
+
+    Raises
+    ------
+    ValueError
+        If a link length is not positive and finite, or a target is not finite.
+
+    Warns
+    -----
+    UnreachableTargetWarning
+        With ``warn=True``, when a target is out of reach.
 
     Examples
     --------
@@ -180,20 +232,25 @@ def planar_chain_points(lengths, angles, base=(0.0, 0.0), base_angle=0.0) -> np.
 
     Parameters
     ----------
-    lengths : array_like (n,)
+    lengths : array_like, shape (n,)
         Link lengths.
-    angles : array_like (..., n)
+    angles : array_like, shape (..., n)
         Relative joint angles (radians, counter-clockwise): link ``k`` points at
         ``base_angle + sum(angles[:k+1])``.
-    base : array_like (..., 2)
+    base : array_like, shape (..., 2), default (0, 0)
         Position of the first joint (a shoulder, a hip); broadcasts against ``angles``.
-    base_angle : float or array_like (...)
+    base_angle : float or array_like, shape (...), default 0.0
         The direction ``angles[..., 0] = 0`` points to (``-pi/2`` for a leg hanging down).
 
     Returns
     -------
-    ndarray (..., n + 1, 2)
+    ndarray, shape (..., n + 1, 2)
         The base, every joint, and the end effector last.
+
+    Raises
+    ------
+    ValueError
+        If ``lengths`` is not 1-D or ``angles`` does not have one angle per link.
 
     Examples
     --------
@@ -220,6 +277,19 @@ def planar_chain_jacobian(lengths, angles) -> np.ndarray:
 
     Column ``k`` is the end effector's velocity when joint ``k`` turns at 1 rad/s: the
     vector from joint ``k`` to the end, turned by 90 degrees.
+
+    Parameters
+    ----------
+    lengths : array_like, shape (n,)
+        Link lengths.
+    angles : array_like, shape (..., n)
+        Relative joint angles, radians, as for :func:`planar_chain_points` (base at the
+        origin, base angle 0; the Jacobian does not depend on the base position).
+
+    Returns
+    -------
+    ndarray, shape (..., 2, n)
+        The Jacobian, length units per radian.
     """
     P = planar_chain_points(lengths, angles)
     r = P[..., -1:, :] - P[..., :-1, :]                  # (..., n, 2) joint -> end
@@ -278,24 +348,36 @@ def solve_planar_ik(lengths, target, initial=None, method="dls", damping=0.2, to
 
     Parameters
     ----------
-    lengths : array_like (n,)
-    target : array_like (..., 2)
-    initial : array_like (..., n), optional
+    lengths : array_like, shape (n,)
+        Positive link lengths.
+    target : array_like, shape (..., 2)
+        Targets for the end effector.
+    initial : array_like, shape (..., n), optional
         Starting angles (default all 0). Batch dimensions broadcast with ``target``.
-    method : {"dls", "ccd"}
-    damping : float
+    method : {"dls", "ccd"}, default "dls"
+        Damped least squares or cyclic coordinate descent.
+    damping : float, default 0.2
         ``lambda`` of DLS, in length units (the smallest damping used).
-    tol : float
+    tol : float, default 1e-6
         Stop when the end effector is this close to the target.
-    max_iter : int
+    max_iter : int, default 200
+        Largest number of iterations (CCD: sweeps over the joints).
     max_step : float, optional
         DLS: clamp ``|e|`` to this length per iteration (default a tenth of the chain's
         length), which keeps the linearisation valid for far targets.
-    base : array_like (2,)
+    base : array_like, shape (2,), default (0, 0)
+        Position of the first joint.
 
     Returns
     -------
     IKResult
+        Final angles, end-effector position, error, iterations, convergence flags and the
+        error history, over the broadcast batch dimensions.
+
+    Raises
+    ------
+    ValueError
+        For link lengths that are not positive, wrong shapes, or an unknown ``method``.
     """
     L = as_float(lengths)
     if L.ndim != 1 or L.size < 1 or not np.all(L > 0):
@@ -312,6 +394,20 @@ def solve_planar_ik(lengths, target, initial=None, method="dls", damping=0.2, to
     step_cap = 0.1 * L.sum() if max_step is None else float(max_step)
 
     def end_error(theta):
+        """The vector from the end effector to the target, and its length.
+
+        Parameters
+        ----------
+        theta : ndarray, shape (..., n)
+            Joint angles.
+
+        Returns
+        -------
+        e : ndarray, shape (..., 2)
+            ``target - end``.
+        err : ndarray, shape (...)
+            ``|e|``.
+        """
         e = tgt - planar_chain_points(L, theta, b)[..., -1, :]
         return e, np.hypot(e[..., 0], e[..., 1])
 
@@ -367,19 +463,28 @@ def two_bone_ik(start, target, l1, l2, pole):
 
     Parameters
     ----------
-    start, target : array_like (..., 3)
+    start, target : array_like, shape (..., 3)
+        The limb's root joint (hip, shoulder) and the point the end should reach;
+        leading dimensions broadcast.
     l1, l2 : float
-    pole : array_like (..., 3)
+        Bone lengths (upper, lower).
+    pole : array_like, shape (..., 3)
         Direction the middle joint should point to (must not be parallel to
         ``target - start``).
 
     Returns
     -------
-    mid : ndarray (..., 3)
+    mid : ndarray, shape (..., 3)
         The middle joint.
-    end : ndarray (..., 3)
+    end : ndarray, shape (..., 3)
         Where the second bone ends (``target`` when reachable).
-    reachable : ndarray of bool (...)
+    reachable : ndarray of bool, shape (...)
+        False where the target was out of reach and was clamped.
+
+    Raises
+    ------
+    ValueError
+        If ``pole`` is parallel to ``target - start`` somewhere.
     """
     s = check_last(as_float(start), (3,), "start")
     t = check_last(as_float(target), (3,), "target")
