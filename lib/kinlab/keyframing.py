@@ -47,7 +47,7 @@ def interpolate_keys(key_times, key_values, t, method="linear"):
         One row per key.
     t : array_like, shape (...)
         Times; outside the key range the first or last key is held.
-    method : {"linear", "catmull-rom"}
+    method : {"linear", "catmull-rom"}, default "linear"
         Piecewise linear (what "linear tangents" in an animation package does), or the
         Catmull-Rom cubic (tangents from the neighbouring keys, one-sided at the ends),
         which passes through every key with a continuous first derivative.
@@ -55,6 +55,13 @@ def interpolate_keys(key_times, key_values, t, method="linear"):
     Returns
     -------
     ndarray, shape ``t.shape + (n,)``
+        The interpolated values.
+
+    Raises
+    ------
+    ValueError
+        For keys of the wrong shapes, key times that do not increase strictly, or an
+        unknown ``method``.
     """
     T = as_float(key_times)
     V = as_float(key_values)
@@ -90,12 +97,17 @@ def two_link_ik(target, lengths, base=(0.0, 0.0), base_angle=0.0, bend=1.0):
     Parameters
     ----------
     target : array_like, shape (..., 2)
+        Targets for the end of the second link.
     lengths : array_like, shape (2,)
-    base : array_like, shape (..., 2)
-    base_angle : float
-        As in :func:`kinlab.ik.planar_chain_points`.
-    bend : {1, -1}
-        Sign of the second (knee or elbow) angle: the two mirror-image solutions.
+        The two link lengths.
+    base : array_like, shape (..., 2), default (0, 0)
+        Position of the first joint.
+    base_angle : float or array_like, shape (...), default 0.0
+        As in :func:`kinlab.ik.planar_chain_points`: the direction of the first link at
+        angle 0, radians.
+    bend : {1, -1}, default 1
+        Sign of the second (knee or elbow) angle: the two mirror-image solutions
+        (any positive number counts as 1, anything else as -1).
 
     Returns
     -------
@@ -111,12 +123,25 @@ def two_link_ik(target, lengths, base=(0.0, 0.0), base_angle=0.0, bend=1.0):
 
 
 def signed_distance(points, normal, offset):
-    """``points . n - offset`` with ``n = normal / |normal|``: the signed distance from the line
-    ``x . n = offset``, positive on the allowed side.
+    """Signed distance from the line ``x . n = offset``, positive on the allowed side.
 
-    A floor at ``y = 0`` is ``normal = (0, 1)``,
-    ``offset = 0``; a wall at ``x = w`` with the character at ``x < w`` is ``normal = (-1, 0)``,
-    ``offset = -w``.
+    It is ``points . n - offset`` with ``n = normal / |normal|``. A floor at ``y = 0`` is
+    ``normal = (0, 1)``, ``offset = 0``; a wall at ``x = w`` with the character at ``x < w``
+    is ``normal = (-1, 0)``, ``offset = -w``.
+
+    Parameters
+    ----------
+    points : array_like, shape (..., 2)
+        Points ``(x, y)``.
+    normal : array_like, shape (2,)
+        Normal of the line, pointing to the allowed side (normalised here).
+    offset : float or array_like, shape (...)
+        Signed distance of the line from the origin along the unit normal.
+
+    Returns
+    -------
+    ndarray, shape (...)
+        Signed distances, in the points' units.
     """
     n = as_float(normal)
     n = n / np.linalg.norm(n)
@@ -134,14 +159,25 @@ def enforce_halfplane(angles, lengths, base, normal, offset, base_angle=0.0, ben
     Parameters
     ----------
     angles : array_like, shape (..., 2)
+        Relative joint angles of every frame, radians.
     lengths : array_like, shape (2,)
+        The two link lengths.
     base : array_like, shape (..., 2)
-    normal, offset : the allowed half-plane ``x . n >= offset`` (see :func:`signed_distance`)
-    base_angle, bend : as in :func:`two_link_ik`
+        Position of the first joint in every frame.
+    normal : array_like, shape (2,)
+        Normal of the line, pointing to the allowed side ``x . n >= offset``
+        (see :func:`signed_distance`).
+    offset : float
+        Offset of the line, as in :func:`signed_distance`.
+    base_angle : float, default 0.0
+        As in :func:`two_link_ik`.
+    bend : {1, -1}, default 1
+        As in :func:`two_link_ik`.
 
     Returns
     -------
     angles : ndarray, shape (..., 2)
+        The fixed angles (unchanged where the end point was allowed).
     moved : ndarray of bool, shape (...)
         Which frames were changed.
     """
