@@ -45,7 +45,13 @@ class _Blitted(Explorer):
         self._recorder().draw()
 
     def png(self) -> bytes:
-        """The current picture as PNG (blit draw, then encode the Agg buffer)."""
+        """The current picture as PNG (blit draw, then encode the Agg buffer).
+
+        Returns
+        -------
+        bytes
+            The PNG data.
+        """
         return self._recorder().png(compress_level=2)   # fastest zlib level here, ~60 kB a frame
 
 
@@ -59,7 +65,10 @@ class ArmExplorer(_Blitted):
     u, v : float
         Initial shoulder and elbow angles **in degrees** (widgets show degrees).
     size : (w, h) inches
-    reach : bool
+        Figure size.
+    dpi : int, default 100
+        Figure resolution, dots per inch.
+    reach : bool, default True
         Draw the ring the hand end can reach (radii |L1 - L2| and L1 + L2 about T).
 
     Attributes
@@ -108,6 +117,15 @@ class ArmExplorer(_Blitted):
         super().__init__(fig, controls)
 
     def update(self, Tx, Ty, u, v):
+        """Move the arm, rings and texts to new knob values.
+
+        Parameters
+        ----------
+        Tx, Ty : float
+            Shoulder position.
+        u, v : float
+            Shoulder and elbow angles, degrees.
+        """
         T = np.array([Tx, Ty], float)
         self.arm.update(T, np.deg2rad(u), np.deg2rad(v))
         for c in self.rings:
@@ -131,7 +149,14 @@ class ArmStepsExplorer(_Blitted):
 
     Parameters
     ----------
-    T, u, v : knobs of the finished arm (``u, v`` in **degrees**).
+    T : (2,) float
+        Shoulder position of the finished arm.
+    u, v : float
+        Shoulder and elbow angles of the finished arm, **degrees**.
+    size : (w, h) inches
+        Figure size.
+    dpi : int, default 100
+        Figure resolution, dots per inch.
     """
 
     def __init__(self, T=(1.0, 0.5), u=40.0, v=60.0, size=(7.4, 5.6), dpi=100):
@@ -148,10 +173,30 @@ class ArmStepsExplorer(_Blitted):
         super().__init__(fig, controls, readout=True, columns=1)
 
     def pose(self, x):
-        """``(M_A, M_B, k, f)`` at slider value ``x``: k steps done, fraction f of step k+1."""
+        """``(M_A, M_B, k, f)`` at slider value ``x``: k steps done, fraction f of step k+1.
+
+        Parameters
+        ----------
+        x : float
+            Slider value in ``[1, 7]`` (clipped to that range).
+
+        Returns
+        -------
+        tuple
+            ``(M_A, M_B, k, f)`` as :meth:`kinlab.plotting.planar.ArmStepsScene.pose` gives
+            them: the two accumulated 3 x 3 homogeneous matrices, the number of finished
+            steps and the fraction of the next.
+        """
         return self.scene.pose(x)
 
     def update(self, step):
+        """Show the construction at a slider value.
+
+        Parameters
+        ----------
+        step : float
+            Slider value in ``[1, 7]`` (see :meth:`pose`).
+        """
         self.scene.show(step)
         w = self.arm.world
         self.readout_text = (f"r at ({w['r'][0]:.2f}, {w['r'][1]:.2f}), q at ({w['q'][0]:.2f}, {w['q'][1]:.2f}), "

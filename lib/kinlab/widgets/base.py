@@ -13,14 +13,54 @@ __all__ = ["Explorer", "angle_slider", "float_slider"]
 
 
 def angle_slider(description, value=0.0, min=-180.0, max=180.0, step=1.0, **kwargs):
-    """A slider in degrees (widgets show degrees; the library works in radians)."""
+    """A slider in degrees (widgets show degrees; the library works in radians).
+
+    Parameters
+    ----------
+    description : str
+        The label shown next to the slider.
+    value : float, default 0.0
+        Initial value, degrees.
+    min, max : float, default -180.0, 180.0
+        Range, degrees.
+    step : float, default 1.0
+        Step, degrees.
+    **kwargs
+        Passed to :class:`ipywidgets.FloatSlider` (for example ``layout``).
+
+    Returns
+    -------
+    ipywidgets.FloatSlider
+        Read out with no decimals, updating continuously while dragged.
+    """
     return w.FloatSlider(value=value, min=min, max=max, step=step, description=description,
                          readout_format=".0f", continuous_update=True,
                          style={"description_width": "initial"}, **kwargs)
 
 
 def float_slider(description, value=0.0, min=0.0, max=1.0, step=0.01, fmt=".2f", **kwargs):
-    """A plain float slider with the workbook's defaults."""
+    """A plain float slider with the workbook's defaults.
+
+    Parameters
+    ----------
+    description : str
+        The label shown next to the slider.
+    value : float, default 0.0
+        Initial value.
+    min, max : float, default 0.0, 1.0
+        Range.
+    step : float, default 0.01
+        Step.
+    fmt : str, default ".2f"
+        Format of the read-out next to the slider.
+    **kwargs
+        Passed to :class:`ipywidgets.FloatSlider` (for example ``layout``).
+
+    Returns
+    -------
+    ipywidgets.FloatSlider
+        Updating continuously while dragged.
+    """
     return w.FloatSlider(value=value, min=min, max=max, step=step, description=description,
                          readout_format=fmt, continuous_update=True,
                          style={"description_width": "initial"}, **kwargs)
@@ -32,6 +72,17 @@ class Explorer:
     Subclasses build their figure and artists in ``__init__`` (calling
     ``super().__init__(fig, controls)`` at the end) and implement
     ``update(**values)``, which moves artists and may set ``self.readout_text``.
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+        The figure, drawn with Agg.
+    controls : dict of str to ipywidgets widget
+        The controls, by the names ``update`` takes; each must have a ``value``.
+    readout : bool, default True
+        Show an HTML read-out (``readout_text``) below the figure.
+    columns : int, default 2
+        Columns of the grid the controls are laid out in.
 
     Attributes
     ----------
@@ -60,14 +111,39 @@ class Explorer:
 
     # -- to implement -------------------------------------------------------------
     def update(self, **values):  # pragma: no cover - abstract
+        """Move the artists for new control values (subclasses implement it).
+
+        Parameters
+        ----------
+        **values
+            One keyword argument per control, by its name in :attr:`controls`.
+        """
         raise NotImplementedError
 
     # -- machinery ----------------------------------------------------------------
     def values(self):
+        """The current value of every control.
+
+        Returns
+        -------
+        dict of str to object
+            Control name to its ``value``.
+        """
         return {k: c.value for k, c in self.controls.items()}
 
     def set(self, **values):
-        """Set control values programmatically (as dragging would), then redraw once."""
+        """Set control values programmatically (as dragging would), then redraw once.
+
+        Parameters
+        ----------
+        **values
+            New values, by control name; controls not named keep theirs.
+
+        Returns
+        -------
+        Explorer
+            ``self``, so that calls chain (``ex.set(u=90).end_effector``).
+        """
         for c in self.controls.values():
             c.unobserve(self._on_change, names="value")
         try:
@@ -84,6 +160,13 @@ class Explorer:
         self.figure.canvas.draw()
 
     def png(self) -> bytes:
+        """The current picture as PNG.
+
+        Returns
+        -------
+        bytes
+            The figure saved as PNG.
+        """
         buf = io.BytesIO()
         self.figure.savefig(buf, format="png")
         return buf.getvalue()
@@ -100,7 +183,15 @@ class Explorer:
         self.last_update_ms = (time.perf_counter() - t0) * 1e3
 
     def widget(self):
-        """The ipywidgets layout: controls on top, figure, read-out below."""
+        """The ipywidgets layout: controls on top, figure, read-out below.
+
+        Built on the first call; later calls return the same widget.
+
+        Returns
+        -------
+        ipywidgets.VBox
+            The layout.
+        """
         if self._box is None:
             self._image = w.Image(value=self.png(), format="png", layout=w.Layout(max_width="100%"))
             rows = list(self.controls.values())

@@ -24,7 +24,24 @@ _NAMES = ("α", "β", "γ")
 
 
 def convention_label(seq):
-    """Menu text for a convention, both ways: ``'xyz: fixed x-y-z = moving Z-Y′-X″'``."""
+    """Menu text for a convention, both ways: ``'xyz: fixed x-y-z = moving Z-Y′-X″'``.
+
+    Parameters
+    ----------
+    seq : str
+        One of the 24 Euler sequences (:data:`kinlab.rotations.EULER_SEQUENCES`): lower
+        case fixed axes, upper case moving axes.
+
+    Returns
+    -------
+    str
+        The convention as written, and the same rotation in the other kind of axes.
+
+    Raises
+    ------
+    ValueError
+        For a string that is not an Euler sequence.
+    """
     axes, intrinsic, _ = parse_euler_sequence(seq)
     low = seq.lower()
     other = seq[::-1].swapcase()
@@ -47,17 +64,20 @@ class GimbalExplorer(Explorer):
         Degrees from the lock at which the lock is highlighted.
     size : (w, h) inches
         Figure size (kept modest: the Agg 3-D draw dominates the update time).
-
-    Controls
-    --------
-    ``alpha``, ``beta``, ``gamma`` (degrees) and ``seq`` (a dropdown of the 24
-    conventions). ``explorer.set(beta=89, seq="XYZ")`` drives it like a user would.
+    dpi : int, default 90
+        Figure resolution, dots per inch.
 
     Attributes
     ----------
     artist : kinlab.plotting.GimbalArtist
+        The rings and the airplane.
     matrix : ndarray (3, 3)
         The object's rotation after the last update.
+
+    Notes
+    -----
+    The controls are ``alpha``, ``beta``, ``gamma`` (degrees) and ``seq`` (a dropdown of
+    the 24 conventions). ``explorer.set(beta=89, seq="XYZ")`` drives it like a user would.
     """
 
     def __init__(self, seq="xyz", angles=(0.0, 0.0, 0.0), warn=10.0, size=(5.2, 5.0), dpi=90):
@@ -93,6 +113,15 @@ class GimbalExplorer(Explorer):
                           + ("β = 0° or 180°" if proper else "β = ±90°"), fontsize=12)
 
     def update(self, alpha, beta, gamma, seq):
+        """Turn the rings to new angles (and relabel them for a new convention).
+
+        Parameters
+        ----------
+        alpha, beta, gamma : float
+            The angles in the written order of ``seq``, degrees.
+        seq : str
+            The convention.
+        """
         if seq != self._seq:
             self._relabel(seq)
             self._seq = seq

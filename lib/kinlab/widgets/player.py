@@ -56,9 +56,13 @@ class MocapPlayer(Explorer):
     half : float, optional
         Half-width of the view that follows the root (default: about one body height).
     trails : sequence of joint names
+        Joints whose paths are drawn (default both toe tips).
     step : int
         Frames per tick of the play button.
     size : (w, h) in inches
+        Figure size.
+    view : (elevation, azimuth), default (12, -60)
+        Camera angles in degrees, as for :meth:`mpl_toolkits.mplot3d.axes3d.Axes3D.view_init`.
     """
 
     def __init__(self, motion, fk=None, scale=1.0, units="ASF units", half=None, trails=("ltoes", "rtoes"),
@@ -103,6 +107,13 @@ class MocapPlayer(Explorer):
         return np.array([[r[0] - h, 0.0, r[2] - h], [r[0] + h, 2 * h, r[2] + h]])
 
     def update(self, frame=0):
+        """Show one frame: the stick figure, the view window, the trails and the read-out.
+
+        Parameters
+        ----------
+        frame : int, default 0
+            Frame ordinal (0-based; clipped to the clip).
+        """
         k = int(np.clip(frame, 0, self.num_frames - 1))
         self.stick.update(self.P[k])
         Q = to_plot(self._window(k))
@@ -134,10 +145,12 @@ class MocapPlayer(Explorer):
         title : str, optional
             Above the grid spacing, which is always shown (the axes have no tick labels).
         size : (w, h) in inches
+            Figure size.
 
         Returns
         -------
         matplotlib.animation.FuncAnimation
+            The animation (see :func:`kinlab.plotting.animate_skeleton`).
         """
         frames = range(0, self.num_frames, 8) if frames is None else frames
         return animate_skeleton(self.fk, frames=frames, scale=self.scale, size=size, units=self.units,
@@ -146,6 +159,13 @@ class MocapPlayer(Explorer):
                                 title=(f"{title}\n" if title else "") + f"floor grid {self.spacing:g} {self.units}")
 
     def widget(self):
+        """The explorer's layout with the play button above it.
+
+        Returns
+        -------
+        ipywidgets.VBox
+            The layout of :meth:`Explorer.widget`, the play button first.
+        """
         fresh = self._box is None
         box = super().widget()
         if fresh:
@@ -165,8 +185,11 @@ class TwoLinkIKExplorer(Explorer):
     l1, l2 : float
         Upper arm and forearm lengths (notebook 01's arm: 2.0 and 1.5).
     target : (x, y)
+        Initial target.
     lim : float
         Half-width of the view.
+    size : (w, h) in inches
+        Figure size.
     """
 
     def __init__(self, l1=2.0, l2=1.5, target=(2.0, 1.5), lim=4.0, size=(5.2, 5.2)):
@@ -192,6 +215,15 @@ class TwoLinkIKExplorer(Explorer):
         freeze_layout(fig)
 
     def update(self, x=2.0, y=1.5, elbow="down"):
+        """Solve for a target and move the arm, the other solution and the target marker.
+
+        Parameters
+        ----------
+        x, y : float
+            The target (the shoulder is at the origin).
+        elbow : {"down", "up"}
+            The solution drawn as the arm; the other is drawn dashed.
+        """
         sol = two_link([x, y], self.l1, self.l2, warn=False)
         L = [self.l1, self.l2]
         mine = sol.solution(elbow)

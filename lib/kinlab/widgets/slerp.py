@@ -32,6 +32,20 @@ def key_quaternion(angle_deg, azimuth_deg, elevation_deg):
 
     ``n = (cos(el) cos(az), cos(el) sin(az), sin(el))``. The sign is the formula's (no
     canonical ``s >= 0``), so ``angle`` and ``angle - 360`` give ``q`` and ``-q``.
+
+    Parameters
+    ----------
+    angle_deg : float
+        Rotation angle, degrees.
+    azimuth_deg : float
+        Azimuth of the axis in the x-y plane from +x, degrees.
+    elevation_deg : float
+        Elevation of the axis above the x-y plane, degrees.
+
+    Returns
+    -------
+    ndarray, shape (4,)
+        Unit quaternion ``[s, x, y, z]``.
     """
     az, el = np.deg2rad(azimuth_deg), np.deg2rad(elevation_deg)
     n = np.array([np.cos(el) * np.cos(az), np.cos(el) * np.sin(az), np.sin(el)])
@@ -48,6 +62,23 @@ class SlerpExplorer(Explorer):
     After each update, ``state`` holds the numbers shown in the read-out: the keys, their
     dot product, whether ``q2`` was flipped, the rotation angle slerp travels, and at the
     current ``t`` the angle turned from key 1 by nlerp and slerp and ``|lerp(t)|``.
+
+    Parameters
+    ----------
+    angle1, azimuth1, elevation1 : float
+        Key 1: angle, axis azimuth and axis elevation, degrees (see :func:`key_quaternion`).
+    angle2, azimuth2, elevation2 : float
+        Key 2, the same way.
+    t : float, default 0.5
+        Initial interpolation parameter in ``[0, 1]``.
+    no_flip : bool, default False
+        Initially skip the shortest-path flip.
+    samples : int, default 61
+        Number of evenly spaced ``t`` at which the paths and curves are sampled.
+    size : (w, h) inches
+        Figure size.
+    dpi : int, default 90
+        Figure resolution, dots per inch.
     """
 
     def __init__(self, angle1=30.0, azimuth1=0.0, elevation1=60.0, angle2=150.0, azimuth2=30.0,
@@ -114,10 +145,29 @@ class SlerpExplorer(Explorer):
         self._recorder().draw()
 
     def png(self) -> bytes:
-        """The current picture as PNG (fast zlib level; the pixels are those of :meth:`draw`)."""
+        """The current picture as PNG (fast zlib level; the pixels are those of :meth:`draw`).
+
+        Returns
+        -------
+        bytes
+            The PNG data.
+        """
         return self._recorder().png(compress_level=1)
 
     def update(self, angle1, azimuth1, elevation1, angle2, azimuth2, elevation2, t, no_flip):
+        """Redraw the paths, the curves and the read-out for new keys and ``t``; set :attr:`state`.
+
+        Parameters
+        ----------
+        angle1, azimuth1, elevation1 : float
+            Key 1, degrees.
+        angle2, azimuth2, elevation2 : float
+            Key 2, degrees.
+        t : float
+            Interpolation parameter in ``[0, 1]``.
+        no_flip : bool
+            Skip the shortest-path flip.
+        """
         q1 = key_quaternion(angle1, azimuth1, elevation1)
         q2 = key_quaternion(angle2, azimuth2, elevation2)
         shortest = not no_flip
