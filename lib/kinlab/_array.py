@@ -21,13 +21,46 @@ BLOCK = 4096
 
 
 def as_float(x, name="array"):
-    """Return ``x`` as a float64 ndarray (no copy when it already is one)."""
+    """Return ``x`` as a float64 ndarray (no copy when it already is one).
+
+    Parameters
+    ----------
+    x : array_like
+        Numbers.
+    name : str, default "array"
+        Not used (kept for the callers that pass it).
+
+    Returns
+    -------
+    ndarray of float64
+        ``x`` itself when it already is one.
+    """
     a = np.asarray(x, dtype=np.float64)
     return a
 
 
 def check_last(a, shape, name):
-    """Raise ``ValueError`` unless the trailing dimensions of ``a`` equal ``shape``."""
+    """Raise ``ValueError`` unless the trailing dimensions of ``a`` equal ``shape``.
+
+    Parameters
+    ----------
+    a : ndarray
+        The array to check.
+    shape : sequence of int
+        The required trailing shape.
+    name : str
+        The argument's name, for the message.
+
+    Returns
+    -------
+    ndarray
+        ``a`` itself.
+
+    Raises
+    ------
+    ValueError
+        If ``a.shape`` does not end with ``shape``.
+    """
     shape = tuple(shape)
     k = len(shape)
     if a.ndim < k or tuple(a.shape[a.ndim - k:]) != shape:
@@ -49,13 +82,13 @@ def blockwise(kernel, arrays, cores, out_core, block=BLOCK):
         The trailing (core) shape of each input.
     out_core : tuple
         The trailing shape of the result.
-    block : int
+    block : int, default BLOCK
         Block length for large inputs.
 
     Returns
     -------
-    ndarray, shape ``(*lead, *out_core)`` where ``lead`` is the broadcast of the inputs'
-    leading dimensions.
+    ndarray, shape ``(*lead, *out_core)``
+        ``lead`` is the broadcast of the inputs' leading dimensions.
     """
     leads = [a.shape[: a.ndim - len(c)] for a, c in zip(arrays, cores)]
     lead = np.broadcast_shapes(*leads)

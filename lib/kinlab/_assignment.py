@@ -27,7 +27,16 @@ __all__ = ["OwnCodeRequired", "assignment", "refusable", "ASSIGNMENT_FUNCTIONS",
 
 
 class OwnCodeRequired(RuntimeError):
-    """Raised when a student's function calls the library function that solves the exercise."""
+    """Raised when a student's function calls the library function that solves the exercise.
+
+    Parameters
+    ----------
+    name : str
+        Qualified name of the refused function (``kinlab.heading.wash``).
+    where : str, optional
+        The exercise that writes it (``"notebook 10, Exercise 3 (...)"``); empty for a
+        :func:`refusable` function.
+    """
 
     def __init__(self, name: str, where: str = ""):
         self.name = name
@@ -46,7 +55,18 @@ _FORBIDDEN: ContextVar[FrozenSet[str]] = ContextVar("kinlab_forbidden", default=
 
 
 def qualified_name(fn) -> str:
-    """``module.qualname`` of a function (``kinlab.heading.wash``)."""
+    """``module.qualname`` of a function (``kinlab.heading.wash``).
+
+    Parameters
+    ----------
+    fn : callable
+        The function.
+
+    Returns
+    -------
+    str
+        ``"?"`` stands in for a missing module or name.
+    """
     return f"{getattr(fn, '__module__', '?')}.{getattr(fn, '__qualname__', getattr(fn, '__name__', '?'))}"
 
 
@@ -75,10 +95,28 @@ def assignment(notebook: int, exercise: int, what: str) -> Callable:
         The exercise number in that notebook.
     what : str
         A few words on the exercise, used in messages.
+
+    Returns
+    -------
+    callable
+        The decorator: it registers the function in :data:`ASSIGNMENT_FUNCTIONS` and
+        returns a guarded wrapper (same name and docstring).
     """
     where = f"notebook {notebook:02d}, Exercise {exercise} ({what})"
 
     def mark(fn):
+        """Register ``fn`` as the answer to the exercise and guard it.
+
+        Parameters
+        ----------
+        fn : callable
+            The library function.
+
+        Returns
+        -------
+        callable
+            The guarded wrapper.
+        """
         ASSIGNMENT_FUNCTIONS[qualified_name(fn)] = where
         return _guarded(fn, where)
 
@@ -86,7 +124,19 @@ def assignment(notebook: int, exercise: int, what: str) -> Callable:
 
 
 def refusable(fn):
-    """Mark a function that a checker may refuse inside a student's answer (``forbid=``)."""
+    """Mark a function that a checker may refuse inside a student's answer (``forbid=``).
+
+    Parameters
+    ----------
+    fn : callable
+        The function.
+
+    Returns
+    -------
+    callable
+        A wrapper (same name and docstring) that raises :class:`OwnCodeRequired` while
+        :func:`forbidden` names it, and calls ``fn`` otherwise.
+    """
     return _guarded(fn, "")
 
 
@@ -99,8 +149,13 @@ def forbidden(names: Iterable[str] = (), assignments: bool = True):
     names : iterable of str
         Qualified names (``"kinlab.rotations.euler_from_matrix"``) of :func:`refusable`
         functions to refuse as well.
-    assignments : bool
-        Refuse every :func:`assignment` function (the default).
+    assignments : bool, default True
+        Refuse every :func:`assignment` function.
+
+    Yields
+    ------
+    None
+        The block runs with the refusals in force; they end with it.
     """
     refused: Tuple[str, ...] = tuple(names) + (("*assignment*",) if assignments else ())
     token = _FORBIDDEN.set(frozenset(refused))
