@@ -742,6 +742,8 @@ def wash(motion, method="yxz") -> WashedMotion:
 
     Raises
     ------
+    TypeError
+        If ``motion`` is not a :class:`kinlab.mocap.Motion`.
     ValueError
         If the root does not have six channels, or the clip has no frames.
 

@@ -91,7 +91,7 @@ def point_cloud_alignment(P, Q, weights=None):
     Returns
     -------
     theta : ndarray, shape (...)
-        Rotation about +y, radians in ``(-pi, pi]``.
+        Rotation about +y, radians (``atan2``: in ``[-pi, pi]``).
     x0, z0 : ndarray, shape (...)
         Translation on the floor, in the clouds' length units.
 
