@@ -71,7 +71,8 @@ def point_cloud_alignment(P, Q, weights=None):
     weighted **sums** :math:`\bar x = \sum_i w_i x_i` (not means) and :math:`W = \sum_i w_i`:
 
     .. math::
-        \theta = \operatorname{atan2}\Big(\sum_i w_i (x_i z'_i - x'_i z_i) - \tfrac{\bar x \bar z' - \bar x' \bar z}{W},\;
+        \theta = \operatorname{atan2}\Big(\sum_i w_i (x_i z'_i - x'_i z_i)
+                 - \tfrac{\bar x \bar z' - \bar x' \bar z}{W},\;
                  \sum_i w_i (x_i x'_i + z_i z'_i) - \tfrac{\bar x \bar x' + \bar z \bar z'}{W}\Big)
 
         x_0 = \frac{\bar x - \bar x' \cos\theta - \bar z' \sin\theta}{W},\qquad
@@ -433,7 +434,8 @@ def _root_weight_vector(weights):
 def root_distance(fa, fb, weights=None):
     r"""Weighted squared difference of root height, pitch and roll, shape ``(...)``.
 
-    :math:`w_h (h_a - h_b)^2 + w_\theta\,\operatorname{wrap}(\theta_a - \theta_b)^2 + w_\phi\,\operatorname{wrap}(\phi_a - \phi_b)^2`.
+    .. math:: w_h (h_a - h_b)^2 + w_\theta\,\operatorname{wrap}(\theta_a - \theta_b)^2
+              + w_\phi\,\operatorname{wrap}(\phi_a - \phi_b)^2
 
     Parameters
     ----------
