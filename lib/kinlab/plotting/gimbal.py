@@ -63,6 +63,25 @@ def gimbal_factors(seq):
     ``axis`` is 0, 1, 2 (x, y, z) and ``written_index`` says which of the written angles
     ``(a, b, c)`` turns that ring.
 
+    Parameters
+    ----------
+    seq : str
+        Euler convention, any of the 24: lower case = fixed (extrinsic) axes, upper case
+        = moving (intrinsic) axes (see :func:`kinlab.rotations.parse_euler_sequence`).
+
+    Returns
+    -------
+    list of 3 tuple of (int, int)
+        ``(axis, written_index)`` of the outer, middle and inner ring. For moving axes
+        the rings follow the written order; for fixed axes the order is reversed.
+
+    Raises
+    ------
+    ValueError
+        If ``seq`` is not a valid Euler sequence.
+
+    Examples
+    --------
     >>> gimbal_factors("xyz")     # M = R_z(c) R_y(b) R_x(a): the outer ring is c about z
     [(2, 2), (1, 1), (0, 0)]
     """
@@ -76,6 +95,25 @@ def gimbal_ring_poses(angles, seq):
 
     ``poses[..., 0, :, :] = R_p(t1)``, ``poses[..., 1, :, :] = R_p(t1) R_q(t2)`` and
     ``poses[..., 2, :, :] = M = matrix_from_euler(angles, seq)``.
+
+    Parameters
+    ----------
+    angles : array_like, shape (..., 3)
+        The three angles (rad) in the order written in ``seq``.
+    seq : str
+        Euler convention, any of the 24 (see :func:`gimbal_factors`).
+
+    Returns
+    -------
+    ndarray, shape (..., 3, 3, 3)
+        Rotation matrices (columns = the ring's axes in world coordinates) of the outer,
+        middle and inner ring, stacked on axis ``-3``.
+
+    Raises
+    ------
+    ValueError
+        If the last axis of ``angles`` is not of length 3, or ``seq`` is not a valid
+        Euler sequence.
     """
     ang = np.asarray(angles, dtype=float)
     if ang.shape[-1:] != (3,):
@@ -94,6 +132,24 @@ def gimbal_lock_distance(middle, seq):
     The locks are at ``+-pi/2`` (Tait-Bryan) or at ``0`` and ``pi`` (proper Euler), so the
     distance is ``arcsin(|cos b|)`` or ``arcsin(|sin b|)``; it is also the angle between
     the inner and the outer pivot axis (0 when they line up).
+
+    Parameters
+    ----------
+    middle : array_like, shape (...)
+        The middle (second written) angle ``b`` (rad).
+    seq : str
+        Euler convention, any of the 24; only whether it is proper Euler or Tait-Bryan
+        matters.
+
+    Returns
+    -------
+    ndarray, shape (...)
+        Distance (rad) to the nearest lock, in ``[0, pi/2]``.
+
+    Raises
+    ------
+    ValueError
+        If ``seq`` is not a valid Euler sequence.
     """
     _, _, proper = parse_euler_sequence(seq)
     b = np.asarray(middle, dtype=float)
@@ -108,6 +164,17 @@ def _third_axis(i, j):
 def gimbal_geometry(angles, seq, radii=(1.0, 0.82, 0.64), n=97):
     """Points of the rings and their pivot axles for one set of angles.
 
+    Parameters
+    ----------
+    angles : array_like, shape (3,)
+        The three angles (rad) in the order written in ``seq`` (no batch dimensions).
+    seq : str
+        Euler convention, any of the 24.
+    radii : sequence of 3 float
+        Radius of the outer, middle and inner ring.
+    n : int
+        Points per ring (the circle is closed: the first and last point coincide).
+
     Returns
     -------
     dict
@@ -115,7 +182,14 @@ def gimbal_geometry(angles, seq, radii=(1.0, 0.82, 0.64), n=97):
         ``axles``: ``(3, 2, 3)`` segments of each ring's pivot axis, from the ring
         outside it (the outer ring's axle reaches a fixed stand at ``1.25 r_outer``);
         ``axes``: ``(3, 3)`` the three pivot directions in world coordinates;
-        ``poses``: ``(3, 3, 3)``; ``matrix``: the object's rotation ``M``.
+        ``poses``: ``(3, 3, 3)`` (:func:`gimbal_ring_poses`); ``matrix``: ``(3, 3)``
+        the object's rotation ``M = matrix_from_euler(angles, seq)``.
+
+    Raises
+    ------
+    ValueError
+        If ``angles`` does not have shape ``(3,)`` or ``seq`` is not a valid Euler
+        sequence.
     """
     ang = np.asarray(angles, dtype=float)
     if ang.shape != (3,):
@@ -147,19 +221,24 @@ class GimbalArtist:
     Parameters
     ----------
     ax : mpl_toolkits.mplot3d.axes3d.Axes3D
-    angles : (3,) radians
+        The 3-D axes to draw into.
+    angles : array_like, shape (3,)
+        Initial angles (rad), in the order written in ``seq``.
     seq : str
         Any of the 24 conventions.
-    radii : 3 floats
+    radii : sequence of 3 float
         Outer, middle and inner ring.
-    mesh : (faces, colors), optional
-        The object (default :func:`kinlab.plotting.airplane_mesh` sized to the inner ring).
+    mesh : tuple of (list of ndarray, list of color), optional
+        The object as ``(faces, colors)`` (default :func:`kinlab.plotting.airplane_mesh`
+        sized to the inner ring).
     warn : float
         Distance (rad) from the lock within which the lock is highlighted.
     n : int
         Points per ring.
     ring_width : float
-        Line width of the rings.
+        Line width of the rings (1.5 times wider while highlighted).
+    angle_names : sequence of 3 str
+        Names of the three written angles, used in the ring labels, e.g. ``"α (x)"``.
 
     Attributes
     ----------
@@ -202,7 +281,28 @@ class GimbalArtist:
         self.update(angles, seq)
 
     def update(self, angles, seq=None):
-        """Pose the rings and the object for ``angles`` (radians) in ``seq`` (default: unchanged)."""
+        """Pose the rings and the object for ``angles`` (radians) in ``seq`` (default: unchanged).
+
+        Also updates :attr:`lock_distance`, :attr:`locked`, the colours of the two
+        aligned rings, the ring labels and the status text.
+
+        Parameters
+        ----------
+        angles : array_like, shape (3,)
+            The three angles (rad) in the order written in ``seq``.
+        seq : str, optional
+            A new convention; ``None`` keeps the current one.
+
+        Returns
+        -------
+        GimbalArtist
+            ``self``, updated in place.
+
+        Raises
+        ------
+        ValueError
+            If ``seq`` is not a valid Euler sequence or ``angles`` does not have shape ``(3,)``.
+        """
         if seq is not None:
             parse_euler_sequence(seq)
             self.seq = seq
@@ -242,7 +342,30 @@ class GimbalArtist:
 
 
 def draw_gimbal(ax, angles=(0.0, 0.0, 0.0), seq="XYZ", lim=1.15, title=None, **kwargs):
-    """Set up ``ax`` (equal, axis-free 3-D view) and draw a :class:`GimbalArtist` on it."""
+    """Set up ``ax`` (equal, axis-free 3-D view) and draw a :class:`GimbalArtist` on it.
+
+    Parameters
+    ----------
+    ax : mpl_toolkits.mplot3d.axes3d.Axes3D
+        The 3-D axes; its limits, box aspect, view (elevation 22, azimuth 35) are set and
+        its axes hidden.
+    angles : array_like, shape (3,)
+        Initial angles (rad), in the order written in ``seq``.
+    seq : str
+        Any of the 24 Euler conventions.
+    lim : float
+        Half-width of the view box, as a multiple of the outer ring's radius.
+    title : str, optional
+        Title of the axes.
+    **kwargs
+        Passed to :class:`GimbalArtist` (``radii``, ``mesh``, ``warn``, ``n``,
+        ``ring_width``, ``angle_names``).
+
+    Returns
+    -------
+    GimbalArtist
+        The gimbal drawn; ``update(angles, seq)`` moves it.
+    """
     L = lim * kwargs.get("radii", (1.0,))[0]
     ax.set_xlim(-L, L)
     ax.set_ylim(-L, L)
@@ -263,6 +386,16 @@ def wing_tip(scale=0.8 * 0.64):
     """The left wing tip of :func:`kinlab.plotting.airplane_mesh` of size ``scale`` (body coordinates).
 
     The default is the airplane a :class:`GimbalArtist` with the default radii carries.
+
+    Parameters
+    ----------
+    scale : float
+        The ``scale`` the airplane mesh was built with.
+
+    Returns
+    -------
+    ndarray, shape (3,)
+        The point ``scale * (-0.325, 0.95, 0)`` in the airplane's body frame.
     """
     return scale * np.array([-0.325, 0.95, 0.0])
 
@@ -273,21 +406,25 @@ def sweep_paths(seq, middle, sweep, marker, base=(0.0, 0.0), n=61):
     Parameters
     ----------
     seq : str
+        Euler convention, any of the 24.
     middle : float
         The middle angle (rad), held fixed.
     sweep : float
         Half-range (rad): each outer angle runs over ``base +- sweep`` while the other
         stays at its base value.
-    marker : (3,) array_like
+    marker : array_like, shape (3,)
         A point on the object, in body coordinates.
-    base : (2,) floats
+    base : sequence of 2 float
         Base values (rad) of the first and third written angle.
     n : int
+        Samples per sweep.
 
     Returns
     -------
-    first, third : ndarray (n, 3)
-        World positions of the marker along each sweep.
+    first : ndarray, shape (n, 3)
+        World positions of the marker while the first written angle sweeps.
+    third : ndarray, shape (n, 3)
+        World positions of the marker while the third written angle sweeps.
     """
     s = np.linspace(-sweep, sweep, n)
     a0, c0 = base
@@ -314,26 +451,38 @@ class GimbalSweepAnimation:
         Middle angle (rad) of each panel, e.g. ``(pi/2, pi/4)``.
     sweep : float
         Half-range of each sweep (rad).
-    base : (2,) floats
+    base : sequence of 2 float
         Base values (rad) of the first and third angle.
     n : int
         Frames per sweep (one sine period: out, back, the other way, back).
-    size : (w, h) inches
+    size : tuple of 2 float
+        Figure size ``(w, h)`` in inches.
     dpi : int
+        Figure resolution.
     interval : float
         Milliseconds per frame.
+    angle_names : sequence of 3 str
+        Names of the three written angles, used in the titles and the legend.
 
     Attributes
     ----------
-    figure : matplotlib.figure.Figure (Agg, outside pyplot)
-    angles : ndarray (P, F, 3)
-        The angles of every panel at every frame (rad).
-    paths : list of (first, third)
-        :func:`sweep_paths` of each panel.
-    marker : ndarray (3,)
+    figure : matplotlib.figure.Figure
+        The figure (Agg, outside pyplot).
+    angles : ndarray, shape (P, F, 3)
+        The angles of every panel at every frame (rad); ``P`` panels, ``F = 2 n`` frames.
+    paths : list of tuple of (ndarray, ndarray)
+        :func:`sweep_paths` ``(first, third)`` of each panel.
+    artists : list of GimbalArtist
+        The gimbal of each panel.
+    marker : ndarray, shape (3,)
         The traced point (the left wing tip), body coordinates.
-    phase : ndarray (F,) of int
+    phase : ndarray of int, shape (F,)
         0 while the first angle sweeps, 1 while the third one does.
+
+    Raises
+    ------
+    ValueError
+        If ``seq`` is not a valid Euler sequence.
     """
 
     def __init__(self, seq="xyz", middles=(np.pi / 2, np.pi / 4), sweep=np.deg2rad(80.0), base=(0.0, 0.0),
@@ -387,6 +536,13 @@ class GimbalSweepAnimation:
 
     @property
     def n_frames(self):
+        """Number of frames ``F`` (two sweeps of ``n`` frames).
+
+        Returns
+        -------
+        int
+            ``angles.shape[1]``.
+        """
         return self.angles.shape[1]
 
     def _set_frame(self, f):
@@ -406,13 +562,36 @@ class GimbalSweepAnimation:
         return out + self._traces + [self._title]
 
     def png(self):
-        """The animation as an animated PNG (bytes; it loops). Show it with
-        ``IPython.display.Image(data=anim.png(), format="png")``."""
+        """The animation as an animated PNG (it loops).
+
+        Show it with ``IPython.display.Image(data=anim.png(), format="png")``.
+
+        Returns
+        -------
+        bytes
+            The APNG file (:func:`kinlab.plotting.blit.record_apng`, 160 colours).
+        """
         return record_apng(self.figure, self._set_frame, self.n_frames, self._moving(), duration=self.interval, colors=160)
 
 
 def gimbal_sweep_animation(seq="xyz", middles=(np.pi / 2, np.pi / 4), **kwargs):
-    """A :class:`GimbalSweepAnimation`: at the lock the first and third angle move the object alike."""
+    """A :class:`GimbalSweepAnimation`: at the lock the first and third angle move the object alike.
+
+    Parameters
+    ----------
+    seq : str
+        Euler convention, any of the 24.
+    middles : sequence of float
+        Middle angle (rad) of each panel.
+    **kwargs
+        Passed to :class:`GimbalSweepAnimation` (``sweep``, ``base``, ``n``, ``size``,
+        ``dpi``, ``interval``, ``angle_names``).
+
+    Returns
+    -------
+    GimbalSweepAnimation
+        The animation; ``png()`` renders it.
+    """
     return GimbalSweepAnimation(seq, middles, **kwargs)
 
 
@@ -442,21 +621,27 @@ def plot_lock_nudges(seq="xyz", base=(0.0, 90.0, 0.0), nudge=30.0, size=(13.0, 4
     Parameters
     ----------
     seq : str
-    base : (3,) floats
+        Euler convention, any of the 24.
+    base : sequence of 3 float
         Angles in **degrees** (a lock: the middle angle at +-90 deg or 0/180 deg).
     nudge : float
         Degrees added.
-    size : (w, h) inches
-    view : (elev, azim)
+    size : tuple of 2 float
+        Figure size ``(w, h)`` in inches.
+    view : tuple of 2 float
+        Camera ``(elev, azim)`` in degrees.
+    angle_names : sequence of 3 str
+        Names of the three written angles, used in the panel titles.
     title : str, optional
         A title over the three panels.
 
     Returns
     -------
     fig : matplotlib.figure.Figure
-    turns : list of (axis (3,), angle) pairs
-        The world rotation of each panel (angle in rad, ``>= 0``; axis ``None`` when the
-        object does not move).
+        The figure with the three 3-D panels (a pyplot figure).
+    turns : list of tuple of (ndarray or None, float)
+        ``(axis, angle)`` of the world rotation of each panel: ``axis`` of shape (3,),
+        angle in rad, ``>= 0``; axis ``None`` when the object does not move.
     """
     base_r = np.deg2rad(np.asarray(base, float))
     d = np.deg2rad(nudge)
