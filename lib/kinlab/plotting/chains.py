@@ -12,7 +12,24 @@ __all__ = ["setup_plane", "ChainArtist", "draw_chain", "draw_reach", "TargetArti
 
 
 def setup_plane(ax, lim=4.0, title=None, xlabel="x", ylabel="y"):
-    """Square, equal-aspect axes spanning ``[-lim, lim]`` (or ``((x0, x1), (y0, y1))``)."""
+    """Square, equal-aspect axes spanning ``[-lim, lim]`` (or ``((x0, x1), (y0, y1))``).
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        The 2-D axes to set up.
+    lim : float or array_like, shape (2, 2)
+        Half-width of both axes, or the limits ``((x0, x1), (y0, y1))``.
+    title : str, optional
+        Title of the axes.
+    xlabel, ylabel : str
+        Axis labels.
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+        ``ax``.
+    """
     L = np.asarray(lim, dtype=float)
     if L.ndim == 0:
         L = np.array([[-lim, lim], [-lim, lim]], dtype=float)
@@ -32,6 +49,40 @@ class ChainArtist:
     ``points (n + 1, 2)``: the base, the joints, the end effector (as returned by
     :func:`kinlab.ik.planar_chain_points`). ``joints=False`` draws the links only,
     ``end=False`` leaves out the end-effector dot.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        The 2-D axes to draw into.
+    points : array_like, shape (n + 1, 2)
+        The base, the joints and the end effector, in order.
+    color : color
+        Colour of the links and of the joint-dot edges.
+    lw : float
+        Line width of the links; the dots are sized from it.
+    label : str, optional
+        Legend label of the links.
+    alpha : float
+        Opacity of links and dots.
+    ls : str
+        Line style (format string) of the links.
+    end : bool
+        Draw a dot at the end effector.
+    joints : bool
+        Draw white dots at the base and the joints (every point but the last).
+    end_color : color, optional
+        Colour of the end-effector dot (default ``color``).
+    zorder : float
+        Z-order of the links; the dots are one above.
+
+    Attributes
+    ----------
+    links : matplotlib.lines.Line2D
+        The polyline through all points.
+    joints : matplotlib.lines.Line2D or None
+        The joint dots (``None`` if ``joints=False``).
+    end : matplotlib.lines.Line2D or None
+        The end-effector dot (``None`` if ``end=False``).
     """
 
     def __init__(self, ax, points, color=COLORS["blue"], lw=6.0, label=None, alpha=1.0, ls="-", end=True,
@@ -49,6 +100,18 @@ class ChainArtist:
                                   alpha=alpha, zorder=zorder + 1)
 
     def update(self, points):
+        """Move the chain to new points.
+
+        Parameters
+        ----------
+        points : array_like, shape (n + 1, 2)
+            The base, the joints and the end effector, in order.
+
+        Returns
+        -------
+        ChainArtist
+            ``self``, updated in place.
+        """
         P = np.asarray(points, dtype=float)
         self.links.set_data(P[:, 0], P[:, 1])
         if self.joints is not None:
@@ -59,12 +122,50 @@ class ChainArtist:
 
 
 def draw_chain(ax, points, **kwargs):
-    """Draw a planar chain; see :class:`ChainArtist`."""
+    """Draw a planar chain; see :class:`ChainArtist`.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        The 2-D axes to draw into.
+    points : array_like, shape (n + 1, 2)
+        The base, the joints and the end effector (e.g. from
+        :func:`kinlab.ik.planar_chain_points`).
+    **kwargs
+        Passed to :class:`ChainArtist` (``color``, ``lw``, ``label``, ``alpha``, ``ls``,
+        ``end``, ``joints``, ``end_color``, ``zorder``).
+
+    Returns
+    -------
+    ChainArtist
+        The chain drawn; ``update(points)`` moves it.
+    """
     return ChainArtist(ax, points, **kwargs)
 
 
 def draw_reach(ax, l1, l2, base=(0.0, 0.0), color=COLORS["green"], alpha=0.12, label="reachable"):
-    """Shade the ring a two-link arm can reach: ``|l1 - l2| <= distance <= l1 + l2``."""
+    """Shade the ring a two-link arm can reach: ``|l1 - l2| <= distance <= l1 + l2``.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        The 2-D axes to draw into.
+    l1, l2 : float
+        Lengths of the two links.
+    base : array_like, shape (2,)
+        Centre of the ring (the shoulder).
+    color : color
+        Face and edge colour.
+    alpha : float
+        Opacity.
+    label : str
+        Legend label.
+
+    Returns
+    -------
+    matplotlib.patches.Wedge
+        The ring patch, added to ``ax``.
+    """
     ring = Wedge(tuple(base), l1 + l2, 0, 360, width=(l1 + l2) - abs(l1 - l2), facecolor=color, alpha=alpha,
                  edgecolor=color, lw=1.0, label=label, zorder=1)
     ax.add_patch(ring)
@@ -72,7 +173,29 @@ def draw_reach(ax, l1, l2, base=(0.0, 0.0), color=COLORS["green"], alpha=0.12, l
 
 
 class TargetArtist:
-    """A target marker, and a dashed line to the point actually reached when they differ."""
+    """A target marker, and a dotted line to the point actually reached when they differ.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        The 2-D axes to draw into.
+    target : array_like, shape (2,)
+        The target point (a cross).
+    reached : array_like, shape (2,), optional
+        The point the end effector reached; a dotted line joins it to the target unless
+        they coincide (``np.allclose``).
+    color : color
+        Colour of the cross and of the line.
+    label : str
+        Legend label of the cross.
+
+    Attributes
+    ----------
+    marker : matplotlib.lines.Line2D
+        The cross at the target.
+    miss : matplotlib.lines.Line2D
+        The line from the target to the point reached (empty when there is none).
+    """
 
     def __init__(self, ax, target, reached=None, color=COLORS["vermillion"], label="target"):
         t = np.asarray(target, dtype=float)
@@ -81,6 +204,20 @@ class TargetArtist:
         self.update(target, reached)
 
     def update(self, target, reached=None):
+        """Move the target and the point reached.
+
+        Parameters
+        ----------
+        target : array_like, shape (2,)
+            The target point.
+        reached : array_like, shape (2,), optional
+            The point reached; ``None`` (or equal to ``target``) hides the line.
+
+        Returns
+        -------
+        TargetArtist
+            ``self``, updated in place.
+        """
         t = np.asarray(target, dtype=float)
         self.marker.set_data([t[0]], [t[1]])
         if reached is None or np.allclose(reached, t):
@@ -92,7 +229,24 @@ class TargetArtist:
 
 
 def draw_target(ax, target, reached=None, **kwargs):
-    """Mark an IK target; see :class:`TargetArtist`."""
+    """Mark an IK target; see :class:`TargetArtist`.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        The 2-D axes to draw into.
+    target : array_like, shape (2,)
+        The target point.
+    reached : array_like, shape (2,), optional
+        The point the end effector reached.
+    **kwargs
+        Passed to :class:`TargetArtist` (``color``, ``label``).
+
+    Returns
+    -------
+    TargetArtist
+        The marker drawn; ``update(target, reached)`` moves it.
+    """
     return TargetArtist(ax, target, reached, **kwargs)
 
 
@@ -102,6 +256,27 @@ def plot_ik_convergence(ax, history, labels=None, title="Distance to the target"
     ``history`` is ``IKResult.history``: ``(iterations + 1, runs...)``. ``colors``: one
     per run (to match a drawing of the chains); ``legend``: draw one when ``labels`` are
     given.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        The axes to draw into (its y axis is set to log scale).
+    history : array_like, shape (iterations + 1, ...)
+        Distance to the target after each iteration; the trailing axes (the runs) are
+        flattened, one line per run. Values are clipped below at ``1e-16``.
+    labels : sequence of str, optional
+        One legend label per run.
+    title : str
+        Title of the axes.
+    colors : sequence of color, optional
+        One colour per run (default: the colour cycle).
+    legend : bool
+        Draw a legend (only when ``labels`` are given).
+
+    Returns
+    -------
+    list of matplotlib.lines.Line2D
+        One line per run.
     """
     H = np.asarray(history, dtype=float).reshape(len(history), -1)
     lines = []
