@@ -28,6 +28,18 @@ def cube_mesh(size=1.0):
     Returns ``(faces, colors)`` like :func:`kinlab.plotting.airplane_mesh`: the faces
     normal to x are vermillion-ish, to y green-ish, to z blue-ish (the axis colours),
     so a shear or a turn is visible.
+
+    Parameters
+    ----------
+    size : float
+        Edge length; the corners are at ``+-size / 2``.
+
+    Returns
+    -------
+    faces : list of ndarray, shape (4, 3)
+        The six square faces (normal to x, x, y, y, z, z).
+    colors : list of str
+        One colour per face.
     """
     v = _CORNERS * (size / 2.0)
     faces = [v[list(f)] for f in _FACES]
@@ -37,22 +49,51 @@ def cube_mesh(size=1.0):
 
 
 def cube_edges(size=1.0):
-    """The 12 edges of :func:`cube_mesh` as ``(12, 2, 3)`` segments."""
+    """The 12 edges of :func:`cube_mesh` as ``(12, 2, 3)`` segments.
+
+    Parameters
+    ----------
+    size : float
+        Edge length; the corners are at ``+-size / 2``.
+
+    Returns
+    -------
+    ndarray, shape (12, 2, 3)
+        The two end points of each edge.
+    """
     v = _CORNERS * (size / 2.0)
     return np.array([[v[i], v[j]] for i, j in _EDGES])
 
 
 class LinearMapArtist:
-    """A cube mapped by a matrix ``M`` (any 3x3), with the unit cube as a dashed ghost.
+    """A cube mapped by a matrix ``M`` (any 3x3), with the unmapped cube as a dotted ghost.
 
     ``update(M)`` re-poses the cube and the column arrows in place.
+
+    Parameters
+    ----------
+    ax : mpl_toolkits.mplot3d.axes3d.Axes3D
+        The 3-D axes to draw into.
+    M : array_like, shape (3, 3)
+        The matrix; each corner ``v`` of the cube is drawn at ``M v`` (column vectors).
+    size : float
+        Edge length of the cube (before the map).
+    ghost : bool
+        Draw the edges of the unmapped cube as grey dotted lines.
+    columns : bool
+        Draw the columns of ``M`` as labelled arrows.
+    alpha : float
+        Opacity of the cube's faces.
 
     Attributes
     ----------
     cube : MeshArtist
-    columns : FrameArtist
-        Arrows ``M e_x, M e_y, M e_z`` (half length, from the centre), labelled.
+        The mapped cube (:func:`cube_mesh`).
+    columns : FrameArtist or None
+        Arrows ``M e_x, M e_y, M e_z`` (length ``size`` times each column, from the
+        centre), labelled ``Mx, My, Mz``; ``None`` if ``columns=False``.
     ghost : list of Line3D
+        The 12 edges of the unmapped cube (empty if ``ghost=False``).
     """
 
     def __init__(self, ax, M=np.eye(3), size=1.0, ghost=True, columns=True, alpha=0.6):
@@ -70,6 +111,25 @@ class LinearMapArtist:
         self.update(M)
 
     def update(self, M):
+        """Re-pose the cube and the column arrows for a new matrix.
+
+        A column label is hidden while its column is shorter than 0.05.
+
+        Parameters
+        ----------
+        M : array_like, shape (3, 3)
+            The matrix.
+
+        Returns
+        -------
+        LinearMapArtist
+            ``self``, updated in place.
+
+        Raises
+        ------
+        ValueError
+            If ``M`` does not have shape ``(3, 3)``.
+        """
         M = np.asarray(M, dtype=float)
         if M.shape != (3, 3):
             raise ValueError(f"M must be a 3x3 matrix, got shape {M.shape}")
@@ -82,7 +142,32 @@ class LinearMapArtist:
 
 
 def draw_linear_map(ax, M=np.eye(3), size=1.0, title=None, lim=0.8, view=(18, 30), zoom=1.2, **kwargs):
-    """Set up equal 3-D axes on ``ax`` and draw a :class:`LinearMapArtist` of ``M``."""
+    """Set up equal 3-D axes on ``ax`` and draw a :class:`LinearMapArtist` of ``M``.
+
+    Parameters
+    ----------
+    ax : mpl_toolkits.mplot3d.axes3d.Axes3D
+        The 3-D axes (set up with :func:`kinlab.plotting.setup_3d`).
+    M : array_like, shape (3, 3)
+        The matrix.
+    size : float
+        Edge length of the cube.
+    title : str, optional
+        Title of the axes.
+    lim : float
+        Half-width of the view box, as a multiple of ``size``.
+    view : tuple of 2 float
+        Camera ``(elev, azim)`` in degrees.
+    zoom : float
+        Box zoom (``Axes3D.set_box_aspect``).
+    **kwargs
+        Passed to :class:`LinearMapArtist` (``ghost``, ``columns``, ``alpha``).
+
+    Returns
+    -------
+    LinearMapArtist
+        The mapped cube; ``update(M)`` re-poses it.
+    """
     setup_3d(ax, lim=lim * size, title=title, view=view)
     ax.set_box_aspect((1, 1, 1), zoom=zoom)
     return LinearMapArtist(ax, M, size, **kwargs)
@@ -93,6 +178,18 @@ def lerp_timeline(hold=4, n=12):
 
     Returns ``(2 n + 2 hold + 1,)`` values in ``[0, 1]`` (``n`` steps per half, ``hold``
     repeated frames at the midpoint and at the end), so the moment of collapse is held.
+
+    Parameters
+    ----------
+    hold : int
+        Extra frames at ``t = 1/2`` and at ``t = 1``.
+    n : int
+        Steps per half.
+
+    Returns
+    -------
+    ndarray, shape (2 n + 2 hold + 1,)
+        The parameter value of each frame.
     """
     first = np.linspace(0.0, 0.5, n + 1)
     second = np.linspace(0.5, 1.0, n + 1)[1:]
@@ -109,26 +206,37 @@ class LerpCollapseAnimation:
 
     Parameters
     ----------
-    R1, R2 : (3, 3) array_like
+    R1, R2 : array_like, shape (3, 3)
         The keys (usually rotations).
-    t : (F,) array_like, optional
+    t : array_like, shape (F,), optional
         Parameter value of each frame (default :func:`lerp_timeline`).
-    size : (w, h) inches
-        Figure size (drawn at ``dpi``; about 6 in wide for the notebooks).
+    size : tuple of 2 float
+        Figure size ``(w, h)`` in inches (drawn at ``dpi``; about 6 in wide for the notebooks).
     dpi : int
+        Figure resolution.
     interval : float
         Milliseconds per frame.
-    view : (elev, azim)
-        Camera of the cube panel.
-    labels : (str, str), optional
+    view : tuple of 2 float
+        Camera ``(elev, azim)`` of the cube panel, in degrees.
+    labels : tuple of 2 str, optional
         Names of the keys for the figure's title.
 
     Attributes
     ----------
-    figure : matplotlib.figure.Figure (Agg, outside pyplot: never shown twice)
-    t : ndarray (F,)
-    det, singular_values, rank : ndarray (F,), (F, 3), (F,)
-        Of ``M(t)`` at each frame (rank with tolerance ``1e-9``).
+    figure : matplotlib.figure.Figure
+        The figure (Agg, outside pyplot: never shown twice).
+    t : ndarray, shape (F,)
+        Parameter value of each frame.
+    matrices : ndarray, shape (F, 3, 3)
+        ``M(t)`` at each frame.
+    det, singular_values, rank : ndarray, shape (F,), (F, 3), (F,)
+        Of ``M(t)`` at each frame (singular values in decreasing order; rank with
+        tolerance ``1e-9``).
+
+    Raises
+    ------
+    ValueError
+        If ``R1`` or ``R2`` does not have shape ``(3, 3)``.
     """
 
     def __init__(self, R1, R2, t=None, size=(6.4, 3.5), dpi=100, interval=150, view=(18, 30), labels=None):
@@ -184,11 +292,32 @@ class LerpCollapseAnimation:
         return out + [self._vline, self._det_dot, self._sv_dot, self._title]
 
     def png(self):
-        """The animation as an animated PNG (bytes; it loops). Show it with
-        ``IPython.display.Image(data=anim.png(), format="png")``."""
+        """The animation as an animated PNG (it loops).
+
+        Show it with ``IPython.display.Image(data=anim.png(), format="png")``.
+
+        Returns
+        -------
+        bytes
+            The APNG file (:func:`kinlab.plotting.blit.record_apng`, 160 colours).
+        """
         return record_apng(self.figure, self._frame, len(self.t), self._moving(), duration=self.interval, colors=160)
 
 
 def lerp_collapse_animation(R1, R2, **kwargs):
-    """A :class:`LerpCollapseAnimation` of the matrix lerp from ``R1`` to ``R2`` (see there)."""
+    """A :class:`LerpCollapseAnimation` of the matrix lerp from ``R1`` to ``R2`` (see there).
+
+    Parameters
+    ----------
+    R1, R2 : array_like, shape (3, 3)
+        The keys (usually rotations).
+    **kwargs
+        Passed to :class:`LerpCollapseAnimation` (``t``, ``size``, ``dpi``, ``interval``,
+        ``view``, ``labels``).
+
+    Returns
+    -------
+    LerpCollapseAnimation
+        The animation; ``png()`` renders it.
+    """
     return LerpCollapseAnimation(R1, R2, **kwargs)
