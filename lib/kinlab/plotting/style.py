@@ -92,13 +92,42 @@ def subplots(nrows=1, ncols=1, size=None, **kwargs):
 
     Use it for static figures in notebooks (shown by the inline backend at the end
     of the cell).
+
+    Parameters
+    ----------
+    nrows, ncols : int
+        Grid of axes.
+    size : tuple of 2 float, optional
+        Figure size ``(w, h)`` in inches (default: the style's 8 x 4.5).
+    **kwargs
+        Passed to :func:`matplotlib.pyplot.subplots` (``sharex``, ``subplot_kw``, ...).
+
+    Returns
+    -------
+    fig : matplotlib.figure.Figure
+        The new pyplot figure.
+    ax : matplotlib.axes.Axes or ndarray of matplotlib.axes.Axes
+        The axes, as :func:`matplotlib.pyplot.subplots` returns them.
     """
     use_style()
     return plt.subplots(nrows, ncols, figsize=size, **kwargs)
 
 
 def widget_figure(size=(7.0, 4.5), dpi=100):
-    """A figure outside pyplot, drawn with Agg, for widgets (never shown inline twice)."""
+    """A figure outside pyplot, drawn with Agg, for widgets (never shown inline twice).
+
+    Parameters
+    ----------
+    size : tuple of 2 float
+        Figure size ``(w, h)`` in inches.
+    dpi : int
+        Resolution.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        A constrained-layout figure with an Agg canvas, in the workbook style.
+    """
     use_style()
     fig = Figure(figsize=size, dpi=dpi, layout="constrained")
     FigureCanvasAgg(fig)
@@ -106,7 +135,23 @@ def widget_figure(size=(7.0, 4.5), dpi=100):
 
 
 def legend_outside(ax, where="right", **kwargs):
-    """Put the legend of ``ax`` outside the axes (``"right"`` or ``"below"``), off the data."""
+    """Put the legend of ``ax`` outside the axes (``"right"`` or ``"below"``), off the data.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        The axes whose legend to draw.
+    where : {"right", "below"}
+        Right of the axes, top aligned; anything but ``"right"`` puts it below the axes,
+        centred, in ``ncol`` columns (default 3).
+    **kwargs
+        Passed to :meth:`matplotlib.axes.Axes.legend`.
+
+    Returns
+    -------
+    matplotlib.legend.Legend
+        The legend.
+    """
     if where == "right":
         return ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0, **kwargs)
     return ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.18), ncol=kwargs.pop("ncol", 3),
@@ -129,6 +174,16 @@ def freeze_layout(fig):
     run again for every frame or redraw (most of the cost of a 3-D figure), and it could
     shift the axes from one frame to the next. The figure needs a canvas (pyplot's, or
     ``FigureCanvasAgg(fig)``).
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+        The figure; if it has a layout engine, it is drawn once and the engine removed.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        ``fig``.
     """
     if fig.get_layout_engine() is not None:
         fig.canvas.draw()
@@ -151,10 +206,24 @@ def offline_player_html(html):
     Returns
     -------
     str
+        The same HTML without the Font Awesome stylesheet link, each icon ``<i>``
+        replaced by characters, and a ``<style>`` for the buttons in front.
     """
     html = re.sub(r"<link[^>]*font-awesome[^>]*>", "", html)
 
     def icon(m):
+        """The characters for one matched ``<i class="...">`` icon.
+
+        Parameters
+        ----------
+        m : re.Match
+            The match; group 1 is the icon's class attribute.
+
+        Returns
+        -------
+        str
+            Its replacement from ``_PLAYER_ICONS`` (the class itself if unknown).
+        """
         cls = " ".join(c for c in m.group(1).split() if c != "fa")
         return _PLAYER_ICONS.get(cls, cls)
 
@@ -175,9 +244,13 @@ def animation_html(anim, frame_format="png", default_mode="once", embed_limit_mb
     Parameters
     ----------
     anim : matplotlib.animation.Animation
+        The animation (its figure's layout is frozen, see :func:`freeze_layout`).
     frame_format : {"png", "jpeg"}
+        Image format of the embedded frames.
     default_mode : {"once", "loop", "reflect"}
+        What the player does at the end.
     embed_limit_mb : float
+        Size limit of the embedded frames, in MB (``animation.embed_limit``).
 
     Returns
     -------
