@@ -29,23 +29,37 @@ def plot_floor_path(ax, xz, yaw=None, label=None, color=None, every=None, scale=
 
     Parameters
     ----------
-    ax : matplotlib axes
-    xz : array_like (F, 2) or (F, 3)
+    ax : matplotlib.axes.Axes
+        The 2-D axes; its aspect is made equal and its y axis (z) inverted.
+    xz : array_like, shape (F, 2) or (F, 3)
         Floor positions ``(x, z)`` (or world positions, y ignored).
-    yaw : array_like (F,), optional
+    yaw : array_like, shape (F,), optional
         Headings (radians): an arrow along ``(sin yaw, cos yaw)`` every ``every`` frames.
+    label : str, optional
+        Legend label of the path.
+    color : color, optional
+        Colour of the path, its start dot and its arrows (default: the colour cycle).
     every : int, optional
         Arrow spacing in frames (default about 8 arrows).
     scale : float
         Multiplies the positions (e.g. metres per unit).
+    units : str
+        Units of the plotted positions, for the axis labels ``"x [units]"``.
+    title : str, optional
+        Title of the axes.
     arrow : float, optional
-        Arrow length in plotted units (default 4 % of the path's extent).
+        Arrow length in plotted units (default 6 % of the path's extent).
+    lw : float
+        Line width of the path.
+    ls : str
+        Line style (format string) of the path.
     start_size : float
         Size of the dot at the start (smaller for paths drawn over a shared start).
 
     Returns
     -------
     matplotlib.lines.Line2D
+        The path.
     """
     P = np.asarray(xz, dtype=float)
     if P.shape[-1] == 3:
@@ -77,19 +91,26 @@ def plot_headings(ax, t, series, title="Heading", ylabel="angle [deg]", legend="
 
     Parameters
     ----------
-    ax : matplotlib axes
-    t : array_like (F,)
+    ax : matplotlib.axes.Axes
+        The axes to draw into.
+    t : array_like, shape (F,)
         Times [s].
-    series : dict label -> array_like (F,)
-        Angles in radians.
+    series : dict of str to array_like, shape (F,)
+        Angles in radians, by legend label.
+    title : str
+        Title of the axes.
+    ylabel : str
+        Label of the y axis.
     legend : str
-        ``"best"``, or ``"right"`` / ``"below"`` for a legend outside the axes.
-    styles : dict label -> dict, optional
-        Extra line properties per series.
+        ``"best"`` (or another ``loc`` of :meth:`matplotlib.axes.Axes.legend`), or
+        ``"right"`` / ``"below"`` for a legend outside the axes.
+    styles : dict of str to dict, optional
+        Extra line properties per series label.
 
     Returns
     -------
-    list of Line2D
+    list of matplotlib.lines.Line2D
+        One line per series, in the order of ``series``.
     """
     lines = []
     for label, a in series.items():
@@ -115,12 +136,13 @@ def plot_ry_fold(axes, t, heading, rx, ry, rz):
 
     Parameters
     ----------
-    axes : two matplotlib axes (top, bottom)
-    t : array_like (F,)
+    axes : sequence of 2 matplotlib.axes.Axes
+        The top and the bottom panel.
+    t : array_like, shape (F,)
         Times [s].
-    heading : array_like (F,)
+    heading : array_like, shape (F,)
         Unwrapped heading [deg].
-    rx, ry, rz : array_like (F,)
+    rx, ry, rz : array_like, shape (F,)
         The AMC root channels [deg].
 
     Returns
@@ -152,14 +174,18 @@ def plot_step_frames(axes, t, world, local, units="m/s",
 
     Parameters
     ----------
-    axes : two matplotlib axes
-    t : array_like (F-1,)
+    axes : sequence of 2 matplotlib.axes.Axes
+        The left (world) and the right (heading frame) panel.
+    t : array_like, shape (F-1,)
         Times [s] of the steps.
-    world : array_like (F-1, 2)
+    world : array_like, shape (F-1, 2)
         World ``(x, z)`` velocity.
-    local : array_like (F-1, 2)
+    local : array_like, shape (F-1, 2)
         The same steps in the previous frame's heading frame ``(left, forward)``.
-    titles : (str, str)
+    units : str
+        Units of the velocities, for the y label ``"root velocity [units]"``.
+    titles : tuple of 2 str
+        Titles of the two panels.
     """
     a, b = axes
     world, local = np.asarray(world), np.asarray(local)
@@ -179,13 +205,19 @@ def plot_heading_sweeps(ax, x, series, singular=(), xlabel="angle [deg]", title=
 
     Parameters
     ----------
-    ax : matplotlib axes
-    x : array_like (N,)
+    ax : matplotlib.axes.Axes
+        The axes to draw into.
+    x : array_like, shape (N,)
         The sweep parameter [deg].
-    series : dict label -> array_like (N,)
-        Headings [rad], wrapped; drawn in degrees, with breaks where they jump.
+    series : dict of str to array_like, shape (N,)
+        Headings [rad], wrapped, by legend label; drawn in degrees, with breaks where
+        they jump by more than 90 deg. Line styles and colours repeat after three series.
     singular : sequence of float
         Sweep values where a decomposition is singular (vertical lines).
+    xlabel : str
+        Label of the x axis.
+    title : str, optional
+        Title of the axes.
     true : float, optional
         The true heading [deg] of the motion (a thin horizontal line).
     """
@@ -209,12 +241,17 @@ def plot_reanimation_top_view(ax, paths, scale=1.0, units="m", every=60):
 
     Parameters
     ----------
-    ax : matplotlib axes
-    paths : list of (label, xz (F, 2) or (F, 3), heading (F,) [rad], style dict)
-        Drawn in order; ``style`` goes to :func:`plot_floor_path` (``color``, ``ls``, ...).
-        Later start dots are drawn smaller, so that starts at one place stay visible as rings.
+    ax : matplotlib.axes.Axes
+        The axes to draw into (see :func:`plot_floor_path`).
+    paths : list of tuple of (str, array_like, array_like, dict)
+        ``(label, xz, heading, style)``: ``xz`` of shape (F, 2) or (F, 3), ``heading`` of
+        shape (F,) [rad]. Drawn in order; ``style`` goes to :func:`plot_floor_path`
+        (``color``, ``ls``, ...). Later start dots are drawn smaller, so that starts at one
+        place stay visible as rings.
     scale : float
         Metres per file unit.
+    units : str
+        Units of the plotted positions, for the axis labels.
     every : int
         Arrow spacing in frames.
     """
@@ -236,13 +273,25 @@ def animate_two_clips(fk_a, fk_b, frames, labels=("before", "after"), scale=1.0,
 
     Parameters
     ----------
-    fk_a, fk_b : FKResult
+    fk_a, fk_b : kinlab.mocap.FKResult
         The two clips (same number of frames), e.g. the original and its re-animation.
     frames : sequence of int
-        Frame ordinals to show.
-    labels : (str, str)
+        Frame ordinals to show (evenly spaced: the first step sets the frame interval).
+    labels : tuple of 2 str
+        Names of the two clips in the legend.
     scale : float
         Metres per file unit.
+    units : str
+        Units of the plotted positions, for the axis labels.
+    size : tuple of 2 float
+        Figure size ``(w, h)`` in inches.
+    dpi : int
+        Figure resolution.
+    title : str, optional
+        Title of the axes.
+    view : tuple of 2 float
+        Camera ``(elev, azim)`` in degrees, as for
+        :func:`kinlab.plotting.setup_skeleton_axes`.
 
     Returns
     -------
@@ -276,6 +325,18 @@ def animate_two_clips(fk_a, fk_b, frames, labels=("before", "after"), scale=1.0,
     clock = ax.text2D(0.98, 0.97, "", transform=ax.transAxes, ha="right", va="top", fontsize=13)
 
     def step(i):
+        """Pose both skeletons and the clock for the ``i``-th shown frame.
+
+        Parameters
+        ----------
+        i : int
+            Index into ``frames``.
+
+        Returns
+        -------
+        list
+            Empty (the animation does not blit).
+        """
         k = frames[i]
         ghost.update(A[k])
         live.update(B[k])
@@ -298,18 +359,27 @@ def wash_overview(motion, wash_fn=None, reanimate_fn=None, start_yaw=None, start
 
     Parameters
     ----------
-    motion : Motion
+    motion : kinlab.mocap.Motion
+        The clip.
     wash_fn, reanimate_fn : callable, optional
         The wash and the root re-animation to use (the student's own in notebook 10), as
         for :func:`kinlab.heading.wash_report`.
-    start_yaw, start_xz
-        As for :func:`kinlab.heading.wash_report` (``start_xz`` in raw file units).
+    start_yaw : float, optional
+        New heading [rad] of the first frame, as for :func:`kinlab.heading.wash_report`
+        (default: a quarter turn left of the original).
+    start_xz : array_like, shape (2,)
+        New floor position of the first frame, in raw file units.
     scale : float, optional
         Metres per file unit (default :data:`kinlab.mocap.CMU_METRES_PER_UNIT`).
+    units : str
+        Units of the plotted positions, for the axis labels.
+    size : tuple of 2 float
+        Figure size ``(w, h)`` in inches.
 
     Returns
     -------
-    fig : matplotlib Figure
+    fig : matplotlib.figure.Figure
+        The two-panel pyplot figure.
     report : kinlab.heading.WashReport
         ``print(report)`` gives the numbers (turn, raw RY vs yaw, round-trip errors).
     """
