@@ -30,14 +30,26 @@ def slerp_paths_figure(q1, q2, t=0.5, panels=((True, "with the shortest-path fli
 
     Parameters
     ----------
-    q1, q2 : (4,) unit quaternions, as given (``q2`` may have ``q1 . q2 < 0``).
+    q1, q2 : array_like, shape (4,)
+        Unit quaternions ``[s, x, y, z]``, as given (``q2`` may have ``q1 . q2 < 0``).
     t : float
         The current t, drawn as big dots (and named in the legend).
-    panels : sequence of (shortest: bool, title: str)
+    panels : sequence of tuple of (bool, str)
+        ``(shortest, title)`` of each panel: whether to apply the shortest-path flip.
+    marker : array_like, shape (3,)
+        The point on the object whose paths are drawn (body coordinates).
+    size : tuple of 2 float
+        Figure size ``(w, h)`` in inches.
+    suptitle : str, optional
+        A title over the panels.
 
     Returns
     -------
-    fig, axes, artists
+    fig : matplotlib.figure.Figure
+        The pyplot figure, with one legend below the panels.
+    axes : list of mpl_toolkits.mplot3d.axes3d.Axes3D
+        One 3-D axes per panel.
+    artists : list of kinlab.plotting.InterpolationPathsArtist
         ``artists[k]`` is the :class:`~kinlab.plotting.InterpolationPathsArtist` of panel
         ``k`` (``dot``, ``flipped``, ``travel``, ``points``).
     """
@@ -62,13 +74,21 @@ def double_cover_figure(theta, q_path, R_path, size=(12.0, 4.4)):
 
     Parameters
     ----------
-    theta : (N,) radians
-    q_path : (N, 4) quaternions ``Rot(theta, z)``
-    R_path : (N, 3, 3) their matrices
+    theta : array_like, shape (N,)
+        Rotation angles (rad), drawn in degrees.
+    q_path : ndarray, shape (N, 4)
+        The quaternions ``Rot(theta, z)``, ``[s, x, y, z]``.
+    R_path : ndarray, shape (N, 3, 3)
+        Their matrices.
+    size : tuple of 2 float
+        Figure size ``(w, h)`` in inches.
 
     Returns
     -------
-    fig, ax
+    fig : matplotlib.figure.Figure
+        The pyplot figure.
+    ax : matplotlib.axes.Axes
+        Its axes.
     """
     use_style()
     fig, ax = plt.subplots(figsize=size)
@@ -97,14 +117,25 @@ def singular_values_figure(beta, curves: Mapping[str, np.ndarray], colors: Mappi
 
     Parameters
     ----------
-    beta : (N,) degrees
-    curves : mapping label -> (N,) smallest singular values
+    beta : array_like, shape (N,)
+        The middle Euler angle [deg] of each rotation.
+    curves : mapping of str to array_like, shape (N,)
+        The smallest singular value along the path, by legend label.
+    colors : mapping of str to color, optional
+        Colour per label (default: purple, blue, green, orange, vermillion in turn).
     lock : float or None
-        Where to mark the lock (a dashed vertical line).
+        Where to mark the lock [deg] (a dashed vertical line).
+    size : tuple of 2 float
+        Figure size ``(w, h)`` in inches.
+    title : str, optional
+        Title of the axes (default: a question about losing a direction).
 
     Returns
     -------
-    fig, ax
+    fig : matplotlib.figure.Figure
+        The pyplot figure.
+    ax : matplotlib.axes.Axes
+        Its axes.
     """
     use_style()
     fig, ax = plt.subplots(figsize=size)
@@ -127,16 +158,25 @@ def nlerp_slerp_profiles_figure(t, angles: Mapping, speeds: Mapping, styles: Map
 
     Parameters
     ----------
-    t : (N,)
-    angles, speeds : mapping (method, label) -> (N,)
-        Angle turned from key 1 (radians) and angular speed as a multiple of slerp's;
-        ``method`` picks the colour (:data:`~kinlab.plotting.METHOD_COLORS`), ``label``
-        (e.g. "90° rotation") the line style.
-    styles : mapping label -> line style, optional (default: solid, dashed, dotted, ...)
+    t : array_like, shape (N,)
+        The interpolation parameter.
+    angles, speeds : mapping of tuple of (str, str) to array_like, shape (N,)
+        By ``(method, label)``: angle turned from key 1 (radians, drawn in degrees) and
+        angular speed as a multiple of slerp's; ``method`` picks the colour
+        (:data:`~kinlab.plotting.METHOD_COLORS`), ``label`` (e.g. "90° rotation") the
+        line style.
+    styles : mapping of str to str, optional
+        Line style per label (default: solid, dashed, dotted, dash-dotted in the order
+        the labels first appear in ``angles``).
+    size : tuple of 2 float
+        Figure size ``(w, h)`` in inches.
 
     Returns
     -------
-    fig, (ax_angle, ax_speed)
+    fig : matplotlib.figure.Figure
+        The pyplot figure, with one legend below both panels.
+    axes : tuple of 2 matplotlib.axes.Axes
+        ``(ax_angle, ax_speed)``.
     """
     use_style()
     fig, (ax_a, ax_w) = plt.subplots(1, 2, figsize=size)
@@ -159,17 +199,31 @@ def keyed_paths_figure(t, paths_R: Mapping, keys_R, speeds: Mapping, colors: Map
 
     Parameters
     ----------
-    t : (N,)
-    paths_R : mapping name -> (N, 3, 3) rotation matrices
-    keys_R : (K, 3, 3) the keys, drawn as numbered grey points (black is squad's colour)
-    speeds : mapping name -> (N,) angular speed, rad per unit t
-    colors, styles : mapping name -> colour / line style
-    key_times : (K,), optional
+    t : array_like, shape (N,)
+        The interpolation parameter.
+    paths_R : mapping of str to array_like, shape (N, 3, 3)
+        Rotation matrices along each method's path, by method name.
+    keys_R : array_like, shape (K, 3, 3)
+        The keys, drawn as numbered grey points (black is squad's colour).
+    speeds : mapping of str to array_like, shape (N,)
+        Angular speed of each method, rad per unit t (drawn in degrees).
+    colors : mapping of str to color
+        Colour per method name.
+    styles : mapping of str to str, optional
+        Line style per method name (default solid).
+    key_times : array_like, shape (K,), optional
         Dotted vertical lines in the speed plot.
+    marker : array_like, shape (3,)
+        The point on the object whose path is drawn (body coordinates; default the nose, +x).
+    size : tuple of 2 float
+        Figure size ``(w, h)`` in inches.
 
     Returns
     -------
-    fig, (ax3d, ax_speed)
+    fig : matplotlib.figure.Figure
+        The pyplot figure.
+    axes : tuple of (mpl_toolkits.mplot3d.axes3d.Axes3D, matplotlib.axes.Axes)
+        ``(ax3d, ax_speed)``.
     """
     use_style()
     styles = styles or {}
@@ -196,13 +250,21 @@ def angular_velocity_figure(t, omegas: Mapping, key_times=None, size=(13.0, 4.8)
 
     Parameters
     ----------
-    t : (N,)
-    omegas : mapping name -> (N, 3) angular velocity, rad per unit t (shown in deg)
-    key_times : (K,), optional
+    t : array_like, shape (N,)
+        The interpolation parameter.
+    omegas : mapping of str to array_like, shape (N, 3)
+        World angular velocity of each method, rad per unit t (shown in deg).
+    key_times : array_like, shape (K,), optional
+        Dotted vertical lines at the keys.
+    size : tuple of 2 float
+        Figure size ``(w, h)`` in inches.
 
     Returns
     -------
-    fig, axes
+    fig : matplotlib.figure.Figure
+        The pyplot figure.
+    axes : ndarray of matplotlib.axes.Axes, shape (M,)
+        One panel per method (shared y axis).
     """
     use_style()
     fig, axes = plt.subplots(1, len(omegas), figsize=size, sharey=True, squeeze=False)
