@@ -28,19 +28,24 @@ __all__ = ["BlitRecorder", "apng_bytes", "record_apng"]
 class BlitRecorder:
     """Grab frames of a figure whose only changing parts are ``dynamic`` artists.
 
+    Usage: change the dynamic artists, call :meth:`frame` (a PIL image), :meth:`png` (bytes,
+    what a widget shows) or :meth:`draw` (the canvas only), repeat. Widgets, animated PNGs
+    and the slerp and arm explorers all draw this way.
+
     Parameters
     ----------
     figure : matplotlib.figure.Figure
         Drawn with Agg (e.g. :func:`kinlab.plotting.widget_figure`, or ``Figure`` with a
         ``FigureCanvasAgg``). Its layout is computed once, on the first frame, and then
         frozen so that the saved background stays valid.
-    dynamic : sequence of matplotlib artists
+    dynamic : sequence of matplotlib.artist.Artist
         Everything that moves or changes between frames (lines, patches, texts, 3-D
         collections, titles). Everything else is background.
 
-    Usage: change the dynamic artists, call :meth:`frame` (a PIL image), :meth:`png` (bytes,
-    what a widget shows) or :meth:`draw` (the canvas only), repeat. Widgets, animated PNGs
-    and the slerp and arm explorers all draw this way.
+    Notes
+    -----
+    The background is captured on the first :meth:`draw` (the dynamic artists hidden
+    while it is drawn); artists that are invisible at a frame are skipped.
     """
 
     def __init__(self, figure, dynamic: Sequence):
@@ -76,14 +81,31 @@ class BlitRecorder:
                 self.figure.draw_artist(a)
 
     def frame(self):
-        """The figure as it is now, as a PIL RGB image (background restored, dynamic artists drawn)."""
+        """The figure as it is now, as a PIL RGB image (background restored, dynamic artists drawn).
+
+        Returns
+        -------
+        PIL.Image.Image
+            An RGB image of the canvas's physical size in pixels.
+        """
         self.draw()
         canvas = self.figure.canvas
         w, h = canvas.get_width_height(physical=True)
         return Image.frombuffer("RGBA", (w, h), bytes(canvas.buffer_rgba()), "raw", "RGBA", 0, 1).convert("RGB")
 
     def png(self, compress_level=1) -> bytes:
-        """The figure as it is now, as PNG bytes (a fast zlib level: what a widget shows)."""
+        """The figure as it is now, as PNG bytes (a fast zlib level: what a widget shows).
+
+        Parameters
+        ----------
+        compress_level : int
+            zlib compression level passed to PIL, 0 (none) to 9 (smallest, slowest).
+
+        Returns
+        -------
+        bytes
+            The PNG file.
+        """
         buf = io.BytesIO()
         self.frame().save(buf, format="png", compress_level=compress_level)
         return buf.getvalue()
@@ -96,6 +118,7 @@ def apng_bytes(frames: Sequence, duration: Union[float, Sequence[float]] = 100, 
     Parameters
     ----------
     frames : sequence of PIL.Image.Image
+        The frames, all of one size.
     duration : float or sequence of float
         Milliseconds per frame, one number or one per frame (hold a frame longer by
         giving it a longer duration rather than repeating it).
@@ -111,6 +134,11 @@ def apng_bytes(frames: Sequence, duration: Union[float, Sequence[float]] = 100, 
     -------
     bytes
         The APNG file.
+
+    Raises
+    ------
+    ValueError
+        If ``frames`` is empty.
     """
     frames = list(frames)
     if not frames:
@@ -135,6 +163,32 @@ def record_apng(figure, set_frame, n_frames, dynamic, duration=100, colors=256) 
     figure, ``set_frame(f)`` then a frame, for ``f = 0 .. n_frames - 1``, encoded by
     :func:`apng_bytes` (``duration`` milliseconds per frame, a shared palette of
     ``colors``).
+
+    Parameters
+    ----------
+    figure : matplotlib.figure.Figure
+        A figure drawn with Agg (see :class:`BlitRecorder`).
+    set_frame : callable
+        ``set_frame(f)`` updates the dynamic artists for frame ``f``; its return value is
+        ignored.
+    n_frames : int
+        Number of frames.
+    dynamic : sequence of matplotlib.artist.Artist
+        The artists ``set_frame`` changes (everything else is drawn once).
+    duration : float or sequence of float
+        Milliseconds per frame, one number or one per frame.
+    colors : int
+        Size of the shared palette.
+
+    Returns
+    -------
+    bytes
+        The APNG file (it loops forever).
+
+    Raises
+    ------
+    ValueError
+        If ``n_frames`` is 0 (no frames to encode).
     """
     rec = BlitRecorder(figure, dynamic)
     frames = []
