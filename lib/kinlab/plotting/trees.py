@@ -20,11 +20,35 @@ NODE_STYLES = {
 
 
 def tree_layout(root: str, children: Mapping[str, Sequence[str]]):
-    """Positions ``{node: (x, depth)}``: leaves one unit apart, parents centred over children."""
+    """Positions ``{node: (x, depth)}``: leaves one unit apart, parents centred over children.
+
+    Parameters
+    ----------
+    root : str
+        The root node.
+    children : mapping of str to sequence of str
+        The children of each node, in drawing order (left to right); leaves may be
+        missing from it.
+
+    Returns
+    -------
+    dict of str to tuple of (float, int)
+        ``(x, depth)`` of every node reachable from ``root``: leaves at ``x = 0, 1, 2, ...``
+        in depth-first order, the root at depth 0.
+    """
     pos = {}
     next_x = [0.0]
 
     def place(n, d):
+        """Place node ``n`` at depth ``d`` after its subtree (post-order), into ``pos``.
+
+        Parameters
+        ----------
+        n : str
+            The node.
+        d : int
+            Its depth.
+        """
         kids = list(children.get(n, ()))
         if not kids:
             pos[n] = (next_x[0], d)
@@ -45,12 +69,29 @@ def draw_tree(ax, root: str, children: Mapping[str, Sequence[str]], labels: Opti
 
     Parameters
     ----------
-    ax : matplotlib Axes
+    ax : matplotlib.axes.Axes
+        The axes to draw into (its axis is turned off and its limits fit the tree).
     root : str
-    children : mapping node -> list of child nodes
-    labels : mapping node -> text (defaults to the node name)
-    kinds : mapping node -> "transform", "primitive", "joint" or None (box style)
-    edge_labels : mapping child -> text written on the edge from its parent
+        The root node.
+    children : mapping of str to sequence of str
+        The children of each node, left to right.
+    labels : mapping of str to str, optional
+        Text of each node's box (defaults to the node name).
+    kinds : mapping of str to str, optional
+        Box style of each node: ``"transform"``, ``"primitive"``, ``"joint"`` or ``None``
+        (see :data:`NODE_STYLES`).
+    fontsize : float
+        Font size of the node labels (edge labels are 2 pt smaller).
+    edge_labels : mapping of str to str, optional
+        Text written on the edge from each child's parent, by child.
+    x_gap, y_gap : float
+        Horizontal distance between neighbouring leaves, vertical distance between levels.
+
+    Returns
+    -------
+    dict of str to tuple of (float, float)
+        ``{node: (x, y)}``, the positions of the boxes in data coordinates (``y = -depth
+        * y_gap``).
     """
     pos = tree_layout(root, children)
     labels = labels or {}
@@ -83,10 +124,11 @@ def draw_hierarchy(ax, node, labels: Optional[Mapping[str, str]] = None, legend:
 
     Parameters
     ----------
-    ax : matplotlib Axes
+    ax : matplotlib.axes.Axes
+        The axes to draw into.
     node : kinlab.hierarchy.Node
         The root of the tree.
-    labels : mapping node name -> text, optional
+    labels : mapping of str to str, optional
         Labels that replace the nodes' own.
     legend : bool
         Explain the two box styles in a legend (lower left).
@@ -95,7 +137,7 @@ def draw_hierarchy(ax, node, labels: Optional[Mapping[str, str]] = None, legend:
 
     Returns
     -------
-    dict
+    dict of str to tuple of (float, float)
         ``{node name: (x, y)}``, the positions of the boxes in data coordinates.
     """
     lab = {n.name: (n.label or n.name) for n, _ in node.walk()}
