@@ -17,17 +17,28 @@ def plot_distance_matrix(ax, D, title="Distance matrix", label="distance", candi
 
     Parameters
     ----------
-    D : array_like (Na, Nb)
+    ax : matplotlib.axes.Axes
+        The axes to draw into (its colour bar is added to ``ax.figure``).
+    D : array_like, shape (Na, Nb)
+        Distances from each frame of clip a (rows) to each frame of clip b (columns).
     title : str
+        Title of the axes.
     label : str
         The colour bar's label: say exactly what the numbers are, with units
         (``"sum of squared angles [rad²]"``, ``"[m²]"``, ...).
-    candidates : TransitionCandidates, optional
+    candidates : kinlab.metrics.TransitionCandidates, optional
         The best ``max_marks`` of them ringed (a white ring inside a black one: visible on
         any colour), the best one marked with a large white star.
     fps : float, optional
         Label the axes in seconds instead of frames.
+    a_name, b_name : str
+        Names of the two clips, for the y (rows) and x (columns) axis labels.
+    cmap : str or matplotlib.colors.Colormap
+        Colour map of the heat map.
+    max_marks : int
+        At most this many candidates are ringed.
     colorbar : {"right", "below"} or False
+        Where the colour bar goes; ``False`` draws none.
     equal : bool
         The same scale on both axes (with ``fps``: one second is as long across as down),
         so that a 4 s by 1 s matrix is drawn four times as tall as it is wide.
@@ -38,6 +49,7 @@ def plot_distance_matrix(ax, D, title="Distance matrix", label="distance", candi
     Returns
     -------
     matplotlib.image.AxesImage
+        The heat map.
     """
     D = np.asarray(D, dtype=float)
     f = 1.0 / fps if fps else 1.0
@@ -74,6 +86,24 @@ def plot_contacts(ax, contacts, fps=120.0, labels=("left foot", "right foot"), t
 
     Left blue, right vermillion (the sides' colours of the stick figures); the bars are
     labelled on the y axis, so no legend is needed.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        The axes to draw into.
+    contacts : array_like of bool, shape (F, K)
+        Whether each of ``K`` feet is down at each frame (bar ``k`` from ``y = k`` up).
+    fps : float
+        Frames per second: frame ``f`` covers ``[f / fps, (f + 1) / fps)``.
+    labels : sequence of str
+        One y-tick label per foot.
+    title : str
+        Title of the axes.
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+        ``ax``.
     """
     c = np.asarray(contacts, dtype=bool)
     t = np.arange(c.shape[0] + 1) / fps
