@@ -20,8 +20,31 @@ __all__ = ["draw_angle_arc_3d", "turned_frame_figure"]
 
 
 def draw_angle_arc_3d(ax, angle, radius=0.45, label=None, color=COLORS["black"], fontsize=14):
-    """An arc in the x-y plane from the x axis to the angle ``angle`` (radians) about +z,
-    with an arrow head at its end and ``label`` beside its middle. Returns the line."""
+    """An arc in the x-y plane from the x axis to the angle ``angle`` (radians) about +z.
+
+    The arc has an arrow head at its end (its last segment drawn thicker) and ``label``
+    beside its middle, at 1.35 times the radius.
+
+    Parameters
+    ----------
+    ax : mpl_toolkits.mplot3d.axes3d.Axes3D
+        The 3-D axes to draw into.
+    angle : float
+        The angle (rad), counter-clockwise seen from +z.
+    radius : float
+        Radius of the arc.
+    label : str, optional
+        Text beside the arc's middle.
+    color : color
+        Colour of the arc and the label.
+    fontsize : float
+        Font size of the label.
+
+    Returns
+    -------
+    mpl_toolkits.mplot3d.art3d.Line3D
+        The arc (without the arrow head).
+    """
     a = np.linspace(0.0, angle, 40)
     (line,) = ax.plot(radius * np.cos(a), radius * np.sin(a), np.zeros_like(a), color=color, lw=2.0)
     tip, before = a[-1], a[-4]
@@ -41,11 +64,22 @@ def turned_frame_figure(angle_deg=30.0, size=(12.0, 5.4)):
     seen from the tip of z (z and z' point at the viewer, drawn as a dot in a circle),
     where the angle between x and x' and between y and y' is plain and labelled.
 
+    Parameters
+    ----------
+    angle_deg : float
+        The turn about z, in **degrees**.
+    size : tuple of 2 float
+        Figure size ``(w, h)`` in inches.
+
     Returns
     -------
-    fig, (ax3d, ax_top), R
-        ``R`` is the 3x3 rotation drawn (``transforms.rotation_z``), so that a cell can
-        print what the figure shows.
+    fig : matplotlib.figure.Figure
+        The pyplot figure.
+    axes : tuple of (mpl_toolkits.mplot3d.axes3d.Axes3D, matplotlib.axes.Axes)
+        ``(ax3d, ax_top)``: the 3-D view and the view down z.
+    R : ndarray, shape (3, 3)
+        The rotation drawn (``transforms.rotation_z``), so that a cell can print what
+        the figure shows.
     """
     a = np.deg2rad(angle_deg)
     R = _T.rotation_z(a)
