@@ -36,13 +36,14 @@ def check_last(a, shape, name):
     return a
 
 
-def blockwise(kernel, arrays, cores, out_core, block=BLOCK):
+def blockwise(kernel, arrays, cores, out_core, block=BLOCK, into=False):
     """Evaluate ``kernel`` over the broadcast leading dimensions of ``arrays``.
 
     Parameters
     ----------
     kernel : callable
-        ``kernel(*flat) -> (n, *out_core)`` for inputs of shape ``(n, *core_i)``.
+        ``kernel(*flat) -> (n, *out_core)`` for inputs of shape ``(n, *core_i)``; with
+        ``into=True``, ``kernel(*flat, out=o)`` writes its result into ``o`` instead.
     arrays : sequence of ndarray
         The inputs, each of shape ``(..., *core_i)``.
     cores : sequence of tuple
@@ -51,6 +52,10 @@ def blockwise(kernel, arrays, cores, out_core, block=BLOCK):
         The trailing shape of the result.
     block : int
         Block length for large inputs.
+    into : bool
+        Hand the kernel each block's slice of the result, ``o`` of shape
+        ``(m, *out_core)`` (C-contiguous, ``m <= block``), to fill: no copy of a returned
+        block, no temporary result array.
 
     Returns
     -------
@@ -64,10 +69,13 @@ def blockwise(kernel, arrays, cores, out_core, block=BLOCK):
     for a, c in zip(arrays, cores):
         b = np.broadcast_to(a, lead + tuple(c)).reshape((n,) + tuple(c))
         flat.append(np.ascontiguousarray(b))
-    if n <= block:
+    if n <= block and not into:
         out = kernel(*flat)
         return out.reshape(lead + tuple(out_core))
     out = np.empty((n,) + tuple(out_core))
     for i in range(0, n, block):
-        out[i:i + block] = kernel(*(f[i:i + block] for f in flat))
+        if into:
+            kernel(*(f[i:i + block] for f in flat), out=out[i:i + block])
+        else:
+            out[i:i + block] = kernel(*(f[i:i + block] for f in flat))
     return out.reshape(lead + tuple(out_core))

@@ -483,28 +483,47 @@ class _NotUnit(Exception):
     """Raised inside a block; the caller reports on the whole input."""
 
 
+# The fast kernel below evaluates the same entries as matrix_from_quaternion_textbook
+# (the printed 3 x 3 formula), scaled by 2 / |q|^2 so that round-off in |q| never
+# makes R non-orthonormal. Its products are laid out as rows (one contiguous row of the
+# block per product), and one small matrix product combines them into the nine entries
+# and writes every (3, 3) matrix contiguously: no strided column writes.
+#
+# Rows of the product table P (each times f = 2 / |q|^2, except the row of ones):
+#   0: 1   1: x x   2: y y   3: z z   4: x y   5: y z   6: x z   7: s x   8: s y   9: s z
+# so that R.ravel() = P.T @ _MAT_TERMS, e.g. R[0, 0] = 1 - (y y + z z) f, R[0, 1] = (x y - s z) f.
+_MAT_TERMS = np.zeros((10, 9))
+for _entry, _terms in enumerate([((0, 1), (2, -1), (3, -1)), ((4, 1), (9, -1)), ((6, 1), (8, 1)),
+                                 ((4, 1), (9, 1)), ((0, 1), (1, -1), (3, -1)), ((5, 1), (7, -1)),
+                                 ((6, 1), (8, -1)), ((5, 1), (7, 1)), ((0, 1), (1, -1), (2, -1))]):
+    for _row, _sign in _terms:
+        _MAT_TERMS[_row, _entry] = _sign
+del _entry, _terms, _row, _sign
+_MAT_TERMS.setflags(write=False)
+
+
 def _mat_kernel_factory(check):
-    def kernel(q):
-        s, x, y, z = q[:, 0], q[:, 1], q[:, 2], q[:, 3]
-        n2 = s * s + x * x + y * y + z * z
-        if check and not np.all(np.abs(n2 - 1.0) <= 2 * _Q.UNIT_TOLERANCE):
+    # Accept |q|^2 within [lo, hi] on the fly; anything else (NaN included, as min and max
+    # propagate it) goes to _Q.check_unit through _NotUnit for the message.
+    lo, hi = 1.0 - 2 * _Q.UNIT_TOLERANCE, 1.0 + 2 * _Q.UNIT_TOLERANCE
+
+    def kernel(q, out):
+        m = len(q)
+        qt = np.empty((4, m))
+        np.copyto(qt, q.T)                       # s, x, y, z as contiguous rows
+        s, v = qt[0], qt[1:]
+        f = np.einsum("ij,ij->j", qt, qt)        # |q|^2
+        if check and m and not (f.min() >= lo and f.max() <= hi):
             raise _NotUnit
-        f = 2.0 / n2
-        xf, yf, zf = x * f, y * f, z * f
-        sx, sy, sz = s * xf, s * yf, s * zf
-        xx, xy, xz = x * xf, x * yf, x * zf
-        yy, yz, zz = y * yf, y * zf, z * zf
-        out = np.empty((len(s), 9))
-        out[:, 0] = 1.0 - (yy + zz)
-        out[:, 1] = xy - sz
-        out[:, 2] = xz + sy
-        out[:, 3] = xy + sz
-        out[:, 4] = 1.0 - (xx + zz)
-        out[:, 5] = yz - sx
-        out[:, 6] = xz - sy
-        out[:, 7] = yz + sx
-        out[:, 8] = 1.0 - (xx + yy)
-        return out.reshape(-1, 3, 3)
+        np.divide(2.0, f, out=f)
+        vf = v * f                               # x f, y f, z f
+        P = np.empty((10, m))
+        P[0] = 1.0
+        np.multiply(v, vf, out=P[1:4])           # x x f, y y f, z z f
+        np.multiply(v[:2], vf[1:], out=P[4:6])   # x y f, y z f
+        np.multiply(v[0], vf[2], out=P[6])       # x z f
+        np.multiply(s, vf, out=P[7:10])          # s x f, s y f, s z f
+        np.matmul(P.T, _MAT_TERMS, out=out.reshape(m, 9))
     return kernel
 
 
@@ -535,11 +554,11 @@ def matrix_from_quaternion(q, normalize=False):
     if normalize:
         q = _Q.normalize(q)
     try:
-        return blockwise(_mat_kernel_factory(not normalize), [q], [(4,)], (3, 3))
+        return blockwise(_mat_kernel_factory(not normalize), [q], [(4,)], (3, 3), into=True)
     except _NotUnit:
         _Q.check_unit(q)  # raises with the worst norm over the whole input
         # both tests agree except within round-off of the tolerance: accept
-        return blockwise(_mat_kernel_factory(False), [q], [(4,)], (3, 3))
+        return blockwise(_mat_kernel_factory(False), [q], [(4,)], (3, 3), into=True)
 
 
 def _quat_from_matrix_kernel(R):
