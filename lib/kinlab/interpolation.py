@@ -115,6 +115,9 @@ def nlerp(q1, q2, t, shortest=True):
 
 
 def _slerp_kernel_factory(shortest):
+    # The textbook formula, as printed, is slerp_naive below; this kernel computes the same
+    # interpolant (tests/test_textbook_forms.py compares them where the printed one is
+    # accurate) with guards for the edges: flip, atan2 angle, sinc weights.
     def kernel(q1, q2, t):
         d = np.einsum("ij,ij->i", q1, q2)
         if shortest:

@@ -41,6 +41,7 @@ __all__ = [
     "UNIT_TOLERANCE",
     "identity",
     "multiply",
+    "multiply_textbook",
     "conjugate",
     "norm",
     "normalize",
@@ -78,8 +79,10 @@ def identity(shape=()):
 def _mul_kernel(p, q):
     # Cayley-Dickson form: q = a + b j with complex a = s + x i, b = y + z i; then
     # (a1 + b1 j)(a2 + b2 j) = (a1 a2 - b1 conj(b2)) + (a1 b2 + b1 conj(a2)) j.
-    # Four complex products instead of sixteen real ones; the result is identical to
-    # [s1 s2 - v1.v2, s1 v2 + s2 v1 + v1 x v2] (tests check it against SciPy).
+    # Four complex products instead of sixteen real ones; the result equals, to round-off,
+    # the textbook [s1 s2 - v1.v2, s1 v2 + s2 v1 + v1 x v2] of multiply_textbook below
+    # (tests/test_textbook_forms.py checks the two against each other; tests/test_quaternions.py
+    # checks multiply against SciPy).
     pc = p.view(np.complex128)
     qc = q.view(np.complex128)
     a1, b1 = pc[:, 0], pc[:, 1]
@@ -99,6 +102,10 @@ def multiply(p, q):
     Not commutative (:math:`pq - qp = [0, 2\,v_1\times v_2]`), associative. For unit
     quaternions, ``multiply(q2, q1)`` is the rotation ``q1`` followed by ``q2``.
 
+    Computed in a fused complex form (two complex numbers per quaternion) for speed;
+    :func:`multiply_textbook` is the formula above line by line, and gives the same
+    result to round-off.
+
     Parameters
     ----------
     p, q : array_like, shape (..., 4)
@@ -109,6 +116,32 @@ def multiply(p, q):
     ndarray, shape (..., 4)
     """
     return blockwise(_mul_kernel, [_q(p, "p"), _q(q, "q")], [(4,), (4,)], (4,))
+
+
+def multiply_textbook(p, q):
+    r"""Hamilton product :math:`pq` written as the textbook formula, one line per part.
+
+    .. math:: [s_1, v_1]\,[s_2, v_2] = [s_1 s_2 - v_1\cdot v_2,\;
+              s_1 v_2 + s_2 v_1 + v_1 \times v_2]
+
+    The reference for :func:`multiply`, which computes the same product (to round-off)
+    in a faster, less readable form.
+
+    Parameters
+    ----------
+    p, q : array_like, shape (..., 4)
+        Any quaternions (not necessarily unit); leading dimensions broadcast.
+
+    Returns
+    -------
+    ndarray, shape (..., 4)
+    """
+    p, q = np.broadcast_arrays(_q(p, "p"), _q(q, "q"))
+    s1, v1 = p[..., 0], p[..., 1:]
+    s2, v2 = q[..., 0], q[..., 1:]
+    s = s1 * s2 - np.einsum("...i,...i->...", v1, v2)                    # s1 s2 - v1 . v2
+    v = s1[..., None] * v2 + s2[..., None] * v1 + np.cross(v1, v2)     # s1 v2 + s2 v1 + v1 x v2
+    return np.concatenate([s[..., None], v], axis=-1)
 
 
 def conjugate(q):

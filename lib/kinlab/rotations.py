@@ -75,6 +75,7 @@ __all__ = [
     "matrix_from_axis_angle",
     "axis_angle_from_matrix",
     "matrix_from_quaternion",
+    "matrix_from_quaternion_textbook",
     "quaternion_from_matrix",
     "quaternion_from_axis_angle",
     "axis_angle_from_quaternion",
@@ -549,6 +550,12 @@ def matrix_from_quaternion(q, normalize=False):
     Returns
     -------
     ndarray, shape (..., 3, 3)
+
+    Notes
+    -----
+    The entries are computed by a fast kernel (products as rows, combined by one small
+    matrix product); :func:`matrix_from_quaternion_textbook` is the printed formula line
+    by line, and gives the same matrices to round-off for ``|q| = 1``.
     """
     q = check_last(as_float(q), (4,), "q")
     if normalize:
@@ -559,6 +566,37 @@ def matrix_from_quaternion(q, normalize=False):
         _Q.check_unit(q)  # raises with the worst norm over the whole input
         # both tests agree except within round-off of the tolerance: accept
         return blockwise(_mat_kernel_factory(False), [q], [(4,)], (3, 3), into=True)
+
+
+def matrix_from_quaternion_textbook(q, normalize=False):
+    r"""Rotation matrices of unit quaternions ``q = [s, a, b, c]``, the formula as printed.
+
+    .. math:: R = \begin{bmatrix}
+        1-2b^2-2c^2 & 2ab-2sc & 2ac+2sb\\
+        2ab+2sc & 1-2a^2-2c^2 & 2bc-2sa\\
+        2ac-2sb & 2bc+2sa & 1-2a^2-2b^2\end{bmatrix}
+
+    The reference for :func:`matrix_from_quaternion`, which computes the same matrices
+    faster. The formula holds for ``|q| = 1`` only: inside
+    :data:`kinlab.quaternions.UNIT_TOLERANCE` it is off by about ``| |q|^2 - 1 |`` (the
+    fast kernel divides by ``|q|^2`` instead).
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        Unit quaternions (``ValueError`` otherwise, unless ``normalize=True``).
+    normalize : bool
+        Accept any non-zero quaternion (the rotation of ``q / |q|``).
+
+    Returns
+    -------
+    ndarray, shape (..., 3, 3)
+    """
+    s, a, b, c = np.moveaxis(_Q.as_rotation(q, normalize), -1, 0)
+    R = np.array([[1 - 2*b**2 - 2*c**2, 2*a*b - 2*s*c, 2*a*c + 2*s*b],
+                  [2*a*b + 2*s*c, 1 - 2*a**2 - 2*c**2, 2*b*c - 2*s*a],
+                  [2*a*c - 2*s*b, 2*b*c + 2*s*a, 1 - 2*a**2 - 2*b**2]])
+    return np.moveaxis(R, (0, 1), (-2, -1))
 
 
 def _quat_from_matrix_kernel(R):

@@ -88,6 +88,9 @@ def _sincos(angles, degrees):
     exact to round-off for every angle (at :math:`a = \pm\pi`, :math:`t \approx 10^{16}`
     and the formulas give 0 and -1). NumPy's float64 ``sin`` and ``cos`` are scalar libm
     calls on many CPUs, so this halves the largest cost of clip-wide FK.
+
+    :func:`_sincos_textbook` is the plain ``sin a, cos a`` it stands for; the tests check
+    that the two agree to round-off.
     """
     t = np.multiply(angles, (np.pi / 360.0) if degrees else 0.5)
     np.tan(t, out=t)
@@ -96,8 +99,14 @@ def _sincos(angles, degrees):
     c += 1.0
     t /= c                    # sin a = 2t / (1 + t^2)
     np.divide(2.0, c, out=c)
-    c -= 1.0                  # cos a = 2 / (1 + t^2) - 1
+    c -= 1.0                  # cos a = 2 / (1 + t^2) - 1 = (1 - t^2) / (1 + t^2)
     return t, c
+
+
+def _sincos_textbook(angles, degrees):
+    """``sin a, cos a``, plainly: the reference for :func:`_sincos`."""
+    a = np.deg2rad(angles) if degrees else np.asarray(angles, dtype=np.float64)
+    return np.sin(a), np.cos(a)
 
 
 def _check_motion(skeleton: Skeleton, motion: Motion):
