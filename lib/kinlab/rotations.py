@@ -492,7 +492,8 @@ class _NotUnit(Exception):
 #
 # Rows of the product table P (each times f = 2 / |q|^2, except the row of ones):
 #   0: 1   1: x x   2: y y   3: z z   4: x y   5: y z   6: x z   7: s x   8: s y   9: s z
-# so that R.ravel() = P.T @ _MAT_TERMS, e.g. R[0, 0] = 1 - (y y + z z) f, R[0, 1] = (x y - s z) f.
+# so that each matrix, ravelled, is its column of P times _MAT_TERMS (P.T @ _MAT_TERMS for the
+# block), e.g. R[0, 0] = 1 - (y y + z z) f, R[0, 1] = (x y - s z) f.
 _MAT_TERMS = np.zeros((10, 9))
 for _entry, _terms in enumerate([((0, 1), (2, -1), (3, -1)), ((4, 1), (9, -1)), ((6, 1), (8, 1)),
                                  ((4, 1), (9, 1)), ((0, 1), (1, -1), (3, -1)), ((5, 1), (7, -1)),
@@ -507,23 +508,27 @@ def _mat_kernel_factory(check):
     # Accept |q|^2 within [lo, hi] on the fly; anything else (NaN included, as min and max
     # propagate it) goes to _Q.check_unit through _NotUnit for the message.
     lo, hi = 1.0 - 2 * _Q.UNIT_TOLERANCE, 1.0 + 2 * _Q.UNIT_TOLERANCE
+    scratch = {}   # this call's work arrays, reused block after block (one factory per call)
 
     def kernel(q, out):
         m = len(q)
-        qt = np.empty((4, m))
+        if scratch.get("m") != m:
+            scratch.update(m=m, qt=np.empty((4, m)), n2=np.empty(m), P=np.empty((10, m)))
+            scratch["P"][0] = 1.0
+        qt, n2, P = scratch["qt"], scratch["n2"], scratch["P"]
         np.copyto(qt, q.T)                       # s, x, y, z as contiguous rows
         s, v = qt[0], qt[1:]
-        f = np.einsum("ij,ij->j", qt, qt)        # |q|^2
-        if check and m and not (f.min() >= lo and f.max() <= hi):
+        np.multiply(v, v, out=P[1:4])            # x x, y y, z z
+        np.multiply(s, s, out=n2)
+        n2 += P[1]
+        n2 += P[2]
+        n2 += P[3]                               # |q|^2
+        if check and m and not (n2.min() >= lo and n2.max() <= hi):
             raise _NotUnit
-        np.divide(2.0, f, out=f)
-        vf = v * f                               # x f, y f, z f
-        P = np.empty((10, m))
-        P[0] = 1.0
-        np.multiply(v, vf, out=P[1:4])           # x x f, y y f, z z f
-        np.multiply(v[:2], vf[1:], out=P[4:6])   # x y f, y z f
-        np.multiply(v[0], vf[2], out=P[6])       # x z f
-        np.multiply(s, vf, out=P[7:10])          # s x f, s y f, s z f
+        np.multiply(v[:2], v[1:], out=P[4:6])    # x y, y z
+        np.multiply(v[0], v[2], out=P[6])        # x z
+        np.multiply(s, v, out=P[7:10])           # s x, s y, s z
+        P[1:] *= np.divide(2.0, n2, out=n2)      # every product times f = 2 / |q|^2
         np.matmul(P.T, _MAT_TERMS, out=out.reshape(m, 9))
     return kernel
 
