@@ -40,7 +40,7 @@ def cases():
         Bench("matrix_from_euler 'ZXZ'", lambda: R.matrix_from_euler(ang, "ZXZ"), ("speedup", 1.0),
               baseline=lambda: Rotation.from_euler("ZXZ", ang).as_matrix(),
               baseline_name="SciPy from_euler().as_matrix()", per=N, unit="ns"),
-        Bench("matrix_from_quaternion", lambda: R.matrix_from_quaternion(p), ("speedup", 1.0),
+        Bench("matrix_from_quaternion", lambda: R.matrix_from_quaternion(p), ("speedup", 2.0),
               baseline=lambda: Rotation.from_quat(Q.to_scipy(p)).as_matrix(),
               baseline_name="SciPy from_quat().as_matrix()", per=N, unit="ns"),
     ]
