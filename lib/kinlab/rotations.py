@@ -75,6 +75,7 @@ __all__ = [
     "matrix_from_axis_angle",
     "axis_angle_from_matrix",
     "matrix_from_quaternion",
+    "matrix_from_quaternion_textbook",
     "quaternion_from_matrix",
     "quaternion_from_axis_angle",
     "axis_angle_from_quaternion",
@@ -483,28 +484,52 @@ class _NotUnit(Exception):
     """Raised inside a block; the caller reports on the whole input."""
 
 
+# The fast kernel below evaluates the same entries as matrix_from_quaternion_textbook
+# (the printed 3 x 3 formula), scaled by 2 / |q|^2 so that round-off in |q| never
+# makes R non-orthonormal. Its products are laid out as rows (one contiguous row of the
+# block per product), and one small matrix product combines them into the nine entries
+# and writes every (3, 3) matrix contiguously: no strided column writes.
+#
+# Rows of the product table P (each times f = 2 / |q|^2, except the row of ones):
+#   0: 1   1: x x   2: y y   3: z z   4: x y   5: y z   6: x z   7: s x   8: s y   9: s z
+# so that each matrix, ravelled, is its column of P times _MAT_TERMS (P.T @ _MAT_TERMS for the
+# block), e.g. R[0, 0] = 1 - (y y + z z) f, R[0, 1] = (x y - s z) f.
+_MAT_TERMS = np.zeros((10, 9))
+for _entry, _terms in enumerate([((0, 1), (2, -1), (3, -1)), ((4, 1), (9, -1)), ((6, 1), (8, 1)),
+                                 ((4, 1), (9, 1)), ((0, 1), (1, -1), (3, -1)), ((5, 1), (7, -1)),
+                                 ((6, 1), (8, -1)), ((5, 1), (7, 1)), ((0, 1), (1, -1), (2, -1))]):
+    for _row, _sign in _terms:
+        _MAT_TERMS[_row, _entry] = _sign
+del _entry, _terms, _row, _sign
+_MAT_TERMS.setflags(write=False)
+
+
 def _mat_kernel_factory(check):
-    def kernel(q):
-        s, x, y, z = q[:, 0], q[:, 1], q[:, 2], q[:, 3]
-        n2 = s * s + x * x + y * y + z * z
-        if check and not np.all(np.abs(n2 - 1.0) <= 2 * _Q.UNIT_TOLERANCE):
+    # Accept |q|^2 within [lo, hi] on the fly; anything else (NaN included, as min and max
+    # propagate it) goes to _Q.check_unit through _NotUnit for the message.
+    lo, hi = 1.0 - 2 * _Q.UNIT_TOLERANCE, 1.0 + 2 * _Q.UNIT_TOLERANCE
+    scratch = {}   # this call's work arrays, reused block after block (one factory per call)
+
+    def kernel(q, out):
+        m = len(q)
+        if scratch.get("m") != m:
+            scratch.update(m=m, qt=np.empty((4, m)), n2=np.empty(m), P=np.empty((10, m)))
+            scratch["P"][0] = 1.0
+        qt, n2, P = scratch["qt"], scratch["n2"], scratch["P"]
+        np.copyto(qt, q.T)                       # s, x, y, z as contiguous rows
+        s, v = qt[0], qt[1:]
+        np.multiply(v, v, out=P[1:4])            # x x, y y, z z
+        np.multiply(s, s, out=n2)
+        n2 += P[1]
+        n2 += P[2]
+        n2 += P[3]                               # |q|^2
+        if check and m and not (n2.min() >= lo and n2.max() <= hi):
             raise _NotUnit
-        f = 2.0 / n2
-        xf, yf, zf = x * f, y * f, z * f
-        sx, sy, sz = s * xf, s * yf, s * zf
-        xx, xy, xz = x * xf, x * yf, x * zf
-        yy, yz, zz = y * yf, y * zf, z * zf
-        out = np.empty((len(s), 9))
-        out[:, 0] = 1.0 - (yy + zz)
-        out[:, 1] = xy - sz
-        out[:, 2] = xz + sy
-        out[:, 3] = xy + sz
-        out[:, 4] = 1.0 - (xx + zz)
-        out[:, 5] = yz - sx
-        out[:, 6] = xz - sy
-        out[:, 7] = yz + sx
-        out[:, 8] = 1.0 - (xx + yy)
-        return out.reshape(-1, 3, 3)
+        np.multiply(v[:2], v[1:], out=P[4:6])    # x y, y z
+        np.multiply(v[0], v[2], out=P[6])        # x z
+        np.multiply(s, v, out=P[7:10])           # s x, s y, s z
+        P[1:] *= np.divide(2.0, n2, out=n2)      # every product times f = 2 / |q|^2
+        np.matmul(P.T, _MAT_TERMS, out=out.reshape(m, 9))
     return kernel
 
 
@@ -530,16 +555,53 @@ def matrix_from_quaternion(q, normalize=False):
     Returns
     -------
     ndarray, shape (..., 3, 3)
+
+    Notes
+    -----
+    The entries are computed by a fast kernel (products as rows, combined by one small
+    matrix product); :func:`matrix_from_quaternion_textbook` is the printed formula line
+    by line, and gives the same matrices to round-off for ``|q| = 1``.
     """
     q = check_last(as_float(q), (4,), "q")
     if normalize:
         q = _Q.normalize(q)
     try:
-        return blockwise(_mat_kernel_factory(not normalize), [q], [(4,)], (3, 3))
+        return blockwise(_mat_kernel_factory(not normalize), [q], [(4,)], (3, 3), into=True)
     except _NotUnit:
         _Q.check_unit(q)  # raises with the worst norm over the whole input
         # both tests agree except within round-off of the tolerance: accept
-        return blockwise(_mat_kernel_factory(False), [q], [(4,)], (3, 3))
+        return blockwise(_mat_kernel_factory(False), [q], [(4,)], (3, 3), into=True)
+
+
+def matrix_from_quaternion_textbook(q, normalize=False):
+    r"""Rotation matrices of unit quaternions ``q = [s, a, b, c]``, the formula as printed.
+
+    .. math:: R = \begin{bmatrix}
+        1-2b^2-2c^2 & 2ab-2sc & 2ac+2sb\\
+        2ab+2sc & 1-2a^2-2c^2 & 2bc-2sa\\
+        2ac-2sb & 2bc+2sa & 1-2a^2-2b^2\end{bmatrix}
+
+    The reference for :func:`matrix_from_quaternion`, which computes the same matrices
+    faster. The formula holds for ``|q| = 1`` only: inside
+    :data:`kinlab.quaternions.UNIT_TOLERANCE` it is off by about ``| |q|^2 - 1 |`` (the
+    fast kernel divides by ``|q|^2`` instead).
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        Unit quaternions (``ValueError`` otherwise, unless ``normalize=True``).
+    normalize : bool
+        Accept any non-zero quaternion (the rotation of ``q / |q|``).
+
+    Returns
+    -------
+    ndarray, shape (..., 3, 3)
+    """
+    s, a, b, c = np.moveaxis(_Q.as_rotation(q, normalize), -1, 0)
+    R = np.array([[1 - 2*b**2 - 2*c**2, 2*a*b - 2*s*c, 2*a*c + 2*s*b],
+                  [2*a*b + 2*s*c, 1 - 2*a**2 - 2*c**2, 2*b*c - 2*s*a],
+                  [2*a*c - 2*s*b, 2*b*c + 2*s*a, 1 - 2*a**2 - 2*b**2]])
+    return np.moveaxis(R, (0, 1), (-2, -1))
 
 
 def _quat_from_matrix_kernel(R):
