@@ -1,7 +1,7 @@
 r"""Quaternion algebra on arrays.
 
-Conventions
------------
+.. rubric:: Conventions
+
 * Hamilton quaternions stored **scalar first**: ``q = [s, x, y, z]`` is
   :math:`s + x\,i + y\,j + z\,k` with :math:`i^2 = j^2 = k^2 = ijk = -1`; this is the
   lecture's ``[s, v]``.
@@ -70,7 +70,26 @@ def _q(q, name="q"):
 
 
 def identity(shape=()):
-    """The identity rotation ``[1, 0, 0, 0]``, repeated to ``shape + (4,)``."""
+    """The identity rotation ``[1, 0, 0, 0]``, repeated to ``shape + (4,)``.
+
+    Parameters
+    ----------
+    shape : int or tuple of int, optional
+        Leading shape of the result; ``()`` (the default) gives a single quaternion.
+
+    Returns
+    -------
+    ndarray, shape (*shape, 4)
+        Copies of ``[1, 0, 0, 0]`` (scalar first).
+
+    Examples
+    --------
+    >>> from kinlab import quaternions as Q
+    >>> Q.identity()
+    array([1., 0., 0., 0.])
+    >>> Q.identity(2).shape
+    (2, 4)
+    """
     out = np.zeros(tuple(np.atleast_1d(shape)) + (4,) if shape != () else (4,))
     out[..., 0] = 1.0
     return out
@@ -109,11 +128,23 @@ def multiply(p, q):
     Parameters
     ----------
     p, q : array_like, shape (..., 4)
-        Any quaternions (not necessarily unit); leading dimensions broadcast.
+        Any quaternions ``[s, x, y, z]`` (not necessarily unit); leading dimensions
+        broadcast.
 
     Returns
     -------
     ndarray, shape (..., 4)
+        The product :math:`pq`, with the broadcast leading shape of ``p`` and ``q``.
+
+    See Also
+    --------
+    multiply_textbook : The same product, written as the formula.
+
+    Examples
+    --------
+    >>> from kinlab import quaternions as Q
+    >>> Q.multiply([0, 0, 1, 0], [0, 1, 0, 0])          # j i = -k
+    array([ 0.,  0.,  0., -1.])
     """
     return blockwise(_mul_kernel, [_q(p, "p"), _q(q, "q")], [(4,), (4,)], (4,))
 
@@ -130,11 +161,17 @@ def multiply_textbook(p, q):
     Parameters
     ----------
     p, q : array_like, shape (..., 4)
-        Any quaternions (not necessarily unit); leading dimensions broadcast.
+        Any quaternions ``[s, x, y, z]`` (not necessarily unit); leading dimensions
+        broadcast.
 
     Returns
     -------
     ndarray, shape (..., 4)
+        The product :math:`pq`, with the broadcast leading shape of ``p`` and ``q``.
+
+    See Also
+    --------
+    multiply : The fast form used everywhere else.
     """
     p, q = np.broadcast_arrays(_q(p, "p"), _q(q, "q"))
     s1, v1 = p[..., 0], p[..., 1:]
@@ -145,7 +182,18 @@ def multiply_textbook(p, q):
 
 
 def conjugate(q):
-    """Conjugate ``[s, -v]``. For a unit quaternion this is the inverse rotation."""
+    """Conjugate ``[s, -v]``. For a unit quaternion this is the inverse rotation.
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        Any quaternions ``[s, x, y, z]``.
+
+    Returns
+    -------
+    ndarray, shape (..., 4)
+        ``[s, -x, -y, -z]`` (a new array).
+    """
     q = _q(q)
     out = -q
     out[..., 0] = q[..., 0]
@@ -186,6 +234,16 @@ def norm(q):
 
     Accurate for any finite ``q``, however large or small (``norm([1e200, 0, 0, 0])`` is
     ``1e200``, not ``inf``).
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        Any quaternions ``[s, x, y, z]``.
+
+    Returns
+    -------
+    ndarray, shape (...)
+        The Euclidean norm of each quaternion (a 0-d array for a single one).
     """
     q = _q(q)
     n2, m = _norm2_and_scale(q)
@@ -212,8 +270,21 @@ def _refuse_nonfinite(q, what):
 def normalize(q):
     """``q / |q|``, accurate for any finite non-zero ``q`` (components are scaled first).
 
-    Raises ``ValueError`` for a zero quaternion (it has no direction) and for NaN or
-    infinite components (they have none either).
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        Any finite, non-zero quaternions ``[s, x, y, z]``.
+
+    Returns
+    -------
+    ndarray, shape (..., 4)
+        Unit quaternions, the same sign as ``q``.
+
+    Raises
+    ------
+    ValueError
+        For a zero quaternion (it has no direction) and for NaN or infinite components
+        (they have none either).
     """
     q = _q(q)
     _refuse_nonfinite(q, "normalize")
@@ -228,6 +299,21 @@ def inverse(q):
 
     Components are scaled first, so tiny and huge quaternions invert without a spurious
     zero or overflow; the result overflows only where it must (``|q| < 1e-308``).
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        Any non-zero quaternions ``[s, x, y, z]`` (not necessarily unit).
+
+    Returns
+    -------
+    ndarray, shape (..., 4)
+        :math:`q^{-1}`; for a unit quaternion this equals :func:`conjugate`.
+
+    Raises
+    ------
+    ValueError
+        If any quaternion is zero.
     """
     q = _q(q)
     n2, m = _norm2_and_scale(q)
@@ -237,7 +323,18 @@ def inverse(q):
 
 
 def dot(p, q):
-    """Four-dimensional dot product ``p . q``, shape ``(...)`` (the cosine of the angle on S^3)."""
+    """Four-dimensional dot product ``p . q`` (for unit quaternions, the cosine of the angle on S^3).
+
+    Parameters
+    ----------
+    p, q : array_like, shape (..., 4)
+        Quaternions; leading dimensions broadcast.
+
+    Returns
+    -------
+    ndarray, shape (...)
+        :math:`s_1 s_2 + x_1 x_2 + y_1 y_2 + z_1 z_2`.
+    """
     return np.einsum("...i,...i->...", _q(p, "p"), _q(q, "q"))
 
 
@@ -250,15 +347,22 @@ def check_unit(q, name="q", tol=UNIT_TOLERANCE):
     Parameters
     ----------
     q : array_like, shape (..., 4)
-    name : str
+        Quaternions ``[s, x, y, z]`` meant as rotations.
+    name : str, optional
         What to call ``q`` in the message.
-    tol : float
-        Largest accepted ``| |q| - 1 |``.
+    tol : float, optional
+        Largest accepted ``| |q| - 1 |``; default :data:`UNIT_TOLERANCE`.
 
     Returns
     -------
     ndarray, shape (..., 4)
-        ``q`` as a float array.
+        ``q`` as a float array, not normalised.
+
+    Raises
+    ------
+    ValueError
+        If ``q`` does not have shape ``(..., 4)``, holds NaN or infinity, or any
+        quaternion is off unit by more than ``tol``.
     """
     q = _q(q, name)
     found = _nonfinite(q)
@@ -280,7 +384,20 @@ def check_unit(q, name="q", tol=UNIT_TOLERANCE):
 
 
 def is_unit(q, tol=UNIT_TOLERANCE):
-    """Boolean array, shape ``(...)``: is ``| |q| - 1 | <= tol``?"""
+    """Which quaternions are unit to within ``tol``: ``| |q| - 1 | <= tol``.
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        Quaternions ``[s, x, y, z]``.
+    tol : float, optional
+        Largest accepted ``| |q| - 1 |``; default :data:`UNIT_TOLERANCE`.
+
+    Returns
+    -------
+    ndarray of bool, shape (...)
+        ``True`` where the quaternion is unit (``False`` for NaN or infinity).
+    """
     return np.abs(norm(q) - 1.0) <= tol
 
 
@@ -299,12 +416,19 @@ def as_quaternion(q, name="q"):
     Parameters
     ----------
     q : array_like, shape (..., 4)
-    name : str
+        Quaternions ``[s, x, y, z]``.
+    name : str, optional
         The argument's name, for the error message.
 
     Returns
     -------
     ndarray, shape (..., 4)
+        ``q`` as float64.
+
+    Raises
+    ------
+    ValueError
+        If the last dimension of ``q`` is not 4.
     """
     return _q(q, name)
 
@@ -315,15 +439,23 @@ def as_rotation(q, normalize=False, name="q"):
     Parameters
     ----------
     q : array_like, shape (..., 4)
-    normalize : bool
+        Quaternions ``[s, x, y, z]``.
+    normalize : bool, optional
         Accept any non-zero quaternion and return ``q / |q|``; otherwise ``ValueError``
         unless ``q`` is unit to within :data:`UNIT_TOLERANCE` (and ``q`` is returned as given).
-    name : str
+    name : str, optional
         The argument's name, for the error message.
 
     Returns
     -------
     ndarray, shape (..., 4)
+        ``q`` as float64 (unit to within the tolerance), or ``q / |q|``.
+
+    Raises
+    ------
+    ValueError
+        If ``q`` is not of shape ``(..., 4)``, not unit (and ``normalize`` is false),
+        zero, or not finite.
     """
     return _rotation_input(q, normalize, name)
 
@@ -349,12 +481,18 @@ def rotate(q, v, normalize=False):
         Unit quaternions (``ValueError`` otherwise, unless ``normalize=True``).
     v : array_like, shape (..., 3)
         Vectors; leading dimensions broadcast against those of ``q``.
-    normalize : bool
+    normalize : bool, optional
         Accept any non-zero ``q`` and rotate by ``q / |q|``.
 
     Returns
     -------
     ndarray, shape (..., 3)
+        The rotated vectors, with the broadcast leading shape of ``q`` and ``v``.
+
+    Raises
+    ------
+    ValueError
+        If ``q`` is not unit (and ``normalize`` is false) or the shapes are wrong.
     """
     q = _rotation_input(q, normalize)
     v = check_last(as_float(v), (3,), "v")
@@ -370,10 +508,18 @@ def canonical(q):
     Parameters
     ----------
     q : array_like, shape (..., 4)
+        Quaternions ``[s, x, y, z]`` (any norm; not checked).
 
     Returns
     -------
     ndarray, shape (..., 4)
+        ``q`` or ``-q``, whichever has the first non-zero component positive.
+
+    Examples
+    --------
+    >>> from kinlab import quaternions as Q
+    >>> Q.canonical([-1.0, 0.0, 0.0, 0.0])
+    array([ 1., -0., -0., -0.])
     """
     q = _q(q)
     nz = q != 0
@@ -394,11 +540,20 @@ def angle_between(q1, q2, normalize=False):
     Parameters
     ----------
     q1, q2 : array_like, shape (..., 4)
-        Unit quaternions.
+        Unit quaternions; leading dimensions broadcast.
+    normalize : bool, optional
+        Accept any non-zero quaternions and compare ``q1 / |q1|`` with ``q2 / |q2|``.
 
     Returns
     -------
     ndarray, shape (...)
+        The angle of the rotation taking one orientation to the other, in radians, in
+        ``[0, pi]``.
+
+    Raises
+    ------
+    ValueError
+        If ``q1`` or ``q2`` is not unit (and ``normalize`` is false).
     """
     q1 = _rotation_input(q1, normalize, "q1")
     q2 = _rotation_input(q2, normalize, "q2")
@@ -417,10 +572,24 @@ def exp(v):
     Parameters
     ----------
     v : array_like, shape (..., 3)
+        Vector parts of pure quaternions (for a rotation: half the angle in radians
+        times the unit axis).
 
     Returns
     -------
-    ndarray, shape (..., 4), unit quaternions
+    ndarray, shape (..., 4)
+        Unit quaternions ``[s, x, y, z]`` with ``s = cos|v|`` (so ``s`` may be negative
+        for ``|v| > pi/2``).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from kinlab import quaternions as Q
+    >>> qx = Q.exp([np.pi / 4, 0.0, 0.0])             # 90 deg about x
+    >>> qx.round(6)
+    array([0.707107, 0.707107, 0.      , 0.      ])
+    >>> Q.rotate(qx, [0.0, 1.0, 0.0]).round(12)       # y -> z
+    array([0., 0., 1.])
     """
     v = check_last(as_float(v), (3,), "v")
     a = np.sqrt(np.einsum("...i,...i->...", v, v))
@@ -441,10 +610,19 @@ def log(q, normalize=False):
     Parameters
     ----------
     q : array_like, shape (..., 4)
+        Unit quaternions ``[s, x, y, z]``.
+    normalize : bool, optional
+        Accept any non-zero ``q`` and take the logarithm of ``q / |q|``.
 
     Returns
     -------
     ndarray, shape (..., 3)
+        :math:`\frac\theta2\,\hat n`: half the rotation angle (radians) times the unit axis.
+
+    Raises
+    ------
+    ValueError
+        If ``q`` is not unit (and ``normalize`` is false).
     """
     q = _rotation_input(q, normalize)
     v = q[..., 1:]
@@ -464,6 +642,25 @@ def power(q, t, normalize=False):
 
     ``q`` is used as given (no sign flip), so ``power(-q, t)`` turns the long way.
     ``t`` broadcasts against the leading dimensions of ``q``.
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        Unit quaternions ``[s, x, y, z]``.
+    t : float or array_like, shape (...)
+        Exponents; ``t = 0`` gives the identity, ``t = 1`` gives ``q`` back.
+    normalize : bool, optional
+        Accept any non-zero ``q`` and use ``q / |q|``.
+
+    Returns
+    -------
+    ndarray, shape (..., 4)
+        Unit quaternions :math:`q^t`.
+
+    Raises
+    ------
+    ValueError
+        If ``q`` is not unit (and ``normalize`` is false).
     """
     q = _rotation_input(q, normalize)
     t = as_float(t)
@@ -475,7 +672,7 @@ def random_unit(shape=(), rng=None):
 
     Parameters
     ----------
-    shape : int or tuple
+    shape : int or tuple of int, optional
         Leading shape of the result.
     rng : numpy.random.Generator or int, optional
         Generator or seed.
@@ -483,6 +680,7 @@ def random_unit(shape=(), rng=None):
     Returns
     -------
     ndarray, shape (*shape, 4)
+        Random unit quaternions, as :func:`kinlab.rotations.random_quaternion` returns them.
     """
     from .rotations import random_quaternion  # cycle: rotations imports quaternions
 
@@ -490,12 +688,44 @@ def random_unit(shape=(), rng=None):
 
 
 def to_scipy(q):
-    """Reorder ``[s, x, y, z]`` to SciPy's scalar-last ``[x, y, z, s]``."""
+    """Reorder ``[s, x, y, z]`` to SciPy's scalar-last ``[x, y, z, s]``.
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        Quaternions, scalar first (kinlab's order).
+
+    Returns
+    -------
+    ndarray, shape (..., 4)
+        The same quaternions, scalar last (as ``scipy.spatial.transform.Rotation.from_quat``
+        takes them by default).
+
+    See Also
+    --------
+    from_scipy : The reverse reordering.
+    """
     q = _q(q)
     return np.concatenate([q[..., 1:], q[..., :1]], axis=-1)
 
 
 def from_scipy(xyzw):
-    """Reorder SciPy's scalar-last ``[x, y, z, s]`` to kinlab's ``[s, x, y, z]``."""
+    """Reorder SciPy's scalar-last ``[x, y, z, s]`` to kinlab's ``[s, x, y, z]``.
+
+    Parameters
+    ----------
+    xyzw : array_like, shape (..., 4)
+        Quaternions, scalar last (as ``scipy.spatial.transform.Rotation.as_quat`` returns
+        them by default).
+
+    Returns
+    -------
+    ndarray, shape (..., 4)
+        The same quaternions, scalar first.
+
+    See Also
+    --------
+    to_scipy : The reverse reordering.
+    """
     q = _q(xyzw, "xyzw")
     return np.concatenate([q[..., 3:], q[..., :3]], axis=-1)
