@@ -1,7 +1,7 @@
 r"""Rotation matrices, Euler angles, axis-angle, rotation vectors and quaternions.
 
-Conventions (stated once; every docstring below follows them)
--------------------------------------------------------------
+.. rubric:: Conventions (stated once; every docstring below follows them)
+
 * Column vectors, right-handed axes, active rotations: ``v' = R @ v``; in ``R2 @ R1``
   the rotation ``R1`` acts first.
 * Quaternions are ``[s, x, y, z]`` (scalar first). ``q`` and ``-q`` are the same rotation;
@@ -140,6 +140,12 @@ def wrap_angle(a):
 def parse_euler_sequence(seq):
     """Check an Euler sequence and describe it.
 
+    Parameters
+    ----------
+    seq : str
+        Three letters from ``xyz``, all lower case (fixed axes) or all upper case (moving
+        axes), e.g. ``"xyz"`` or ``"ZXZ"``.
+
     Returns
     -------
     axes : tuple of int
@@ -173,7 +179,34 @@ def parse_euler_sequence(seq):
 
 
 def equivalent_euler(seq):
-    """The other spelling of the same matrices: ``"xyz" <-> "ZYX"`` (angles reversed)."""
+    """The other spelling of the same matrices: ``"xyz" <-> "ZYX"`` (angles reversed).
+
+    Rotations about moving axes equal rotations about fixed axes taken in the reverse
+    order, so ``matrix_from_euler(a, seq)`` equals
+    ``matrix_from_euler(a[::-1], equivalent_euler(seq))``.
+
+    Parameters
+    ----------
+    seq : str
+        An Euler sequence (see :func:`parse_euler_sequence`).
+
+    Returns
+    -------
+    str
+        ``seq`` reversed with its case swapped.
+
+    Raises
+    ------
+    ValueError
+        If ``seq`` is not a valid Euler sequence.
+
+    Examples
+    --------
+    >>> equivalent_euler("xyz")
+    'ZYX'
+    >>> equivalent_euler("ZXZ")
+    'zxz'
+    """
     parse_euler_sequence(seq)
     return seq[::-1].swapcase()
 
@@ -181,6 +214,25 @@ def equivalent_euler(seq):
 def describe_euler(seq):
     """A one-line description of an Euler convention, with its matrix product.
 
+    Parameters
+    ----------
+    seq : str
+        An Euler sequence (see :func:`parse_euler_sequence`).
+
+    Returns
+    -------
+    str
+        Fixed or moving axes, extrinsic or intrinsic (and whether proper Euler), the
+        product ``R = ...`` for angles ``(a, b, c)``, and the equivalent spelling
+        (:func:`equivalent_euler`).
+
+    Raises
+    ------
+    ValueError
+        If ``seq`` is not a valid Euler sequence.
+
+    Examples
+    --------
     >>> describe_euler("xyz")
     "fixed axes x, y, z (extrinsic): R = R_z(c) R_y(b) R_x(a); same matrix as 'ZYX' with the angles reversed"
     """
@@ -199,7 +251,22 @@ def describe_euler(seq):
 def elementary_rotation(axis, angle):
     """Rotation about one coordinate axis: ``axis`` is ``'x'``, ``'y'``, ``'z'`` or 0, 1, 2.
 
-    Returns ``(..., 3, 3)`` for ``angle (...)``.
+    Parameters
+    ----------
+    axis : {'x', 'y', 'z', 0, 1, 2}
+        The coordinate axis (letters in either case).
+    angle : array_like, shape (...)
+        Angles in radians, right-handed about the axis.
+
+    Returns
+    -------
+    ndarray, shape (..., 3, 3)
+        :func:`kinlab.transforms.rotation_x`, ``rotation_y`` or ``rotation_z`` of ``angle``.
+
+    Raises
+    ------
+    ValueError
+        For any other ``axis`` (``True`` and ``False`` are refused, not taken as 1 and 0).
     """
     if isinstance(axis, str) and axis.lower() in _AXES:
         i = _AXES[axis.lower()]
@@ -265,12 +332,18 @@ def matrix_from_euler(angles, seq, degrees=False):
     seq : str
         Lower case = fixed (extrinsic) axes, upper case = moving (intrinsic) axes; see
         the module docstring. ``matrix_from_euler(a, "xyz") == R_z(a[2]) R_y(a[1]) R_x(a[0])``.
-    degrees : bool
-        Angles in degrees.
+    degrees : bool, optional
+        Angles in degrees (default radians).
 
     Returns
     -------
     ndarray, shape (..., 3, 3)
+        Rotation matrices (column vectors: ``v' = R @ v``).
+
+    Raises
+    ------
+    ValueError
+        If ``seq`` is not a valid Euler sequence or ``angles`` is not ``(..., 3)``.
 
     Examples
     --------
@@ -332,11 +405,11 @@ def euler_from_matrix(R, seq, degrees=False, warn=True, check=True):
         Rotation matrices.
     seq : str
         Convention (see the module docstring).
-    degrees : bool
-        Return degrees.
-    warn : bool
+    degrees : bool, optional
+        Return degrees (default radians).
+    warn : bool, optional
         Emit :class:`GimbalLockWarning` for matrices at or near gimbal lock.
-    check : bool
+    check : bool, optional
         Refuse matrices that are not rotations (see :func:`check_rotation_matrix`).
 
     Returns
@@ -346,6 +419,24 @@ def euler_from_matrix(R, seq, degrees=False, warn=True, check=True):
         (Tait-Bryan) or ``[0, pi]`` (proper Euler). At gimbal lock the third angle is 0.
         ``matrix_from_euler(euler_from_matrix(R, seq), seq)`` equals ``R`` to round-off
         everywhere, at and near the lock included.
+
+    Raises
+    ------
+    ValueError
+        If ``seq`` is not a valid Euler sequence, or (with ``check=True``) ``R`` is not a
+        stack of rotation matrices.
+
+    Warns
+    -----
+    GimbalLockWarning
+        With ``warn=True``, where the middle angle is within :data:`GIMBAL_LOCK_WARN` rad
+        of the lock.
+
+    Examples
+    --------
+    >>> euler_from_matrix(matrix_from_euler([10, 20, 30], "ZXZ", degrees=True), "ZXZ",
+    ...                   degrees=True).round(9)
+    array([10., 20., 30.])
     """
     perm, eps, proper, intrinsic = _canonical_frame(seq)
     R = as_float(R)
@@ -390,7 +481,27 @@ def euler_from_matrix(R, seq, degrees=False, warn=True, check=True):
 def quaternion_from_euler(angles, seq, degrees=False):
     """Unit quaternions ``(..., 4)`` (``s >= 0``) from Euler angles ``(..., 3)``.
 
-    Same conventions as :func:`matrix_from_euler`: the quaternion of that matrix.
+    Same conventions as :func:`matrix_from_euler`: the quaternion of that matrix. Built as
+    the product of the three elementary quaternions ``[cos(t/2), sin(t/2) e_axis]``.
+
+    Parameters
+    ----------
+    angles : array_like, shape (..., 3)
+        The three angles in the order of ``seq``.
+    seq : str
+        Lower case = fixed (extrinsic) axes, upper case = moving (intrinsic) axes.
+    degrees : bool, optional
+        Angles in degrees (default radians).
+
+    Returns
+    -------
+    ndarray, shape (..., 4)
+        Unit quaternions ``[s, x, y, z]``, canonical sign (:func:`kinlab.quaternions.canonical`).
+
+    Raises
+    ------
+    ValueError
+        If ``seq`` is not a valid Euler sequence or ``angles`` is not ``(..., 3)``.
     """
     axes, intrinsic, _ = parse_euler_sequence(seq)
     ang = check_last(as_float(angles), (3,), "angles")
@@ -411,7 +522,41 @@ def quaternion_from_euler(angles, seq, degrees=False):
 
 @refusable
 def euler_from_quaternion(q, seq, degrees=False, warn=True, normalize=False):
-    """Euler angles ``(..., 3)`` of unit quaternions ``(..., 4)``; see :func:`euler_from_matrix`."""
+    """Euler angles ``(..., 3)`` of unit quaternions ``(..., 4)``; see :func:`euler_from_matrix`.
+
+    The angles of :func:`matrix_from_quaternion` of ``q`` (same ranges and gimbal-lock
+    choice as :func:`euler_from_matrix`); ``q`` and ``-q`` give the same angles.
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        Unit quaternions ``[s, x, y, z]`` (``ValueError`` otherwise, unless ``normalize=True``).
+    seq : str
+        Convention (see the module docstring).
+    degrees : bool, optional
+        Return degrees (default radians).
+    warn : bool, optional
+        Emit :class:`GimbalLockWarning` for rotations at or near gimbal lock.
+    normalize : bool, optional
+        Accept any non-zero quaternion (the rotation of ``q / |q|``).
+
+    Returns
+    -------
+    ndarray, shape (..., 3)
+        First and third angle in ``(-pi, pi]``; middle angle in ``[-pi/2, pi/2]``
+        (Tait-Bryan) or ``[0, pi]`` (proper Euler).
+
+    Raises
+    ------
+    ValueError
+        If ``seq`` is not a valid Euler sequence or ``q`` is not unit (and ``normalize``
+        is false).
+
+    Warns
+    -----
+    GimbalLockWarning
+        With ``warn=True``, at or near gimbal lock.
+    """
     return euler_from_matrix(matrix_from_quaternion(q, normalize=normalize), seq,
                              degrees=degrees, warn=warn, check=False)
 
@@ -433,6 +578,7 @@ def unit_axis(axis, angle=None):
     Parameters
     ----------
     axis : array_like, shape (..., 3)
+        Rotation axes, any non-zero length.
     angle : array_like, shape (...), optional
         The angles that go with the axes: a zero axis is accepted where its angle is 0
         (no rotation needs no direction) and returned as zeros.
@@ -440,6 +586,7 @@ def unit_axis(axis, angle=None):
     Returns
     -------
     ndarray, shape (..., 3)
+        ``axis / |axis|`` (zeros for an accepted zero axis); the shape of ``axis``.
 
     Raises
     ------
@@ -460,11 +607,18 @@ def matrix_from_axis_angle(axis, angle):
         Rotation axes; normalised here (a zero axis raises ``ValueError`` unless the
         angle is 0).
     angle : array_like, shape (...)
-        Angles in radians (right-handed about the axis).
+        Angles in radians (right-handed about the axis); broadcasts against the leading
+        dimensions of ``axis``.
 
     Returns
     -------
     ndarray, shape (..., 3, 3)
+        Rotation matrices, with the broadcast leading shape of ``axis`` and ``angle``.
+
+    Raises
+    ------
+    ValueError
+        For a zero axis with a non-zero angle, or ``axis`` not of shape ``(..., 3)``.
     """
     angle = as_float(angle)
     n = _unit_axis(axis, angle)
@@ -549,12 +703,20 @@ def matrix_from_quaternion(q, normalize=False):
         Unit quaternions: ``ValueError`` if ``| |q| - 1 |`` exceeds
         :data:`kinlab.quaternions.UNIT_TOLERANCE`, unless ``normalize=True``. The formula
         used divides by ``|q|^2``, so the result is orthonormal to round-off.
-    normalize : bool
+    normalize : bool, optional
         Accept any non-zero quaternion (the rotation of ``q / |q|``).
 
     Returns
     -------
     ndarray, shape (..., 3, 3)
+        Rotation matrices (column vectors: ``R @ v`` equals
+        :func:`kinlab.quaternions.rotate` of ``v``); ``q`` and ``-q`` give the same matrix.
+
+    Raises
+    ------
+    ValueError
+        If ``q`` is not of shape ``(..., 4)``, or not unit (and ``normalize`` is false), or
+        zero or not finite (with ``normalize=True``).
 
     Notes
     -----
@@ -590,12 +752,18 @@ def matrix_from_quaternion_textbook(q, normalize=False):
     ----------
     q : array_like, shape (..., 4)
         Unit quaternions (``ValueError`` otherwise, unless ``normalize=True``).
-    normalize : bool
+    normalize : bool, optional
         Accept any non-zero quaternion (the rotation of ``q / |q|``).
 
     Returns
     -------
     ndarray, shape (..., 3, 3)
+        Rotation matrices (column vectors).
+
+    Raises
+    ------
+    ValueError
+        If ``q`` is not of shape ``(..., 4)``, or not unit (and ``normalize`` is false).
     """
     s, a, b, c = np.moveaxis(_Q.as_rotation(q, normalize), -1, 0)
     R = np.array([[1 - 2*b**2 - 2*c**2, 2*a*b - 2*s*c, 2*a*c + 2*s*b],
@@ -628,14 +796,22 @@ def quaternion_from_matrix(R, check=True):
     Parameters
     ----------
     R : array_like, shape (..., 3, 3)
-    check : bool
-        Refuse non-rotations (see :func:`check_rotation_matrix`).
+        Rotation matrices.
+    check : bool, optional
+        Refuse non-rotations (see :func:`check_rotation_matrix`). With ``check=False``
+        any ``(..., 3, 3)`` input is accepted, and the result means nothing for a
+        matrix that is not a rotation.
 
     Returns
     -------
     ndarray, shape (..., 4)
-        Canonical sign: ``s >= 0``, and for half turns (``s = 0``) the first non-zero
-        vector component positive.
+        Unit quaternions ``[s, x, y, z]``. Canonical sign: ``s >= 0``, and for half turns
+        (``s = 0``) the first non-zero vector component positive.
+
+    Raises
+    ------
+    ValueError
+        If ``R`` is not of shape ``(..., 3, 3)``, or (with ``check=True``) not a rotation.
     """
     R = as_float(R)
     if check:
@@ -654,11 +830,20 @@ def quaternion_from_axis_angle(axis, angle):
     Parameters
     ----------
     axis : array_like, shape (..., 3)
+        Rotation axes, any non-zero length (a zero axis is accepted only with angle 0).
     angle : array_like, shape (...)
+        Angles in radians, right-handed about the axis; broadcasts against the leading
+        dimensions of ``axis``.
 
     Returns
     -------
     ndarray, shape (..., 4)
+        Unit quaternions ``[s, x, y, z]``, with the broadcast leading shape.
+
+    Raises
+    ------
+    ValueError
+        For a zero axis with a non-zero angle, or ``axis`` not of shape ``(..., 3)``.
     """
     angle = as_float(angle)
     n = _unit_axis(axis, angle)
@@ -673,6 +858,14 @@ def quaternion_from_axis_angle(axis, angle):
 def axis_angle_from_quaternion(q, normalize=False):
     """Axis and angle of unit quaternions.
 
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        Unit quaternions ``[s, x, y, z]`` (``ValueError`` otherwise, unless
+        ``normalize=True``); ``q`` and ``-q`` give the same result.
+    normalize : bool, optional
+        Accept any non-zero quaternion (the rotation of ``q / |q|``).
+
     Returns
     -------
     axis : ndarray, shape (..., 3)
@@ -680,7 +873,12 @@ def axis_angle_from_quaternion(q, normalize=False):
         angle pi both ``n`` and ``-n`` are valid and the one whose first non-zero
         component is positive is returned.
     angle : ndarray, shape (...)
-        In ``[0, pi]``.
+        In radians, in ``[0, pi]``.
+
+    Raises
+    ------
+    ValueError
+        If ``q`` is not unit (and ``normalize`` is false).
     """
     q = _Q.as_rotation(q, normalize)
     q = q / _Q.norm(q)[..., None]
@@ -702,6 +900,25 @@ def axis_angle_from_matrix(R, check=True):
     The axis is the eigenvector with eigenvalue 1 and ``cos(angle) = (trace - 1) / 2``;
     computed through :func:`quaternion_from_matrix` for accuracy near 0 and pi. See
     :func:`axis_angle_from_quaternion` for the axis returned at 0 and pi.
+
+    Parameters
+    ----------
+    R : array_like, shape (..., 3, 3)
+        Rotation matrices.
+    check : bool, optional
+        Refuse non-rotations (see :func:`check_rotation_matrix`).
+
+    Returns
+    -------
+    axis : ndarray, shape (..., 3)
+        Unit axes.
+    angle : ndarray, shape (...)
+        In radians, in ``[0, pi]``.
+
+    Raises
+    ------
+    ValueError
+        If ``R`` is not of shape ``(..., 3, 3)``, or (with ``check=True``) not a rotation.
     """
     return axis_angle_from_quaternion(quaternion_from_matrix(R, check=check))
 
@@ -720,23 +937,78 @@ def quaternion_from_rotation_vector(r):
     Returns
     -------
     ndarray, shape (..., 4)
+        Unit quaternions ``[s, x, y, z]`` with ``s = cos(|r| / 2)``.
     """
     return _Q.exp(check_last(as_float(r), (3,), "r") / 2.0)
 
 
 def rotation_vector_from_quaternion(q, normalize=False):
-    """Rotation vectors ``angle * axis`` with angle in ``[0, pi]``, shape ``(..., 3)``."""
+    """Rotation vectors ``angle * axis`` of unit quaternions, angle in ``[0, pi]`` (the log map).
+
+    ``2 log(q)`` of the canonical sign of ``q``, so ``q`` and ``-q`` give the same vector.
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        Unit quaternions ``[s, x, y, z]`` (``ValueError`` otherwise, unless
+        ``normalize=True``).
+    normalize : bool, optional
+        Accept any non-zero quaternion (the rotation of ``q / |q|``).
+
+    Returns
+    -------
+    ndarray, shape (..., 3)
+        Rotation vectors (radians), of length in ``[0, pi]``.
+
+    Raises
+    ------
+    ValueError
+        If ``q`` is not unit (and ``normalize`` is false).
+    """
     q = _Q.as_rotation(q, normalize)
     return 2.0 * _Q.log(_Q.canonical(q / _Q.norm(q)[..., None]))
 
 
 def matrix_from_rotation_vector(r):
-    """Rotation matrices ``(..., 3, 3)`` of rotation vectors ``(..., 3)``."""
+    """Rotation matrices ``(..., 3, 3)`` of rotation vectors ``(..., 3)``.
+
+    Through :func:`quaternion_from_rotation_vector` and :func:`matrix_from_quaternion`.
+
+    Parameters
+    ----------
+    r : array_like, shape (..., 3)
+        Rotation vectors ``angle * axis`` (radians).
+
+    Returns
+    -------
+    ndarray, shape (..., 3, 3)
+        Rotation matrices (column vectors).
+    """
     return matrix_from_quaternion(quaternion_from_rotation_vector(r))
 
 
 def rotation_vector_from_matrix(R, check=True):
-    """Rotation vectors ``(..., 3)`` of rotation matrices (angle in ``[0, pi]``)."""
+    """Rotation vectors ``(..., 3)`` of rotation matrices (angle in ``[0, pi]``).
+
+    Through :func:`quaternion_from_matrix` and :func:`rotation_vector_from_quaternion`.
+
+    Parameters
+    ----------
+    R : array_like, shape (..., 3, 3)
+        Rotation matrices.
+    check : bool, optional
+        Refuse non-rotations (see :func:`check_rotation_matrix`).
+
+    Returns
+    -------
+    ndarray, shape (..., 3)
+        Rotation vectors ``angle * axis`` (radians), of length in ``[0, pi]``.
+
+    Raises
+    ------
+    ValueError
+        If ``R`` is not of shape ``(..., 3, 3)``, or (with ``check=True``) not a rotation.
+    """
     return rotation_vector_from_quaternion(quaternion_from_matrix(R, check=check))
 
 
@@ -750,7 +1022,8 @@ def angle_between(R1, R2, check=True):
     Parameters
     ----------
     R1, R2 : array_like, shape (..., 3, 3)
-    check : bool
+        Rotation matrices; leading dimensions broadcast.
+    check : bool, optional
         Refuse matrices that are not rotations (``ValueError``, see
         :func:`check_rotation_matrix`): for a reflection or a squashed matrix the formula
         gives a number that is no angle (``diag(1, 1, -1)`` would be 0 from ``I``).
@@ -758,6 +1031,13 @@ def angle_between(R1, R2, check=True):
     Returns
     -------
     ndarray, shape (...)
+        Angles in radians, in ``[0, pi]``.
+
+    Raises
+    ------
+    ValueError
+        If ``R1`` or ``R2`` is not of shape ``(..., 3, 3)``, or (with ``check=True``) not
+        a rotation.
     """
     R1 = check_last(as_float(R1), (3, 3), "R1")
     R2 = check_last(as_float(R2), (3, 3), "R2")
@@ -773,14 +1053,45 @@ def angle_between(R1, R2, check=True):
 
 
 def orthonormality_error(M):
-    r"""Largest entry of :math:`|M^\mathsf{T} M - I|`, shape ``(...)`` (0 for a rotation)."""
+    r"""Largest entry of :math:`|M^\mathsf{T} M - I|` (0 for a rotation).
+
+    Measures only orthonormality: a reflection (determinant -1) also scores 0.
+
+    Parameters
+    ----------
+    M : array_like, shape (..., 3, 3)
+        Any matrices.
+
+    Returns
+    -------
+    ndarray, shape (...)
+        The largest absolute entry of ``M.T @ M - I`` for each matrix.
+    """
     M = check_last(as_float(M), (3, 3), "M")
     E = np.swapaxes(M, -1, -2) @ M - np.eye(3)
     return np.abs(E).max(axis=(-1, -2))
 
 
 def is_rotation_matrix(R, tol=1e-6):
-    """Boolean ``(...)``: orthonormal to within ``tol`` and determinant +1."""
+    """Which matrices are rotations: orthonormal to within ``tol`` and determinant +1.
+
+    Parameters
+    ----------
+    R : array_like, shape (..., 3, 3)
+        Any matrices.
+    tol : float, optional
+        Largest accepted entry of ``|R^T R - I|`` (:func:`orthonormality_error`).
+
+    Returns
+    -------
+    ndarray of bool, shape (...)
+        ``True`` for rotations (``False`` for reflections and for NaN or infinity).
+
+    Raises
+    ------
+    ValueError
+        If ``R`` is not of shape ``(..., 3, 3)``.
+    """
     R = check_last(as_float(R), (3, 3), "R")
     return (orthonormality_error(R) <= tol) & (np.linalg.det(R) > 0)
 
@@ -794,15 +1105,22 @@ def check_rotation_matrix(R, tol=1e-6, name="R"):
     Parameters
     ----------
     R : array_like, shape (..., 3, 3)
-    tol : float
+        Matrices meant as rotations.
+    tol : float, optional
         Largest accepted entry of ``|R^T R - I|``.
-    name : str
+    name : str, optional
         What to call ``R`` in the message.
 
     Returns
     -------
     ndarray, shape (..., 3, 3)
         ``R`` as a float array.
+
+    Raises
+    ------
+    ValueError
+        If ``R`` is not of shape ``(..., 3, 3)``, holds NaN or infinity, or any matrix is
+        not a rotation.
     """
     R = check_last(as_float(R), (3, 3), name)
     nonfinite = ~np.all(np.isfinite(R), axis=(-1, -2))
@@ -836,10 +1154,17 @@ def nearest_rotation(M):
     Parameters
     ----------
     M : array_like, shape (..., 3, 3)
+        Any matrices (e.g. a drifted or interpolated rotation).
 
     Returns
     -------
     ndarray, shape (..., 3, 3)
+        Rotation matrices (determinant +1).
+
+    Warns
+    -----
+    RuntimeWarning
+        If some matrix has rank < 2, so that its nearest rotation is not unique.
     """
     M = check_last(as_float(M), (3, 3), "M")
     U, S, Vt = np.linalg.svd(M)
@@ -860,14 +1185,16 @@ def random_quaternion(shape=(), rng=None):
 
     Parameters
     ----------
-    shape : int or tuple
-        Leading shape of the result.
+    shape : int or tuple of int, optional
+        Leading shape of the result; ``()`` (the default) gives one quaternion.
     rng : numpy.random.Generator or int, optional
-        Generator or seed (seeded runs give the same rotations every time).
+        Generator or seed (seeded runs give the same rotations every time); passed to
+        ``numpy.random.default_rng``.
 
     Returns
     -------
     ndarray, shape (*shape, 4)
+        Unit quaternions ``[s, x, y, z]``, canonical sign.
     """
     rng = np.random.default_rng(rng)
     shape = (shape,) if np.isscalar(shape) else tuple(shape)
@@ -886,14 +1213,15 @@ def random_matrix(shape=(), rng=None):
 
     Parameters
     ----------
-    shape : int or tuple
-        Leading shape of the result.
+    shape : int or tuple of int, optional
+        Leading shape of the result; ``()`` (the default) gives one matrix.
     rng : numpy.random.Generator or int, optional
-        Generator or seed.
+        Generator or seed, as for :func:`random_quaternion`.
 
     Returns
     -------
     ndarray, shape (*shape, 3, 3)
+        Rotation matrices.
     """
     return matrix_from_quaternion(random_quaternion(shape, rng))
 
