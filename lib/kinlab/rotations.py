@@ -1,7 +1,7 @@
 r"""Rotation matrices, Euler angles, axis-angle, rotation vectors and quaternions.
 
-Conventions (stated once; every docstring below follows them)
--------------------------------------------------------------
+.. rubric:: Conventions (stated once; every docstring below follows them)
+
 * Column vectors, right-handed axes, active rotations: ``v' = R @ v``; in ``R2 @ R1``
   the rotation ``R1`` acts first.
 * Quaternions are ``[s, x, y, z]`` (scalar first). ``q`` and ``-q`` are the same rotation;
@@ -75,6 +75,7 @@ __all__ = [
     "matrix_from_axis_angle",
     "axis_angle_from_matrix",
     "matrix_from_quaternion",
+    "matrix_from_quaternion_textbook",
     "quaternion_from_matrix",
     "quaternion_from_axis_angle",
     "axis_angle_from_quaternion",
@@ -139,6 +140,12 @@ def wrap_angle(a):
 def parse_euler_sequence(seq):
     """Check an Euler sequence and describe it.
 
+    Parameters
+    ----------
+    seq : str
+        Three letters from ``xyz``, all lower case (fixed axes) or all upper case (moving
+        axes), e.g. ``"xyz"`` or ``"ZXZ"``.
+
     Returns
     -------
     axes : tuple of int
@@ -172,7 +179,34 @@ def parse_euler_sequence(seq):
 
 
 def equivalent_euler(seq):
-    """The other spelling of the same matrices: ``"xyz" <-> "ZYX"`` (angles reversed)."""
+    """The other spelling of the same matrices: ``"xyz" <-> "ZYX"`` (angles reversed).
+
+    Rotations about moving axes equal rotations about fixed axes taken in the reverse
+    order, so ``matrix_from_euler(a, seq)`` equals
+    ``matrix_from_euler(a[::-1], equivalent_euler(seq))``.
+
+    Parameters
+    ----------
+    seq : str
+        An Euler sequence (see :func:`parse_euler_sequence`).
+
+    Returns
+    -------
+    str
+        ``seq`` reversed with its case swapped.
+
+    Raises
+    ------
+    ValueError
+        If ``seq`` is not a valid Euler sequence.
+
+    Examples
+    --------
+    >>> equivalent_euler("xyz")
+    'ZYX'
+    >>> equivalent_euler("ZXZ")
+    'zxz'
+    """
     parse_euler_sequence(seq)
     return seq[::-1].swapcase()
 
@@ -180,6 +214,25 @@ def equivalent_euler(seq):
 def describe_euler(seq):
     """A one-line description of an Euler convention, with its matrix product.
 
+    Parameters
+    ----------
+    seq : str
+        An Euler sequence (see :func:`parse_euler_sequence`).
+
+    Returns
+    -------
+    str
+        Fixed or moving axes, extrinsic or intrinsic (and whether proper Euler), the
+        product ``R = ...`` for angles ``(a, b, c)``, and the equivalent spelling
+        (:func:`equivalent_euler`).
+
+    Raises
+    ------
+    ValueError
+        If ``seq`` is not a valid Euler sequence.
+
+    Examples
+    --------
     >>> describe_euler("xyz")
     "fixed axes x, y, z (extrinsic): R = R_z(c) R_y(b) R_x(a); same matrix as 'ZYX' with the angles reversed"
     """
@@ -198,7 +251,22 @@ def describe_euler(seq):
 def elementary_rotation(axis, angle):
     """Rotation about one coordinate axis: ``axis`` is ``'x'``, ``'y'``, ``'z'`` or 0, 1, 2.
 
-    Returns ``(..., 3, 3)`` for ``angle (...)``.
+    Parameters
+    ----------
+    axis : {'x', 'y', 'z', 0, 1, 2}
+        The coordinate axis (letters in either case).
+    angle : array_like, shape (...)
+        Angles in radians, right-handed about the axis.
+
+    Returns
+    -------
+    ndarray, shape (..., 3, 3)
+        :func:`kinlab.transforms.rotation_x`, ``rotation_y`` or ``rotation_z`` of ``angle``.
+
+    Raises
+    ------
+    ValueError
+        For any other ``axis`` (``True`` and ``False`` are refused, not taken as 1 and 0).
     """
     if isinstance(axis, str) and axis.lower() in _AXES:
         i = _AXES[axis.lower()]
@@ -264,12 +332,18 @@ def matrix_from_euler(angles, seq, degrees=False):
     seq : str
         Lower case = fixed (extrinsic) axes, upper case = moving (intrinsic) axes; see
         the module docstring. ``matrix_from_euler(a, "xyz") == R_z(a[2]) R_y(a[1]) R_x(a[0])``.
-    degrees : bool
-        Angles in degrees.
+    degrees : bool, optional
+        Angles in degrees (default radians).
 
     Returns
     -------
     ndarray, shape (..., 3, 3)
+        Rotation matrices (column vectors: ``v' = R @ v``).
+
+    Raises
+    ------
+    ValueError
+        If ``seq`` is not a valid Euler sequence or ``angles`` is not ``(..., 3)``.
 
     Examples
     --------
@@ -331,11 +405,11 @@ def euler_from_matrix(R, seq, degrees=False, warn=True, check=True):
         Rotation matrices.
     seq : str
         Convention (see the module docstring).
-    degrees : bool
-        Return degrees.
-    warn : bool
+    degrees : bool, optional
+        Return degrees (default radians).
+    warn : bool, optional
         Emit :class:`GimbalLockWarning` for matrices at or near gimbal lock.
-    check : bool
+    check : bool, optional
         Refuse matrices that are not rotations (see :func:`check_rotation_matrix`).
 
     Returns
@@ -345,6 +419,24 @@ def euler_from_matrix(R, seq, degrees=False, warn=True, check=True):
         (Tait-Bryan) or ``[0, pi]`` (proper Euler). At gimbal lock the third angle is 0.
         ``matrix_from_euler(euler_from_matrix(R, seq), seq)`` equals ``R`` to round-off
         everywhere, at and near the lock included.
+
+    Raises
+    ------
+    ValueError
+        If ``seq`` is not a valid Euler sequence, or (with ``check=True``) ``R`` is not a
+        stack of rotation matrices.
+
+    Warns
+    -----
+    GimbalLockWarning
+        With ``warn=True``, where the middle angle is within :data:`GIMBAL_LOCK_WARN` rad
+        of the lock.
+
+    Examples
+    --------
+    >>> euler_from_matrix(matrix_from_euler([10, 20, 30], "ZXZ", degrees=True), "ZXZ",
+    ...                   degrees=True).round(9)
+    array([10., 20., 30.])
     """
     perm, eps, proper, intrinsic = _canonical_frame(seq)
     R = as_float(R)
@@ -389,7 +481,27 @@ def euler_from_matrix(R, seq, degrees=False, warn=True, check=True):
 def quaternion_from_euler(angles, seq, degrees=False):
     """Unit quaternions ``(..., 4)`` (``s >= 0``) from Euler angles ``(..., 3)``.
 
-    Same conventions as :func:`matrix_from_euler`: the quaternion of that matrix.
+    Same conventions as :func:`matrix_from_euler`: the quaternion of that matrix. Built as
+    the product of the three elementary quaternions ``[cos(t/2), sin(t/2) e_axis]``.
+
+    Parameters
+    ----------
+    angles : array_like, shape (..., 3)
+        The three angles in the order of ``seq``.
+    seq : str
+        Lower case = fixed (extrinsic) axes, upper case = moving (intrinsic) axes.
+    degrees : bool, optional
+        Angles in degrees (default radians).
+
+    Returns
+    -------
+    ndarray, shape (..., 4)
+        Unit quaternions ``[s, x, y, z]``, canonical sign (:func:`kinlab.quaternions.canonical`).
+
+    Raises
+    ------
+    ValueError
+        If ``seq`` is not a valid Euler sequence or ``angles`` is not ``(..., 3)``.
     """
     axes, intrinsic, _ = parse_euler_sequence(seq)
     ang = check_last(as_float(angles), (3,), "angles")
@@ -410,7 +522,41 @@ def quaternion_from_euler(angles, seq, degrees=False):
 
 @refusable
 def euler_from_quaternion(q, seq, degrees=False, warn=True, normalize=False):
-    """Euler angles ``(..., 3)`` of unit quaternions ``(..., 4)``; see :func:`euler_from_matrix`."""
+    """Euler angles ``(..., 3)`` of unit quaternions ``(..., 4)``; see :func:`euler_from_matrix`.
+
+    The angles of :func:`matrix_from_quaternion` of ``q`` (same ranges and gimbal-lock
+    choice as :func:`euler_from_matrix`); ``q`` and ``-q`` give the same angles.
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        Unit quaternions ``[s, x, y, z]`` (``ValueError`` otherwise, unless ``normalize=True``).
+    seq : str
+        Convention (see the module docstring).
+    degrees : bool, optional
+        Return degrees (default radians).
+    warn : bool, optional
+        Emit :class:`GimbalLockWarning` for rotations at or near gimbal lock.
+    normalize : bool, optional
+        Accept any non-zero quaternion (the rotation of ``q / |q|``).
+
+    Returns
+    -------
+    ndarray, shape (..., 3)
+        First and third angle in ``(-pi, pi]``; middle angle in ``[-pi/2, pi/2]``
+        (Tait-Bryan) or ``[0, pi]`` (proper Euler).
+
+    Raises
+    ------
+    ValueError
+        If ``seq`` is not a valid Euler sequence or ``q`` is not unit (and ``normalize``
+        is false).
+
+    Warns
+    -----
+    GimbalLockWarning
+        With ``warn=True``, at or near gimbal lock.
+    """
     return euler_from_matrix(matrix_from_quaternion(q, normalize=normalize), seq,
                              degrees=degrees, warn=warn, check=False)
 
@@ -432,6 +578,7 @@ def unit_axis(axis, angle=None):
     Parameters
     ----------
     axis : array_like, shape (..., 3)
+        Rotation axes, any non-zero length.
     angle : array_like, shape (...), optional
         The angles that go with the axes: a zero axis is accepted where its angle is 0
         (no rotation needs no direction) and returned as zeros.
@@ -439,6 +586,7 @@ def unit_axis(axis, angle=None):
     Returns
     -------
     ndarray, shape (..., 3)
+        ``axis / |axis|`` (zeros for an accepted zero axis); the shape of ``axis``.
 
     Raises
     ------
@@ -459,11 +607,18 @@ def matrix_from_axis_angle(axis, angle):
         Rotation axes; normalised here (a zero axis raises ``ValueError`` unless the
         angle is 0).
     angle : array_like, shape (...)
-        Angles in radians (right-handed about the axis).
+        Angles in radians (right-handed about the axis); broadcasts against the leading
+        dimensions of ``axis``.
 
     Returns
     -------
     ndarray, shape (..., 3, 3)
+        Rotation matrices, with the broadcast leading shape of ``axis`` and ``angle``.
+
+    Raises
+    ------
+    ValueError
+        For a zero axis with a non-zero angle, or ``axis`` not of shape ``(..., 3)``.
     """
     angle = as_float(angle)
     n = _unit_axis(axis, angle)
@@ -483,28 +638,52 @@ class _NotUnit(Exception):
     """Raised inside a block; the caller reports on the whole input."""
 
 
+# The fast kernel below evaluates the same entries as matrix_from_quaternion_textbook
+# (the printed 3 x 3 formula), scaled by 2 / |q|^2 so that round-off in |q| never
+# makes R non-orthonormal. Its products are laid out as rows (one contiguous row of the
+# block per product), and one small matrix product combines them into the nine entries
+# and writes every (3, 3) matrix contiguously: no strided column writes.
+#
+# Rows of the product table P (each times f = 2 / |q|^2, except the row of ones):
+#   0: 1   1: x x   2: y y   3: z z   4: x y   5: y z   6: x z   7: s x   8: s y   9: s z
+# so that each matrix, ravelled, is its column of P times _MAT_TERMS (P.T @ _MAT_TERMS for the
+# block), e.g. R[0, 0] = 1 - (y y + z z) f, R[0, 1] = (x y - s z) f.
+_MAT_TERMS = np.zeros((10, 9))
+for _entry, _terms in enumerate([((0, 1), (2, -1), (3, -1)), ((4, 1), (9, -1)), ((6, 1), (8, 1)),
+                                 ((4, 1), (9, 1)), ((0, 1), (1, -1), (3, -1)), ((5, 1), (7, -1)),
+                                 ((6, 1), (8, -1)), ((5, 1), (7, 1)), ((0, 1), (1, -1), (2, -1))]):
+    for _row, _sign in _terms:
+        _MAT_TERMS[_row, _entry] = _sign
+del _entry, _terms, _row, _sign
+_MAT_TERMS.setflags(write=False)
+
+
 def _mat_kernel_factory(check):
-    def kernel(q):
-        s, x, y, z = q[:, 0], q[:, 1], q[:, 2], q[:, 3]
-        n2 = s * s + x * x + y * y + z * z
-        if check and not np.all(np.abs(n2 - 1.0) <= 2 * _Q.UNIT_TOLERANCE):
+    # Accept |q|^2 within [lo, hi] on the fly; anything else (NaN included, as min and max
+    # propagate it) goes to _Q.check_unit through _NotUnit for the message.
+    lo, hi = 1.0 - 2 * _Q.UNIT_TOLERANCE, 1.0 + 2 * _Q.UNIT_TOLERANCE
+    scratch = {}   # this call's work arrays, reused block after block (one factory per call)
+
+    def kernel(q, out):
+        m = len(q)
+        if scratch.get("m") != m:
+            scratch.update(m=m, qt=np.empty((4, m)), n2=np.empty(m), P=np.empty((10, m)))
+            scratch["P"][0] = 1.0
+        qt, n2, P = scratch["qt"], scratch["n2"], scratch["P"]
+        np.copyto(qt, q.T)                       # s, x, y, z as contiguous rows
+        s, v = qt[0], qt[1:]
+        np.multiply(v, v, out=P[1:4])            # x x, y y, z z
+        np.multiply(s, s, out=n2)
+        n2 += P[1]
+        n2 += P[2]
+        n2 += P[3]                               # |q|^2
+        if check and m and not (n2.min() >= lo and n2.max() <= hi):
             raise _NotUnit
-        f = 2.0 / n2
-        xf, yf, zf = x * f, y * f, z * f
-        sx, sy, sz = s * xf, s * yf, s * zf
-        xx, xy, xz = x * xf, x * yf, x * zf
-        yy, yz, zz = y * yf, y * zf, z * zf
-        out = np.empty((len(s), 9))
-        out[:, 0] = 1.0 - (yy + zz)
-        out[:, 1] = xy - sz
-        out[:, 2] = xz + sy
-        out[:, 3] = xy + sz
-        out[:, 4] = 1.0 - (xx + zz)
-        out[:, 5] = yz - sx
-        out[:, 6] = xz - sy
-        out[:, 7] = yz + sx
-        out[:, 8] = 1.0 - (xx + yy)
-        return out.reshape(-1, 3, 3)
+        np.multiply(v[:2], v[1:], out=P[4:6])    # x y, y z
+        np.multiply(v[0], v[2], out=P[6])        # x z
+        np.multiply(s, v, out=P[7:10])           # s x, s y, s z
+        P[1:] *= np.divide(2.0, n2, out=n2)      # every product times f = 2 / |q|^2
+        np.matmul(P.T, _MAT_TERMS, out=out.reshape(m, 9))
     return kernel
 
 
@@ -524,22 +703,73 @@ def matrix_from_quaternion(q, normalize=False):
         Unit quaternions: ``ValueError`` if ``| |q| - 1 |`` exceeds
         :data:`kinlab.quaternions.UNIT_TOLERANCE`, unless ``normalize=True``. The formula
         used divides by ``|q|^2``, so the result is orthonormal to round-off.
-    normalize : bool
+    normalize : bool, optional
         Accept any non-zero quaternion (the rotation of ``q / |q|``).
 
     Returns
     -------
     ndarray, shape (..., 3, 3)
+        Rotation matrices (column vectors: ``R @ v`` equals
+        :func:`kinlab.quaternions.rotate` of ``v``); ``q`` and ``-q`` give the same matrix.
+
+    Raises
+    ------
+    ValueError
+        If ``q`` is not of shape ``(..., 4)``, or not unit (and ``normalize`` is false), or
+        zero or not finite (with ``normalize=True``).
+
+    Notes
+    -----
+    The entries are computed by a fast kernel (products as rows, combined by one small
+    matrix product); :func:`matrix_from_quaternion_textbook` is the printed formula line
+    by line, and gives the same matrices to round-off for ``|q| = 1``.
     """
     q = check_last(as_float(q), (4,), "q")
     if normalize:
         q = _Q.normalize(q)
     try:
-        return blockwise(_mat_kernel_factory(not normalize), [q], [(4,)], (3, 3))
+        return blockwise(_mat_kernel_factory(not normalize), [q], [(4,)], (3, 3), into=True)
     except _NotUnit:
         _Q.check_unit(q)  # raises with the worst norm over the whole input
         # both tests agree except within round-off of the tolerance: accept
-        return blockwise(_mat_kernel_factory(False), [q], [(4,)], (3, 3))
+        return blockwise(_mat_kernel_factory(False), [q], [(4,)], (3, 3), into=True)
+
+
+def matrix_from_quaternion_textbook(q, normalize=False):
+    r"""Rotation matrices of unit quaternions ``q = [s, a, b, c]``, the formula as printed.
+
+    .. math:: R = \begin{bmatrix}
+        1-2b^2-2c^2 & 2ab-2sc & 2ac+2sb\\
+        2ab+2sc & 1-2a^2-2c^2 & 2bc-2sa\\
+        2ac-2sb & 2bc+2sa & 1-2a^2-2b^2\end{bmatrix}
+
+    The reference for :func:`matrix_from_quaternion`, which computes the same matrices
+    faster. The formula holds for ``|q| = 1`` only: inside
+    :data:`kinlab.quaternions.UNIT_TOLERANCE` it is off by about ``| |q|^2 - 1 |`` (the
+    fast kernel divides by ``|q|^2`` instead).
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        Unit quaternions (``ValueError`` otherwise, unless ``normalize=True``).
+    normalize : bool, optional
+        Accept any non-zero quaternion (the rotation of ``q / |q|``).
+
+    Returns
+    -------
+    ndarray, shape (..., 3, 3)
+        Rotation matrices (column vectors).
+
+    Raises
+    ------
+    ValueError
+        If ``q`` is not of shape ``(..., 4)``, or not unit (and ``normalize`` is false).
+    """
+    s, a, b, c = np.moveaxis(_Q.as_rotation(q, normalize), -1, 0)
+    R = np.array([[1 - 2*b**2 - 2*c**2, 2*a*b - 2*s*c, 2*a*c + 2*s*b],
+                  [2*a*b + 2*s*c, 1 - 2*a**2 - 2*c**2, 2*b*c - 2*s*a],
+                  [2*a*c - 2*s*b, 2*b*c + 2*s*a, 1 - 2*a**2 - 2*b**2]])
+    return np.moveaxis(R, (0, 1), (-2, -1))
 
 
 def _quat_from_matrix_kernel(R):
@@ -566,14 +796,22 @@ def quaternion_from_matrix(R, check=True):
     Parameters
     ----------
     R : array_like, shape (..., 3, 3)
-    check : bool
-        Refuse non-rotations (see :func:`check_rotation_matrix`).
+        Rotation matrices.
+    check : bool, optional
+        Refuse non-rotations (see :func:`check_rotation_matrix`). With ``check=False``
+        any ``(..., 3, 3)`` input is accepted, and the result means nothing for a
+        matrix that is not a rotation.
 
     Returns
     -------
     ndarray, shape (..., 4)
-        Canonical sign: ``s >= 0``, and for half turns (``s = 0``) the first non-zero
-        vector component positive.
+        Unit quaternions ``[s, x, y, z]``. Canonical sign: ``s >= 0``, and for half turns
+        (``s = 0``) the first non-zero vector component positive.
+
+    Raises
+    ------
+    ValueError
+        If ``R`` is not of shape ``(..., 3, 3)``, or (with ``check=True``) not a rotation.
     """
     R = as_float(R)
     if check:
@@ -592,11 +830,20 @@ def quaternion_from_axis_angle(axis, angle):
     Parameters
     ----------
     axis : array_like, shape (..., 3)
+        Rotation axes, any non-zero length (a zero axis is accepted only with angle 0).
     angle : array_like, shape (...)
+        Angles in radians, right-handed about the axis; broadcasts against the leading
+        dimensions of ``axis``.
 
     Returns
     -------
     ndarray, shape (..., 4)
+        Unit quaternions ``[s, x, y, z]``, with the broadcast leading shape.
+
+    Raises
+    ------
+    ValueError
+        For a zero axis with a non-zero angle, or ``axis`` not of shape ``(..., 3)``.
     """
     angle = as_float(angle)
     n = _unit_axis(axis, angle)
@@ -611,6 +858,14 @@ def quaternion_from_axis_angle(axis, angle):
 def axis_angle_from_quaternion(q, normalize=False):
     """Axis and angle of unit quaternions.
 
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        Unit quaternions ``[s, x, y, z]`` (``ValueError`` otherwise, unless
+        ``normalize=True``); ``q`` and ``-q`` give the same result.
+    normalize : bool, optional
+        Accept any non-zero quaternion (the rotation of ``q / |q|``).
+
     Returns
     -------
     axis : ndarray, shape (..., 3)
@@ -618,7 +873,12 @@ def axis_angle_from_quaternion(q, normalize=False):
         angle pi both ``n`` and ``-n`` are valid and the one whose first non-zero
         component is positive is returned.
     angle : ndarray, shape (...)
-        In ``[0, pi]``.
+        In radians, in ``[0, pi]``.
+
+    Raises
+    ------
+    ValueError
+        If ``q`` is not unit (and ``normalize`` is false).
     """
     q = _Q.as_rotation(q, normalize)
     q = q / _Q.norm(q)[..., None]
@@ -640,6 +900,25 @@ def axis_angle_from_matrix(R, check=True):
     The axis is the eigenvector with eigenvalue 1 and ``cos(angle) = (trace - 1) / 2``;
     computed through :func:`quaternion_from_matrix` for accuracy near 0 and pi. See
     :func:`axis_angle_from_quaternion` for the axis returned at 0 and pi.
+
+    Parameters
+    ----------
+    R : array_like, shape (..., 3, 3)
+        Rotation matrices.
+    check : bool, optional
+        Refuse non-rotations (see :func:`check_rotation_matrix`).
+
+    Returns
+    -------
+    axis : ndarray, shape (..., 3)
+        Unit axes.
+    angle : ndarray, shape (...)
+        In radians, in ``[0, pi]``.
+
+    Raises
+    ------
+    ValueError
+        If ``R`` is not of shape ``(..., 3, 3)``, or (with ``check=True``) not a rotation.
     """
     return axis_angle_from_quaternion(quaternion_from_matrix(R, check=check))
 
@@ -658,23 +937,78 @@ def quaternion_from_rotation_vector(r):
     Returns
     -------
     ndarray, shape (..., 4)
+        Unit quaternions ``[s, x, y, z]`` with ``s = cos(|r| / 2)``.
     """
     return _Q.exp(check_last(as_float(r), (3,), "r") / 2.0)
 
 
 def rotation_vector_from_quaternion(q, normalize=False):
-    """Rotation vectors ``angle * axis`` with angle in ``[0, pi]``, shape ``(..., 3)``."""
+    """Rotation vectors ``angle * axis`` of unit quaternions, angle in ``[0, pi]`` (the log map).
+
+    ``2 log(q)`` of the canonical sign of ``q``, so ``q`` and ``-q`` give the same vector.
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        Unit quaternions ``[s, x, y, z]`` (``ValueError`` otherwise, unless
+        ``normalize=True``).
+    normalize : bool, optional
+        Accept any non-zero quaternion (the rotation of ``q / |q|``).
+
+    Returns
+    -------
+    ndarray, shape (..., 3)
+        Rotation vectors (radians), of length in ``[0, pi]``.
+
+    Raises
+    ------
+    ValueError
+        If ``q`` is not unit (and ``normalize`` is false).
+    """
     q = _Q.as_rotation(q, normalize)
     return 2.0 * _Q.log(_Q.canonical(q / _Q.norm(q)[..., None]))
 
 
 def matrix_from_rotation_vector(r):
-    """Rotation matrices ``(..., 3, 3)`` of rotation vectors ``(..., 3)``."""
+    """Rotation matrices ``(..., 3, 3)`` of rotation vectors ``(..., 3)``.
+
+    Through :func:`quaternion_from_rotation_vector` and :func:`matrix_from_quaternion`.
+
+    Parameters
+    ----------
+    r : array_like, shape (..., 3)
+        Rotation vectors ``angle * axis`` (radians).
+
+    Returns
+    -------
+    ndarray, shape (..., 3, 3)
+        Rotation matrices (column vectors).
+    """
     return matrix_from_quaternion(quaternion_from_rotation_vector(r))
 
 
 def rotation_vector_from_matrix(R, check=True):
-    """Rotation vectors ``(..., 3)`` of rotation matrices (angle in ``[0, pi]``)."""
+    """Rotation vectors ``(..., 3)`` of rotation matrices (angle in ``[0, pi]``).
+
+    Through :func:`quaternion_from_matrix` and :func:`rotation_vector_from_quaternion`.
+
+    Parameters
+    ----------
+    R : array_like, shape (..., 3, 3)
+        Rotation matrices.
+    check : bool, optional
+        Refuse non-rotations (see :func:`check_rotation_matrix`).
+
+    Returns
+    -------
+    ndarray, shape (..., 3)
+        Rotation vectors ``angle * axis`` (radians), of length in ``[0, pi]``.
+
+    Raises
+    ------
+    ValueError
+        If ``R`` is not of shape ``(..., 3, 3)``, or (with ``check=True``) not a rotation.
+    """
     return rotation_vector_from_quaternion(quaternion_from_matrix(R, check=check))
 
 
@@ -688,7 +1022,8 @@ def angle_between(R1, R2, check=True):
     Parameters
     ----------
     R1, R2 : array_like, shape (..., 3, 3)
-    check : bool
+        Rotation matrices; leading dimensions broadcast.
+    check : bool, optional
         Refuse matrices that are not rotations (``ValueError``, see
         :func:`check_rotation_matrix`): for a reflection or a squashed matrix the formula
         gives a number that is no angle (``diag(1, 1, -1)`` would be 0 from ``I``).
@@ -696,6 +1031,13 @@ def angle_between(R1, R2, check=True):
     Returns
     -------
     ndarray, shape (...)
+        Angles in radians, in ``[0, pi]``.
+
+    Raises
+    ------
+    ValueError
+        If ``R1`` or ``R2`` is not of shape ``(..., 3, 3)``, or (with ``check=True``) not
+        a rotation.
     """
     R1 = check_last(as_float(R1), (3, 3), "R1")
     R2 = check_last(as_float(R2), (3, 3), "R2")
@@ -711,14 +1053,45 @@ def angle_between(R1, R2, check=True):
 
 
 def orthonormality_error(M):
-    r"""Largest entry of :math:`|M^\mathsf{T} M - I|`, shape ``(...)`` (0 for a rotation)."""
+    r"""Largest entry of :math:`|M^\mathsf{T} M - I|` (0 for a rotation).
+
+    Measures only orthonormality: a reflection (determinant -1) also scores 0.
+
+    Parameters
+    ----------
+    M : array_like, shape (..., 3, 3)
+        Any matrices.
+
+    Returns
+    -------
+    ndarray, shape (...)
+        The largest absolute entry of ``M.T @ M - I`` for each matrix.
+    """
     M = check_last(as_float(M), (3, 3), "M")
     E = np.swapaxes(M, -1, -2) @ M - np.eye(3)
     return np.abs(E).max(axis=(-1, -2))
 
 
 def is_rotation_matrix(R, tol=1e-6):
-    """Boolean ``(...)``: orthonormal to within ``tol`` and determinant +1."""
+    """Which matrices are rotations: orthonormal to within ``tol`` and determinant +1.
+
+    Parameters
+    ----------
+    R : array_like, shape (..., 3, 3)
+        Any matrices.
+    tol : float, optional
+        Largest accepted entry of ``|R^T R - I|`` (:func:`orthonormality_error`).
+
+    Returns
+    -------
+    ndarray of bool, shape (...)
+        ``True`` for rotations (``False`` for reflections and for NaN or infinity).
+
+    Raises
+    ------
+    ValueError
+        If ``R`` is not of shape ``(..., 3, 3)``.
+    """
     R = check_last(as_float(R), (3, 3), "R")
     return (orthonormality_error(R) <= tol) & (np.linalg.det(R) > 0)
 
@@ -732,15 +1105,22 @@ def check_rotation_matrix(R, tol=1e-6, name="R"):
     Parameters
     ----------
     R : array_like, shape (..., 3, 3)
-    tol : float
+        Matrices meant as rotations.
+    tol : float, optional
         Largest accepted entry of ``|R^T R - I|``.
-    name : str
+    name : str, optional
         What to call ``R`` in the message.
 
     Returns
     -------
     ndarray, shape (..., 3, 3)
         ``R`` as a float array.
+
+    Raises
+    ------
+    ValueError
+        If ``R`` is not of shape ``(..., 3, 3)``, holds NaN or infinity, or any matrix is
+        not a rotation.
     """
     R = check_last(as_float(R), (3, 3), name)
     nonfinite = ~np.all(np.isfinite(R), axis=(-1, -2))
@@ -774,10 +1154,17 @@ def nearest_rotation(M):
     Parameters
     ----------
     M : array_like, shape (..., 3, 3)
+        Any matrices (e.g. a drifted or interpolated rotation).
 
     Returns
     -------
     ndarray, shape (..., 3, 3)
+        Rotation matrices (determinant +1).
+
+    Warns
+    -----
+    RuntimeWarning
+        If some matrix has rank < 2, so that its nearest rotation is not unique.
     """
     M = check_last(as_float(M), (3, 3), "M")
     U, S, Vt = np.linalg.svd(M)
@@ -798,14 +1185,16 @@ def random_quaternion(shape=(), rng=None):
 
     Parameters
     ----------
-    shape : int or tuple
-        Leading shape of the result.
+    shape : int or tuple of int, optional
+        Leading shape of the result; ``()`` (the default) gives one quaternion.
     rng : numpy.random.Generator or int, optional
-        Generator or seed (seeded runs give the same rotations every time).
+        Generator or seed (seeded runs give the same rotations every time); passed to
+        ``numpy.random.default_rng``.
 
     Returns
     -------
     ndarray, shape (*shape, 4)
+        Unit quaternions ``[s, x, y, z]``, canonical sign.
     """
     rng = np.random.default_rng(rng)
     shape = (shape,) if np.isscalar(shape) else tuple(shape)
@@ -824,14 +1213,15 @@ def random_matrix(shape=(), rng=None):
 
     Parameters
     ----------
-    shape : int or tuple
-        Leading shape of the result.
+    shape : int or tuple of int, optional
+        Leading shape of the result; ``()`` (the default) gives one matrix.
     rng : numpy.random.Generator or int, optional
-        Generator or seed.
+        Generator or seed, as for :func:`random_quaternion`.
 
     Returns
     -------
     ndarray, shape (*shape, 3, 3)
+        Rotation matrices.
     """
     return matrix_from_quaternion(random_quaternion(shape, rng))
 
