@@ -933,7 +933,8 @@ _PAIR = {"joint_angles": _pair_joint_angles, "weighted_joint_angles": _pair_join
          "contacts": _pair_contacts}
 
 _OPTIONS = {"joint_angles": {"joints", "weights"}, "weighted_joint_angles": {"joints", "scheme"},
-            "root": {"weights"}, "point_cloud": {"joints", "weights"}, "contacts": {"height", "speed", "scale", "min_duration", "floor"}}
+            "root": {"weights"}, "point_cloud": {"joints", "weights"},
+            "contacts": {"height", "speed", "scale", "min_duration", "floor"}}
 
 
 def _point_cloud_setup(clip, options):

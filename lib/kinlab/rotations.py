@@ -566,8 +566,8 @@ def _unit_axis(axis, angle=None):
     n = np.sqrt(np.einsum("...i,...i->...", axis, axis))
     zero = n == 0
     if np.any(zero):
-        if angle is None or np.any(np.broadcast_to(zero, np.broadcast_shapes(zero.shape, np.shape(angle)))
-                                   & (np.broadcast_to(as_float(angle), np.broadcast_shapes(zero.shape, np.shape(angle))) != 0)):
+        shape = np.broadcast_shapes(zero.shape, np.shape(angle)) if angle is not None else None
+        if angle is None or np.any(np.broadcast_to(zero, shape) & (np.broadcast_to(as_float(angle), shape) != 0)):
             raise ValueError("axis has zero length: a rotation axis needs a direction")
     return axis / np.where(zero, 1.0, n)[..., None]
 

@@ -10,6 +10,7 @@ import json
 import os
 import signal
 import sys
+import textwrap
 import threading
 from dataclasses import dataclass, field
 from typing import Any, Callable, Optional, Sequence
@@ -104,8 +105,9 @@ def show(x) -> str:
 def _show_unsafe(x) -> str:
     if isinstance(x, np.ndarray) and x.size > 12 and x.ndim > 1:
         return f"an array of shape {x.shape}, starting {_show_unsafe(x[0])} ..."
+    numbers = (int, float, np.floating)
     if isinstance(x, np.ndarray) or (isinstance(x, (list, tuple)) and x and
-                                       all(isinstance(v, (int, float, np.floating)) for v in np.ravel(np.asarray(x, dtype=object)))):
+                                     all(isinstance(v, numbers) for v in np.ravel(np.asarray(x, dtype=object)))):
         try:
             a = np.asarray(x, dtype=float)
             s = np.array2string(a + 0.0, precision=4, suppress_small=True, separator=", ")
@@ -613,6 +615,17 @@ def _copy(x):
     return x
 
 
+#: The Returns section of every checker made by :func:`make_checker` (appended to its ``doc``).
+CHECKER_RETURNS = """Returns
+-------
+CheckResult
+    Truthy when every fixed and seeded random case passed; prints as the verdict: a
+    pass line, or the first failing input with what was expected, what came back and
+    a hint. A function that raises, loops or is not written yet gives a result
+    that is not passed (one short message), never a traceback.
+"""
+
+
 def make_checker(
     reference: Optional[Callable] = None,
     *,
@@ -694,7 +707,10 @@ def make_checker(
     check.reference = reference
     check._kinlab_checker = True     # a checker: grading mode wraps it (see `graded`)
 
-    check.__doc__ = doc or f"Check your implementation of {name or 'the exercise'} (run it on fixed and random cases)."
+    doc = doc or f"Check your implementation of {name or 'the exercise'} (run it on fixed and random cases)."
+    if "Returns\n" not in doc:      # the section every checker shares, written once
+        doc = doc.rstrip() + "\n\n" + textwrap.indent(CHECKER_RETURNS, "    ")
+    check.__doc__ = doc
     check.__name__ = f"check_{name}" if name else "check"
     return check
 

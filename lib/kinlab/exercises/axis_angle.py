@@ -33,7 +33,8 @@ def _rodrigues_hints(case, expected, got):
     K = _skew(axis)
     raw = np.eye(3) + np.sin(angle) * K + (1 - np.cos(angle)) * K @ K
     if np.allclose(g, raw, atol=1e-9) and not np.isclose(np.linalg.norm(axis), 1):
-        return "normalise the axis first: the formula needs a unit vector n (this axis has length %.3g)" % np.linalg.norm(axis)
+        return ("normalise the axis first: the formula needs a unit vector n (this axis has length %.3g)"
+                % np.linalg.norm(axis))
     if np.allclose(g, expected.T, atol=1e-9):
         return "that is the inverse rotation (the transpose): [n]_x v must equal n x v, check its signs"
     if np.allclose(g, matrix_from_axis_angle(axis, np.deg2rad(angle)), atol=1e-9):
@@ -68,14 +69,6 @@ check_rodrigues = make_checker(
         length (normalise it), ``angle`` a float in radians. It must return the rotation
         matrix, shape (3, 3), for column vectors (right-handed), compared with the
         reference entry by entry.
-
-    Returns
-    -------
-    CheckResult
-        Truthy when every fixed and seeded random case passed; prints as the verdict: a
-        pass line, or the first failing input with what was expected, what came back and
-        a hint. A function that raises, loops or is not written yet gives a result
-        that is not passed (one short message), never a traceback.
     """,
 )
 
@@ -101,7 +94,8 @@ def _compose_compare(expected, got):
         return f"expected an axis of shape (3,) and a finite angle, got axis {axis!r}, angle {angle!r}"
     if np.linalg.norm(axis) == 0 and angle != 0:
         return "the axis is zero but the angle is not"
-    why = compare_allclose(_as_rotation(expected), matrix_from_axis_angle(axis, angle) if np.linalg.norm(axis) else np.eye(3), atol=1e-8)
+    given = matrix_from_axis_angle(axis, angle) if np.linalg.norm(axis) else np.eye(3)
+    why = compare_allclose(_as_rotation(expected), given, atol=1e-8)
     return None if why is None else "the rotation differs (compared as matrices):\n" + why
 
 
@@ -140,7 +134,8 @@ check_compose_axis_angle = make_checker(
     name="compose_axis_angle",
     arg_names=["axis1", "angle1", "axis2", "angle2"],
     compare=_compose_compare,
-    hint="axis-angle pairs do not compose directly: go through matrices (Rodrigues, multiply, axis from the eigenvector, angle from the trace)",
+    hint=("axis-angle pairs do not compose directly: go through matrices (Rodrigues, multiply, axis from the "
+          "eigenvector, angle from the trace)"),
     hints=_compose_hints,
     doc="""Check ``compose_axis_angle(axis1, angle1, axis2, angle2) -> (axis, angle)`` of rotation 1 then rotation 2.
 
@@ -151,13 +146,5 @@ check_compose_axis_angle = make_checker(
         (ndarray, shape (3,), any non-zero length) and angles (float, radians). It must
         return the pair ``(axis, angle)`` (axis shape (3,)) of rotation 1 followed by
         rotation 2, ``R2 @ R1``; any pair of that rotation passes (compared as matrices).
-
-    Returns
-    -------
-    CheckResult
-        Truthy when every fixed and seeded random case passed; prints as the verdict: a
-        pass line, or the first failing input with what was expected, what came back and
-        a hint. A function that raises, loops or is not written yet gives a result
-        that is not passed (one short message), never a traceback.
     """,
 )

@@ -70,14 +70,6 @@ check_euler_to_matrix = make_checker(
         in the written order; ``seq`` a str such as ``"xyz"`` (fixed axes) or ``"ZXZ"``
         (moving axes). It must return the rotation matrix, shape (3, 3), equal to
         :func:`kinlab.rotations.matrix_from_euler`.
-
-    Returns
-    -------
-    CheckResult
-        Truthy when every fixed and seeded random case passed; prints as the verdict: a
-        pass line, or the first failing input with what was expected, what came back and
-        a hint. A function that raises, loops or is not written yet gives a result
-        that is not passed (one short message), never a traceback.
     """,
 )
 
@@ -164,13 +156,5 @@ check_lock_sign = make_checker(
         Your ``lock_sign(seq, middle)``: ``seq`` one of the 24 conventions, ``middle`` a
         middle angle (float, radians) at which it locks (:func:`lock_values`). It must
         return the number +1 or -1 (an int or float, not a bool).
-
-    Returns
-    -------
-    CheckResult
-        Truthy when every fixed and seeded random case passed; prints as the verdict: a
-        pass line, or the first failing input with what was expected, what came back and
-        a hint. A function that raises, loops or is not written yet gives a result
-        that is not passed (one short message), never a traceback.
     """,
 )

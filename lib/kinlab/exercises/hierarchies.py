@@ -131,14 +131,6 @@ check_hand_matrix = make_checker(
         translation, ``u``, ``v``, ``w`` the shoulder, elbow and wrist angles (floats,
         radians). It must return the hand C's world matrix, shape (3, 3), homogeneous,
         :math:`M_C = M_A\\,T(\\mathbf e)\\,R(w)\\,T(-\\mathbf s)`.
-
-    Returns
-    -------
-    CheckResult
-        Truthy when every fixed and seeded random case passed; prints as the verdict: a
-        pass line, or the first failing input with what was expected, what came back and
-        a hint. A function that raises, loops or is not written yet gives a result
-        that is not passed (one short message), never a traceback.
     """,
 )
 
@@ -157,13 +149,5 @@ check_fingertip = make_checker(
     student : callable
         Your ``fingertip(T, u, v, w)``, with the knobs of :func:`check_hand_matrix`. It
         must return the world position of the hand's point :data:`f`, shape (2,).
-
-    Returns
-    -------
-    CheckResult
-        Truthy when every fixed and seeded random case passed; prints as the verdict: a
-        pass line, or the first failing input with what was expected, what came back and
-        a hint. A function that raises, loops or is not written yet gives a result
-        that is not passed (one short message), never a traceback.
     """,
 )

@@ -102,14 +102,6 @@ check_chain_points = make_checker(
         previous link. It must return the joints from the base at the origin to the end,
         shape (n + 1, 2). It may not call :func:`kinlab.ik.planar_chain_points` or
         :func:`kinlab.ik.two_link`.
-
-    Returns
-    -------
-    CheckResult
-        Truthy when every fixed and seeded random case passed; prints as the verdict: a
-        pass line, or the first failing input with what was expected, what came back and
-        a hint. A function that raises, loops or is not written yet gives a result
-        that is not passed (one short message), never a traceback.
     """,
 )
 
@@ -220,13 +212,5 @@ check_two_link_angles = make_checker(
         radians (two numbers) with ``0 <= v <= pi`` that put the hand on the target. No
         reference: checked by where the arm ends. It may not call
         :func:`kinlab.ik.two_link` or :func:`kinlab.ik.planar_chain_points`.
-
-    Returns
-    -------
-    CheckResult
-        Truthy when every fixed and seeded random case passed; prints as the verdict: a
-        pass line, or the first failing input with what was expected, what came back and
-        a hint. A function that raises, loops or is not written yet gives a result
-        that is not passed (one short message), never a traceback.
     """,
 )

@@ -75,14 +75,6 @@ check_nearest_rotation = make_checker(
     student : callable
         Your ``nearest_rotation(M)``: ``M`` an ndarray, shape (3, 3). It must return the
         rotation matrix (determinant +1) closest to it, shape (3, 3), to 1e-8.
-
-    Returns
-    -------
-    CheckResult
-        Truthy when every fixed and seeded random case passed; prints as the verdict: a
-        pass line, or the first failing input with what was expected, what came back and
-        a hint. A function that raises, loops or is not written yet gives a result
-        that is not passed (one short message), never a traceback.
     """,
 )
 
@@ -178,13 +170,5 @@ check_polar_time = make_checker(
         Your ``polar_time(delta, s)``: ``delta`` a float (radians, ``0 <= delta < pi``),
         ``s`` a float in [0, 1]. It must return one number ``t`` in [0, 1] at which the
         polar lerp has turned ``s * delta`` (to 1e-7 rad), also for ``delta = 0``.
-
-    Returns
-    -------
-    CheckResult
-        Truthy when every fixed and seeded random case passed; prints as the verdict: a
-        pass line, or the first failing input with what was expected, what came back and
-        a hint. A function that raises, loops or is not written yet gives a result
-        that is not passed (one short message), never a traceback.
     """,
 )

@@ -89,14 +89,6 @@ check_geodesic_angles = make_checker(
         Your ``geodesic_angles(Ra, Rb)``: ``Ra``, ``Rb`` ndarrays of rotation matrices of
         one shape (..., 3, 3). It must return the angle of each relative rotation
         ``Ra^T Rb`` in [0, pi], radians, shape (...), to 1e-7.
-
-    Returns
-    -------
-    CheckResult
-        Truthy when every fixed and seeded random case passed; prints as the verdict: a
-        pass line, or the first failing input with what was expected, what came back and
-        a hint. A function that raises, loops or is not written yet gives a result
-        that is not passed (one short message), never a traceback.
     """,
 )
 
@@ -206,13 +198,5 @@ check_velocity_distance = make_checker(
         differences and the joints of the squared difference of the velocities (per
         second), ``B``'s turned by the angle ``theta`` of the Kovar-Gleicher alignment of
         the positions (:func:`kinlab.metrics.point_cloud_alignment`).
-
-    Returns
-    -------
-    CheckResult
-        Truthy when every fixed and seeded random case passed; prints as the verdict: a
-        pass line, or the first failing input with what was expected, what came back and
-        a hint. A function that raises, loops or is not written yet gives a result
-        that is not passed (one short message), never a traceback.
     """,
 )

@@ -67,14 +67,6 @@ check_quaternion_product = make_checker(
     student : callable
         Your ``quaternion_product(p, q)``: ``p``, ``q`` ndarrays, shape (4,), order
         ``[s, x, y, z]``, not necessarily unit. It must return ``p q``, shape (4,).
-
-    Returns
-    -------
-    CheckResult
-        Truthy when every fixed and seeded random case passed; prints as the verdict: a
-        pass line, or the first failing input with what was expected, what came back and
-        a hint. A function that raises, loops or is not written yet gives a result
-        that is not passed (one short message), never a traceback.
     """,
 )
 
@@ -143,13 +135,5 @@ check_rotate_vector = make_checker(
         Your ``rotate_vector(q, v)``: ``q`` an ndarray, shape (4,), ``[s, x, y, z]``, any
         non-zero length; ``v`` an ndarray, shape (3,). It must return the rotated vector,
         shape (3,).
-
-    Returns
-    -------
-    CheckResult
-        Truthy when every fixed and seeded random case passed; prints as the verdict: a
-        pass line, or the first failing input with what was expected, what came back and
-        a hint. A function that raises, loops or is not written yet gives a result
-        that is not passed (one short message), never a traceback.
     """,
 )

@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import numpy as np
 
-from .. import quaternions as _Q
 from .. import rotations as _R
 from ._core import Case, compare_angles, make_checker
 
@@ -106,14 +105,6 @@ check_axis_angle_from_quaternion = make_checker(
         (4,), ``[s, x, y, z]`` (``s`` may be negative). It must return ``(axis, angle)``:
         a unit axis, shape (3,) (any unit axis at angle 0), and the angle in [0, pi],
         radians; checked by rebuilding the rotation.
-
-    Returns
-    -------
-    CheckResult
-        Truthy when every fixed and seeded random case passed; prints as the verdict: a
-        pass line, or the first failing input with what was expected, what came back and
-        a hint. A function that raises, loops or is not written yet gives a result
-        that is not passed (one short message), never a traceback.
     """,
 )
 
@@ -167,13 +158,5 @@ check_lerp_angle = make_checker(
     student : callable
         Your ``lerp_angle(a, b, t)``: angles ``a``, ``b`` (floats, radians) and ``t`` in
         [0, 1]. It must return one angle, radians; answers equal modulo 2 pi pass.
-
-    Returns
-    -------
-    CheckResult
-        Truthy when every fixed and seeded random case passed; prints as the verdict: a
-        pass line, or the first failing input with what was expected, what came back and
-        a hint. A function that raises, loops or is not written yet gives a result
-        that is not passed (one short message), never a traceback.
     """,
 )

@@ -34,7 +34,8 @@ def _slerp_hints(case, expected, got):
     if close(g, _I.slerp(q1, q2, 1.0 - t), up_to_sign=True):
         return "t runs the wrong way: t = 0 must give q1 and t = 1 must give q2."
     if g.shape == (4,) and abs(np.linalg.norm(g) - 1.0) > 1e-6:
-        return "the result is not a unit quaternion: check the weights sin((1-t) theta)/sin theta and sin(t theta)/sin theta."
+        return ("the result is not a unit quaternion: check the weights sin((1-t) theta)/sin theta and "
+                "sin(t theta)/sin theta.")
     if close(g, _I.nlerp(q1, q2, t), atol=1e-9, up_to_sign=True):
         return "that is nlerp (same path, wrong spacing): slerp uses the sine weights."
     return None
@@ -65,7 +66,8 @@ check_slerp = make_checker(
     name="slerp",
     arg_names=("q1", "q2", "t"),
     compare=compare_rotation_quaternion,
-    hint="slerp = sin((1-t) theta)/sin(theta) q1 + sin(t theta)/sin(theta) q2 with cos(theta) = q1 . q2, after the flip.",
+    hint=("slerp = sin((1-t) theta)/sin(theta) q1 + sin(t theta)/sin(theta) q2 with cos(theta) = q1 . q2, "
+          "after the flip."),
     hints=_slerp_hints,
     doc="""Check ``slerp(q1, q2, t)`` for unit quaternions q1, q2 (shape (4,)) and a float t in [0, 1].
 
@@ -75,13 +77,5 @@ check_slerp = make_checker(
         Your ``slerp(q1, q2, t)``: ``q1``, ``q2`` unit quaternions, ndarrays, shape (4,),
         ``[s, x, y, z]``; ``t`` a float in [0, 1]. It must return the interpolated unit
         quaternion, shape (4,), along the shortest path (``q`` and ``-q`` both pass).
-
-    Returns
-    -------
-    CheckResult
-        Truthy when every fixed and seeded random case passed; prints as the verdict: a
-        pass line, or the first failing input with what was expected, what came back and
-        a hint. A function that raises, loops or is not written yet gives a result
-        that is not passed (one short message), never a traceback.
     """,
 )

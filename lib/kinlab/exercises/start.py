@@ -41,14 +41,6 @@ check_rotation_z_degrees = make_checker(
     student : callable
         Your ``rotation_z_degrees(angle_deg)``: ``angle_deg`` a float, degrees. It must
         return :math:`R_z`, shape (3, 3), for column vectors (counter-clockwise seen from +z).
-
-    Returns
-    -------
-    CheckResult
-        Truthy when every fixed and seeded random case passed; prints as the verdict: a
-        pass line, or the first failing input with what was expected, what came back and
-        a hint. A function that raises, loops or is not written yet gives a result
-        that is not passed (one short message), never a traceback.
     """,
 )
 
@@ -85,13 +77,5 @@ check_rotate_point_2d = make_checker(
     student : callable
         Your ``rotate_point_2d(point, angle)``: ``point`` an ndarray, shape (2,),
         ``angle`` a float, radians. It must return the turned point, shape (2,).
-
-    Returns
-    -------
-    CheckResult
-        Truthy when every fixed and seeded random case passed; prints as the verdict: a
-        pass line, or the first failing input with what was expected, what came back and
-        a hint. A function that raises, loops or is not written yet gives a result
-        that is not passed (one short message), never a traceback.
     """,
 )

@@ -75,14 +75,6 @@ check_rotation_about_pivot = make_checker(
         Your ``rotation_about_pivot(angle, c)``: ``angle`` a float (radians,
         counter-clockwise), ``c`` an ndarray, shape (2,), the pivot. It must return the
         homogeneous matrix, shape (3, 3), :math:`T(\\mathbf c)\\,R(\\theta)\\,T(-\\mathbf c)`.
-
-    Returns
-    -------
-    CheckResult
-        Truthy when every fixed and seeded random case passed; prints as the verdict: a
-        pass line, or the first failing input with what was expected, what came back and
-        a hint. A function that raises, loops or is not written yet gives a result
-        that is not passed (one short message), never a traceback.
     """,
 )
 
@@ -140,13 +132,5 @@ check_rigid_inverse = make_checker(
     student : callable
         Your ``rigid_inverse(M)``: ``M`` a rigid transform ``[[R, t], [0, 1]]``, ndarray,
         shape (3, 3) or (4, 4). It must return its inverse, same shape.
-
-    Returns
-    -------
-    CheckResult
-        Truthy when every fixed and seeded random case passed; prints as the verdict: a
-        pass line, or the first failing input with what was expected, what came back and
-        a hint. A function that raises, loops or is not written yet gives a result
-        that is not passed (one short message), never a traceback.
     """,
 )

@@ -244,7 +244,8 @@ def _yrp_verify(case, got):
     rebuilt = rotation_y(yaw) @ rotation_z(roll) @ rotation_x(pitch)
     err = np.abs(rebuilt - M).max()
     if err > REBUILD_TOL:
-        return (f"R_y(yaw) R_z(roll) R_x(pitch) does not rebuild M (off by {err:.3g}); got yaw {_deg(np.ravel(yaw)[0])}, "
+        return (f"R_y(yaw) R_z(roll) R_x(pitch) does not rebuild M (off by {err:.3g}); "
+                f"got yaw {_deg(np.ravel(yaw)[0])}, "
                 f"roll {_deg(np.ravel(roll)[0])}, pitch {_deg(np.ravel(pitch)[0])}")
     if np.any(np.abs(roll) > np.pi / 2 + 1e-12):
         return "roll must be in [-90, 90] deg (choose the solution with cos(roll) >= 0)"

@@ -304,7 +304,8 @@ def periodic_pchip(phases, values) -> Callable[[np.ndarray], np.ndarray]:
     m = np.zeros_like(ye)
     w1, w2 = 2 * h[1:] + h[:-1], h[1:] + 2 * h[:-1]
     same = d[:-1] * d[1:] > 0
-    m[1:-1] = np.where(same, (w1 + w2) / np.where(same, w1 / np.where(same, d[:-1], 1) + w2 / np.where(same, d[1:], 1), 1), 0.0)
+    harmonic = w1 / np.where(same, d[:-1], 1) + w2 / np.where(same, d[1:], 1)
+    m[1:-1] = np.where(same, (w1 + w2) / np.where(same, harmonic, 1), 0.0)
     m[0], m[-1] = m[-2], m[1]
 
     def f(p):

@@ -571,7 +571,8 @@ class GimbalSweepAnimation:
         bytes
             The APNG file (:func:`kinlab.plotting.blit.record_apng`, 160 colours).
         """
-        return record_apng(self.figure, self._set_frame, self.n_frames, self._moving(), duration=self.interval, colors=160)
+        return record_apng(self.figure, self._set_frame, self.n_frames, self._moving(), duration=self.interval,
+                           colors=160)
 
 
 def gimbal_sweep_animation(seq="xyz", middles=(np.pi / 2, np.pi / 4), **kwargs):

@@ -246,8 +246,11 @@ class SpherePictureArtist:
         proj = _unit(chord)
         om = np.arccos(np.clip(p1 @ p2, -1, 1))
         tt = np.linspace(0, 1, 100)
-        w = lambda u: (np.sin((1 - u) * om)[:, None] * p1 + np.sin(u * om)[:, None] * p2) / np.sin(om)
-        arc, sl = w(tt), w(t)
+        def _slide_slerp(u):
+            # the slide's slerp from p1 to p2 at the parameters u, shape (len(u), 4)
+            return (np.sin((1 - u) * om)[:, None] * p1 + np.sin(u * om)[:, None] * p2) / np.sin(om)
+
+        arc, sl = _slide_slerp(tt), _slide_slerp(t)
         self.arc.set_data_3d(*arc.T)
         self.chord.set_data_3d(*np.stack([p1, p2]).T)
         self.lerp_pts.set_data_3d(*chord.T)
@@ -860,14 +863,14 @@ class PoseAnimation:
 
     def _dynamic(self):
         out = []
-        for ax, _, _, line, head, mesh_art in self._panels:
+        for _ax, _, _, line, head, mesh_art in self._panels:
             out += [mesh_art.coll, line, head]
         if self._label is not None:
             out.append(self._label)
         return out
 
     def _set_frame(self, f):
-        for ax, name, trail, line, head, mesh_art in self._panels:
+        for _ax, name, trail, line, head, mesh_art in self._panels:
             line.set_data_3d(*trail[: f + 1].T)
             head.set_data_3d(*trail[f: f + 1].T)
             mesh_art.update(self.paths[name][f])
@@ -974,7 +977,7 @@ class ProfileArtist:
         self.lines = {}
         colors = colors or {}
         styles = styles or {}
-        for n, (name, y) in enumerate(curves.items()):
+        for name, y in curves.items():
             c = colors.get(name, METHOD_COLORS.get(name, None))
             (self.lines[name],) = ax.plot(t, y, color=c, ls=styles.get(name, "-"), label=name)
         self.key_lines = []

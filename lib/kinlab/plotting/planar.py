@@ -1154,7 +1154,8 @@ def workspace_figure(T=(0.0, 0.0), n=41, example=None, size=(11.0, 6.6)):
     fig, ax = plt.subplots(figsize=size)
     ax.plot(E[:, 0], E[:, 1], ".", ms=3, color=COLORS["grey"], label=f"hand end e, {n}x{n} grid of (u, v)")
     L1, L2 = _arm.UPPER_LENGTH, _arm.FOREARM_LENGTH
-    rings = [(L1 + L2, "-", rf"reach $L_1 + L_2 = {L1 + L2:g}$"), (abs(L1 - L2), "--", rf"$|L_1 - L_2| = {abs(L1 - L2):g}$")]
+    rings = [(L1 + L2, "-", rf"reach $L_1 + L_2 = {L1 + L2:g}$"),
+             (abs(L1 - L2), "--", rf"$|L_1 - L_2| = {abs(L1 - L2):g}$")]
     for rad, ls, lab in rings:
         ax.add_patch(Circle(T, rad, fill=False, ec=COLORS["green"], lw=2.0, ls=ls, label=lab, zorder=4))
     colors = [COLORS["blue"], COLORS["purple"], COLORS["orange"], COLORS["sky"]]

@@ -197,7 +197,8 @@ class SlerpExplorer(Explorer):
         self.state = dict(q1=q1, q2=q2, dot=self.paths.dot, flipped=self.paths.flipped,
                           travel=self.paths.travel, slerp_angle=float(_Q.angle_between(q1, qs)),
                           nlerp_angle=nl, lerp_norm=lerp_norm, t=float(t), shortest=shortest)
-        f = lambda q: "[" + ", ".join(f"{v:+.3f}" for v in q) + "]"
+        def _f(q):   # a quaternion as text, three decimals with signs
+            return "[" + ", ".join(f"{v:+.3f}" for v in q) + "]"
         if self.paths.dot < 0 and shortest:
             way = "q1·q2 < 0: q2 is flipped to −q2 (the short way)"
         elif self.paths.dot < 0:
@@ -205,7 +206,7 @@ class SlerpExplorer(Explorer):
         else:
             way = "q1·q2 ≥ 0: no flip needed"
         self.readout_text = (
-            f"q1 = {f(q1)} &nbsp; q2 = {f(q2)} &nbsp; q1·q2 = {self.paths.dot:+.3f}<br>"
+            f"q1 = {_f(q1)} &nbsp; q2 = {_f(q2)} &nbsp; q1·q2 = {self.paths.dot:+.3f}<br>"
             f"{way}; slerp turns {np.rad2deg(self.paths.travel):.1f}° in all, at a constant"
             f" {np.rad2deg(ref):.1f}° per unit t<br>"
             f"at t = {t:.2f}: turned from key 1 by slerp {np.rad2deg(self.state['slerp_angle']):.1f}°, "
