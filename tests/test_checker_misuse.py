@@ -62,8 +62,10 @@ def solutions():
     return out
 
 
-@pytest.fixture(autouse=True)
+@pytest.fixture
 def short_time_limit(monkeypatch):
+    """The endless loop is stopped after 0.3 s, not 10 s (the right answers keep the real limit:
+    on a loaded machine writing and reading back an AMC file can take longer than 0.3 s)."""
     monkeypatch.setattr(_core, "TIME_LIMIT", 0.3)
 
 
@@ -117,6 +119,7 @@ MISUSES = {
 }
 
 
+@pytest.mark.usefixtures("short_time_limit")
 @pytest.mark.parametrize("misuse", list(MISUSES))
 @pytest.mark.parametrize("qual, check", CHECKERS, ids=[q for q, _ in CHECKERS])
 def test_a_misuse_gets_one_clear_line(qual, check, misuse, solutions):

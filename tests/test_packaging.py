@@ -134,12 +134,29 @@ def _imports(path):
             yield node.module.split(".")[0]
 
 
+def _packages_distributions():
+    """``{top-level module: [distribution names]}``, as Python 3.11's ``packages_distributions``.
+
+    Python 3.10's version reads only ``top_level.txt``, which wheels built without
+    setuptools (numpy, matplotlib) do not have; 3.11 also infers the names from the files.
+    """
+    found = {}
+    for dist in md.distributions():
+        tops = (dist.read_text("top_level.txt") or "").split()
+        if not tops:
+            tops = {f.parts[0] if len(f.parts) > 1 else f.name.split(".")[0] for f in dist.files or ()}
+        for top in tops:
+            if "." not in top:
+                found.setdefault(top, []).append(dist.metadata["Name"])
+    return found
+
+
 def test_every_import_of_kinlab_is_declared():
     """Each third-party module kinlab imports belongs to a declared distribution."""
     data = _pyproject()["project"]
     core = {_split(r)[0] for r in data["dependencies"]}
     extras = {k: {_split(r)[0] for r in v} for k, v in data["optional-dependencies"].items()}
-    dists = md.packages_distributions()
+    dists = _packages_distributions()
     missing = []
     for path in sorted((REPO / "lib" / "kinlab").rglob("*.py")):
         module = ".".join(path.relative_to(REPO / "lib").with_suffix("").parts).removesuffix(".__init__")

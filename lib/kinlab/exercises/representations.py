@@ -116,10 +116,12 @@ def _lerp_angle_ref(a, b, t):
 def _lerp_angle_hints(case, expected, got):
     a, b, t = case.args
     try:
-        g = float(got)
+        g = np.asarray(got, dtype=float)
     except (TypeError, ValueError):
         return None
-    if compare_angles((1 - t) * a + t * b, g) is None:
+    if g.size != 1:
+        return None
+    if compare_angles((1 - t) * a + t * b, float(g.reshape(()))) is None:
         return ("you lerped the raw numbers. Angles wrap: from 170 deg to -170 deg is 20 deg through"
                 " 180, not 340 deg through 0. Wrap the difference b - a to (-pi, pi] first.")
     return None

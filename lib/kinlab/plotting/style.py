@@ -17,6 +17,7 @@ The rules every figure follows (projector first):
 from __future__ import annotations
 
 import re
+import warnings
 
 import matplotlib as mpl
 import matplotlib.pyplot as plt
@@ -82,9 +83,25 @@ _RC = {
 }
 
 
+#: matplotlib before 3.11 (the newest release for Python 3.10) cannot fit constrained layout
+#: around some 3-D axes and says so on stderr at every draw, then draws the figure with its
+#: plain layout; 3.11 lays the same figures out. The message says nothing a student can act on.
+_OLD_3D_LAYOUT = "constrained_layout not applied because axes sizes collapsed to zero"
+
+
 def use_style():
-    """Apply the workbook style: large fonts and thick lines that read on a projector."""
+    """Apply the workbook style: large fonts and thick lines that read on a projector.
+
+    On matplotlib older than 3.11 (Python 3.10) it also silences that version's warning
+    that constrained layout gave up on a figure of 3-D axes (the figure is drawn anyway).
+    """
     mpl.rcParams.update(_RC)
+    if _mpl_version() < (3, 11):
+        warnings.filterwarnings("ignore", message=_OLD_3D_LAYOUT, category=UserWarning)
+
+
+def _mpl_version():
+    return tuple(int(p) for p in re.findall(r"\d+", mpl.__version__)[:2])
 
 
 def subplots(nrows=1, ncols=1, size=None, **kwargs):
