@@ -130,7 +130,7 @@ def test_polar_time_property_against_slerp():
 
     rng = np.random.default_rng(4)
     for _ in range(20):
-        R1 = R.random_matrices((), rng)
+        R1 = R.random_matrix((), rng)
         R2 = R1 @ R.matrix_from_axis_angle(rng.normal(size=3), rng.uniform(0.1, 3.0))
         delta = float(R.angle_between(R1, R2))
         s = float(rng.uniform(0, 1))
@@ -182,7 +182,8 @@ def test_lock_sign_checker():
     _stubbed(XE.check_lock_sign)
     _fails(XE.check_lock_sign(lambda s, m: -lock_sign_ok(s, m)), "left-most")
     # ignoring the sign of the middle angle: right at +90, wrong at -90
-    _fails(XE.check_lock_sign(lambda s, m: lock_sign_ok(s, abs(m) if m != 0 else np.pi) if m < 0 else lock_sign_ok(s, m)),
+    _fails(XE.check_lock_sign(
+        lambda s, m: lock_sign_ok(s, abs(m) if m != 0 else np.pi) if m < 0 else lock_sign_ok(s, m)),
            "case 2", "depends on the middle angle")
     _fails(XE.check_lock_sign(lambda s, m: "plus"), "expected the number")
     _fails(XE.check_lock_sign(lambda s, m: 0), "+1 or -1")

@@ -16,8 +16,8 @@ from matplotlib.animation import FuncAnimation  # noqa: E402
 
 from kinlab import heading as H  # noqa: E402
 from kinlab import mocap  # noqa: E402
-from kinlab import plotting as kp  # noqa: E402
 from kinlab import notebook as nb  # noqa: E402
+from kinlab import plotting as kp  # noqa: E402
 
 U = mocap.CMU_METRES_PER_UNIT
 
@@ -108,4 +108,4 @@ def test_uses_your_skips_only_unfinished_work(capsys):
     assert "not implemented yet" in capsys.readouterr().out
     with pytest.raises(ZeroDivisionError):
         with nb.uses_your("Exercise 9"):
-            1 / 0
+            _ = 1 / 0

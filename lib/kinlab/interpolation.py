@@ -18,7 +18,9 @@ function                    what it is
                             wrong (non-constant) speed
 :func:`lerp_euler`          lerp of Euler angles: a rotation, usually the wrong path
 :func:`piecewise_lerp_euler`  the same through a sequence of keys (what naive keyframing does)
-:func:`axis_angle_interpolate`  the lecture's axis-angle scheme (unit-axis fix): not slerp
+:func:`axis_angle_interpolate`  the lecture's axis-angle scheme (unit-axis fix) between
+                            rotation matrices: not slerp
+:func:`axis_angle_interpolate_pairs`  the same scheme on (axis, angle) pairs
 :func:`lerp`, :func:`nlerp`  lerp of quaternions, and lerp then normalise
 :func:`slerp`               spherical linear interpolation: the geodesic at constant speed
 :func:`slerp_naive`         the slide formula with no guards (NaN for nearly equal keys)
@@ -46,8 +48,8 @@ __all__ = [
     "polar_lerp",
     "lerp_euler",
     "piecewise_lerp_euler",
-    "interpolate_axis_angle",
     "axis_angle_interpolate",
+    "axis_angle_interpolate_pairs",
     "piecewise_slerp",
     "squad_controls",
     "squad",
@@ -58,8 +60,22 @@ __all__ = [
 
 
 def lerp(a, b, t):
-    """Linear interpolation ``(1 - t) a + t b`` of vectors ``(..., n)`` (``t (...)`` broadcasts
-    against the leading dimensions). For quaternions this is the chord, not a unit quaternion."""
+    """Linear interpolation ``(1 - t) a + t b`` of vectors.
+
+    For quaternions this is the chord, not a unit quaternion (see :func:`nlerp`).
+
+    Parameters
+    ----------
+    a, b : array_like, shape (..., n)
+        The end points (``t = 0`` gives ``a``, ``t = 1`` gives ``b``).
+    t : array_like, shape (...)
+        Interpolation parameter; broadcasts against the leading dimensions of the keys.
+
+    Returns
+    -------
+    ndarray, shape (..., n)
+        The interpolated vectors.
+    """
     a = as_float(a)
     b = as_float(b)
     t = as_float(t)
@@ -85,14 +101,16 @@ def nlerp(q1, q2, t, shortest=True):
     Parameters
     ----------
     q1, q2 : array_like, shape (..., 4)
-        Unit quaternions.
+        Unit quaternions ``[s, x, y, z]`` (``ValueError`` if not unit).
     t : array_like, shape (...)
-    shortest : bool
+        Interpolation parameter; broadcasts against the keys' leading dimensions.
+    shortest : bool, default True
         Flip ``q2`` to the near side (``q1 . q2 >= 0``) first, so the path is the short way.
 
     Returns
     -------
     ndarray, shape (..., 4)
+        Unit quaternions.
 
     Raises
     ------
@@ -100,8 +118,8 @@ def nlerp(q1, q2, t, shortest=True):
         When the chord passes through 0 (only possible with ``shortest=False`` and
         opposite keys): there is no direction to normalise.
     """
-    q1 = _Q.check_unit(_Q._q(q1, "q1"), "q1")
-    q2 = _Q.check_unit(_Q._q(q2, "q2"), "q2")
+    q1 = _Q.check_unit(q1, "q1")
+    q2 = _Q.check_unit(q2, "q2")
     t = as_float(t)
     q2 = _align(q1, q2, shortest)
     c = (1.0 - t)[..., None] * q1 + t[..., None] * q2
@@ -113,6 +131,9 @@ def nlerp(q1, q2, t, shortest=True):
 
 
 def _slerp_kernel_factory(shortest):
+    # The textbook formula, as printed, is slerp_naive below; this kernel computes the same
+    # interpolant (tests/test_textbook_forms.py compares them where the printed one is
+    # accurate) with guards for the edges: flip, atan2 angle, sinc weights.
     def kernel(q1, q2, t):
         d = np.einsum("ij,ij->i", q1, q2)
         if shortest:
@@ -166,12 +187,18 @@ def slerp(q1, q2, t, shortest=True):
     t : array_like, shape (...)
         Broadcasts against the keys' leading dimensions; values outside [0, 1]
         extrapolate along the same great circle.
-    shortest : bool
+    shortest : bool, default True
         ``False`` skips the flip: with ``q1 . q2 < 0`` the path goes the long way round.
 
     Returns
     -------
     ndarray, shape (..., 4)
+        Unit quaternions along the great arc.
+
+    Raises
+    ------
+    ValueError
+        If a key is not a unit quaternion.
 
     Examples
     --------
@@ -181,8 +208,8 @@ def slerp(q1, q2, t, shortest=True):
     >>> bool(np.allclose(q, qa([0, 0, 1], np.pi / 4)))
     True
     """
-    q1 = _Q.check_unit(_Q._q(q1, "q1"), "q1")
-    q2 = _Q.check_unit(_Q._q(q2, "q2"), "q2")
+    q1 = _Q.check_unit(q1, "q1")
+    q2 = _Q.check_unit(q2, "q2")
     t = as_float(t)
     return blockwise(_slerp_kernel_factory(shortest), [q1, q2, t], [(4,), (4,), ()], (4,))
 
@@ -193,9 +220,21 @@ def slerp_naive(q1, q2, t):
     For teaching only: it returns NaN when the keys are equal or so close that
     ``q1 . q2`` rounds to 1 (``sin(theta) = 0``), and goes the long way when
     ``q1 . q2 < 0``. Use :func:`slerp`.
+
+    Parameters
+    ----------
+    q1, q2 : array_like, shape (..., 4)
+        Quaternions ``[s, x, y, z]`` (not checked for unit length).
+    t : array_like, shape (...)
+        Interpolation parameter; broadcasts against the keys' leading dimensions.
+
+    Returns
+    -------
+    ndarray, shape (..., 4)
+        The formula's value (NaN where it is 0 / 0).
     """
-    q1 = _Q._q(q1, "q1")
-    q2 = _Q._q(q2, "q2")
+    q1 = _Q.as_quaternion(q1, "q1")
+    q2 = _Q.as_quaternion(q2, "q2")
     t = as_float(t)[..., None]
     with np.errstate(invalid="ignore", divide="ignore"):  # NaN quietly (q1 . q2 may round above 1)
         th = np.arccos(np.einsum("...i,...i->...", q1, q2))[..., None]
@@ -208,6 +247,18 @@ def lerp_matrices(R1, R2, t):
     The result is in general **not** a rotation: its determinant and singular values
     change along ``t`` (for two rotations about one axis ``Delta`` apart,
     ``det = 1 - 2t(1-t)(1 - cos Delta)``). Notebook 04 shows the damage.
+
+    Parameters
+    ----------
+    R1, R2 : array_like, shape (..., n, n)
+        The key matrices.
+    t : array_like, shape (...)
+        Interpolation parameter; broadcasts against the keys' leading dimensions.
+
+    Returns
+    -------
+    ndarray, shape (..., n, n)
+        The entry-wise interpolated matrices.
     """
     R1 = as_float(R1)
     R2 = as_float(R2)
@@ -220,6 +271,18 @@ def polar_lerp(R1, R2, t):
 
     For keys less than 180 deg apart this follows the geodesic (its midpoint is the
     geodesic midpoint) but not at constant speed.
+
+    Parameters
+    ----------
+    R1, R2 : array_like, shape (..., 3, 3)
+        Key rotation matrices.
+    t : array_like, shape (...)
+        Interpolation parameter; broadcasts against the keys' leading dimensions.
+
+    Returns
+    -------
+    ndarray, shape (..., 3, 3)
+        Rotation matrices: the nearest rotation to each interpolated matrix.
     """
     return _R.nearest_rotation(lerp_matrices(R1, R2, t))
 
@@ -232,8 +295,11 @@ def lerp_euler(e1, e2, t, seq, degrees=False):
     e1, e2 : array_like, shape (..., 3)
         Angles in the convention ``seq`` (see :mod:`kinlab.rotations`).
     t : array_like, shape (...)
+        Interpolation parameter; broadcasts against the keys' leading dimensions.
     seq : str
-    degrees : bool
+        Euler sequence, e.g. ``"xyz"`` (fixed axes) or ``"XYZ"`` (moving axes).
+    degrees : bool, default False
+        The angles are in degrees (else radians).
 
     Returns
     -------
@@ -257,15 +323,23 @@ def piecewise_lerp_euler(key_angles, t, seq, degrees=False):
     Parameters
     ----------
     key_angles : array_like, shape (K, 3)
+        Euler angles of the K >= 2 keys.
     t : array_like, shape (...)
         In ``[0, K-1]`` (clipped).
     seq : str
         Convention (see :mod:`kinlab.rotations`).
-    degrees : bool
+    degrees : bool, default False
+        The angles are in degrees (else radians).
 
     Returns
     -------
     ndarray, shape ``t.shape + (3, 3)``
+        Rotation matrices.
+
+    Raises
+    ------
+    ValueError
+        If ``key_angles`` is not ``(K, 3)`` with ``K >= 2``, or ``t`` is not finite.
     """
     E = check_last(as_float(key_angles), (3,), "key_angles")
     if E.ndim != 2 or len(E) < 2:
@@ -274,8 +348,8 @@ def piecewise_lerp_euler(key_angles, t, seq, degrees=False):
     return lerp_euler(E[i], E[i + 1], h, seq, degrees=degrees)
 
 
-def interpolate_axis_angle(axis1, angle1, axis2, angle2, t):
-    r"""The lecture's axis-angle interpolation, with the axis normalised.
+def axis_angle_interpolate_pairs(axis1, angle1, axis2, angle2, t):
+    r"""The lecture's axis-angle interpolation of (axis, angle) pairs, with the axis normalised.
 
     .. math:: B = \frac{A_1\times A_2}{\|A_1\times A_2\|},\quad
               \phi = \arccos\frac{A_1\cdot A_2}{|A_1||A_2|},\quad
@@ -291,15 +365,19 @@ def interpolate_axis_angle(axis1, angle1, axis2, angle2, t):
     axis1, axis2 : array_like, shape (..., 3)
         Axes (normalised here).
     angle1, angle2 : array_like, shape (...)
+        Angles about the axes, radians.
     t : array_like, shape (...)
+        Interpolation parameter (``k`` on the slides); broadcasts.
 
     Returns
     -------
     axis : ndarray, shape (..., 3)
+        Unit axes :math:`A_k`.
     angle : ndarray, shape (...)
+        Angles :math:`\theta_k`, radians.
     """
-    a1 = _R._unit_axis(axis1)
-    a2 = _R._unit_axis(axis2)
+    a1 = _R.unit_axis(axis1)
+    a2 = _R.unit_axis(axis2)
     t = as_float(t)
     B = np.cross(a1, a2)
     Bn = np.sqrt(np.einsum("...i,...i->...", B, B))
@@ -320,21 +398,28 @@ def axis_angle_interpolate(R1, R2, t):
     """The lecture's axis-angle interpolation between rotation matrices.
 
     Both keys are converted with :func:`kinlab.rotations.axis_angle_from_matrix` (angles
-    in [0, pi]) and interpolated by :func:`interpolate_axis_angle`.
+    in [0, pi]) and interpolated by :func:`axis_angle_interpolate_pairs`.
 
     Parameters
     ----------
     R1, R2 : array_like, shape (..., 3, 3)
+        Key rotation matrices.
     t : array_like, shape (...)
+        Interpolation parameter; broadcasts against the keys' leading dimensions.
 
     Returns
     -------
     ndarray, shape (..., 3, 3)
+        Rotation matrices.
     """
     ax1, th1 = _R.axis_angle_from_matrix(R1)
     ax2, th2 = _R.axis_angle_from_matrix(R2)
-    axis, angle = interpolate_axis_angle(ax1, th1, ax2, th2, t)
+    axis, angle = axis_angle_interpolate_pairs(ax1, th1, ax2, th2, t)
     return _R.matrix_from_axis_angle(axis, angle)
+
+
+#: Old name of :func:`axis_angle_interpolate_pairs` (use that).
+interpolate_axis_angle = axis_angle_interpolate_pairs
 
 
 def _aligned_keys(keys):
@@ -349,6 +434,9 @@ def _aligned_keys(keys):
 
 def _segments(K, t):
     t = as_float(t)
+    if not np.all(np.isfinite(t)):
+        bad = np.asarray(t)[~np.isfinite(t)].ravel()[0]
+        raise ValueError(f"t must be finite (key i is at t = i, 0 <= t <= {K - 1}), got {bad}")
     i = np.clip(np.floor(t).astype(int), 0, K - 2)
     return i, t - i
 
@@ -358,9 +446,24 @@ def piecewise_slerp(keys, t):
 
     Continuous, but the angular velocity jumps at every interior key.
 
+    Parameters
+    ----------
+    keys : array_like, shape (K, 4)
+        Unit quaternions, ``K >= 2``; signs are aligned first so that consecutive keys
+        have a non-negative dot product (the short way between keys).
+    t : array_like, shape (...)
+        In ``[0, K-1]``; key ``i`` is at ``t = i``. Values outside extrapolate the first
+        or last segment.
+
     Returns
     -------
     ndarray, shape ``t.shape + (4,)``
+        Unit quaternions.
+
+    Raises
+    ------
+    ValueError
+        If ``keys`` is not ``(K, 4)`` unit quaternions with ``K >= 2``, or ``t`` is not finite.
     """
     q = _aligned_keys(keys)
     i, h = _segments(len(q), t)
@@ -373,7 +476,22 @@ def squad_controls(keys):
     .. math:: s_i = q_i \exp\!\Big(-\tfrac14\big(\log(q_i^{-1}q_{i+1}) + \log(q_i^{-1}q_{i-1})\big)\Big),
               \qquad s_0 = q_0,\; s_{K-1} = q_{K-1}
 
-    Returns the sign-aligned keys and the controls, both ``(K, 4)``.
+    Parameters
+    ----------
+    keys : array_like, shape (K, 4)
+        Unit quaternions, ``K >= 2``.
+
+    Returns
+    -------
+    keys : ndarray, shape (K, 4)
+        The keys with signs aligned (consecutive dot products non-negative).
+    controls : ndarray, shape (K, 4)
+        The inner control points :math:`s_i`.
+
+    Raises
+    ------
+    ValueError
+        If ``keys`` is not ``(K, 4)`` unit quaternions with ``K >= 2``.
     """
     q = _aligned_keys(keys)
     qc = _Q.conjugate(q)
@@ -407,6 +525,12 @@ def squad(keys, t):
     Returns
     -------
     ndarray, shape ``t.shape + (4,)``
+        Unit quaternions.
+
+    Raises
+    ------
+    ValueError
+        If ``keys`` is not ``(K, 4)`` unit quaternions with ``K >= 2``, or ``t`` is not finite.
     """
     q, s = squad_controls(keys)
     i, h = _segments(len(q), t)
@@ -429,12 +553,19 @@ def angular_velocity(q, t, frame="world"):
         Unit quaternions or rotation matrices sampled along the path, ``T >= 2``.
     t : array_like, shape (T,)
         Increasing parameter values of the samples.
-    frame : {"world", "body"}
+    frame : {"world", "body"}, default "world"
+        Express the angular velocity in world or in body coordinates.
 
     Returns
     -------
     ndarray, shape (..., T, 3)
         Radians per unit of ``t``.
+
+    Raises
+    ------
+    ValueError
+        For fewer than two samples, ``t`` of the wrong shape or not strictly increasing,
+        or an unknown ``frame``.
     """
     q = as_float(q)
     if q.ndim >= 3 and q.shape[-2:] == (3, 3):
@@ -444,6 +575,11 @@ def angular_velocity(q, t, frame="world"):
     T = q.shape[-2]
     if T < 2 or t.shape != (T,):
         raise ValueError(f"need T >= 2 samples and t of shape (T,); got q {q.shape}, t {t.shape}")
+    steps = np.diff(t)
+    if not np.all(steps > 0):                      # also NaN and inf
+        k = int(np.argmax(~(steps > 0)))
+        raise ValueError(f"t must be finite and strictly increasing: t[{k}] = {float(t[k])}, "
+                         f"t[{k + 1}] = {float(t[k + 1])} (a repeated or decreasing time gives no velocity)")
     if frame not in ("world", "body"):
         raise ValueError(f"frame must be 'world' or 'body', got {frame!r}")
     ahead = np.concatenate([q[..., 1:, :], q[..., -1:, :]], axis=-2)
@@ -457,7 +593,20 @@ def angular_velocity(q, t, frame="world"):
 
 
 def angular_speed(path, t):
-    """Magnitude of :func:`angular_velocity` (rad per unit ``t``), shape ``(..., T)``."""
+    """Magnitude of :func:`angular_velocity` (rad per unit ``t``), shape ``(..., T)``.
+
+    Parameters
+    ----------
+    path : array_like, shape (..., T, 4) or (..., T, 3, 3)
+        Unit quaternions or rotation matrices sampled along the path, ``T >= 2``.
+    t : array_like, shape (T,)
+        Increasing parameter values of the samples.
+
+    Returns
+    -------
+    ndarray, shape (..., T)
+        Radians per unit of ``t``.
+    """
     w = angular_velocity(path, t)
     return np.sqrt(np.einsum("...i,...i->...", w, w))
 
@@ -482,14 +631,21 @@ def angular_velocity_jumps(path, t, h=1e-5, frame="world"):
         for times of shape ``(...)``, for example ``lambda t: squad(keys, t)``.
     t : array_like, shape (K,)
         Times at which to measure the jump.
-    h : float
+    h : float, default 1e-5
         Step of the one-sided differences.
-    frame : {"world", "body"}
+    frame : {"world", "body"}, default "world"
+        Express the angular velocities in world or in body coordinates.
 
     Returns
     -------
     ndarray, shape (K, 3)
         Radians per unit of ``t``.
+
+    Raises
+    ------
+    ValueError
+        For ``t`` not 1-D, ``h <= 0``, an unknown ``frame``, or ``path`` not returning
+        unit quaternions or rotation matrices.
     """
     t = np.atleast_1d(as_float(t))
     if t.ndim != 1:

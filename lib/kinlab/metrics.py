@@ -30,13 +30,15 @@ Distances are sums of squares (``rad^2``, ``units^2``), as in Kovar & Gleicher.
 
 from __future__ import annotations
 
-import sys
 from typing import NamedTuple
 
 import numpy as np
+from tqdm.auto import tqdm
 
 from . import rotations as _R
 from ._array import as_float, check_last
+from .heading import rest_angles
+from .mocap import CMU_METRES_PER_UNIT, FKResult, Motion, forward_kinematics, local_rotations, root_transform
 from .transforms import rotation_y
 
 __all__ = ["point_cloud_alignment", "point_cloud_distance", "apply_floor_transform",
@@ -69,7 +71,8 @@ def point_cloud_alignment(P, Q, weights=None):
     weighted **sums** :math:`\bar x = \sum_i w_i x_i` (not means) and :math:`W = \sum_i w_i`:
 
     .. math::
-        \theta = \operatorname{atan2}\Big(\sum_i w_i (x_i z'_i - x'_i z_i) - \tfrac{\bar x \bar z' - \bar x' \bar z}{W},\;
+        \theta = \operatorname{atan2}\Big(\sum_i w_i (x_i z'_i - x'_i z_i)
+                 - \tfrac{\bar x \bar z' - \bar x' \bar z}{W},\;
                  \sum_i w_i (x_i x'_i + z_i z'_i) - \tfrac{\bar x \bar x' + \bar z \bar z'}{W}\Big)
 
         x_0 = \frac{\bar x - \bar x' \cos\theta - \bar z' \sin\theta}{W},\qquad
@@ -88,7 +91,16 @@ def point_cloud_alignment(P, Q, weights=None):
 
     Returns
     -------
-    theta, x0, z0 : ndarray, shape (...)
+    theta : ndarray, shape (...)
+        Rotation about +y, radians (``atan2``: in ``[-pi, pi]``).
+    x0, z0 : ndarray, shape (...)
+        Translation on the floor, in the clouds' length units.
+
+    Raises
+    ------
+    ValueError
+        If the clouds are not ``(..., N, 3)`` with the same N, or the weights are not N
+        finite non-negative numbers that are not all zero.
     """
     P = check_last(as_float(P), (3,), "P")
     Q = check_last(as_float(Q), (3,), "Q")
@@ -110,7 +122,24 @@ def point_cloud_alignment(P, Q, weights=None):
 
 
 def apply_floor_transform(Q, theta, x0, z0):
-    """``R_y(theta) q + (x0, 0, z0)`` for points ``Q (..., N, 3)`` and transforms of shape ``(...)``."""
+    """Move points by floor transforms: ``R_y(theta) q + (x0, 0, z0)``.
+
+    The transform of :func:`point_cloud_alignment`, applied to every point of ``Q``.
+
+    Parameters
+    ----------
+    Q : array_like, shape (..., N, 3)
+        Points (y up).
+    theta : array_like, shape (...)
+        Rotation about +y, radians.
+    x0, z0 : array_like, shape (...)
+        Translation on the floor, in the points' length units.
+
+    Returns
+    -------
+    ndarray, shape (..., N, 3)
+        The moved points; leading dimensions broadcast.
+    """
     Q = check_last(as_float(Q), (3,), "Q")
     R = rotation_y(theta)
     t = np.stack([as_float(x0), np.zeros_like(as_float(x0)), as_float(z0)], -1)
@@ -120,7 +149,20 @@ def apply_floor_transform(Q, theta, x0, z0):
 def point_cloud_distance(P, Q, weights=None):
     r"""Kovar & Gleicher's distance: :math:`\min_{\theta, x_0, z_0} \sum_i w_i \|p_i - T\,q_i\|^2`.
 
-    Parameters and shapes as :func:`point_cloud_alignment`; returns ``(...)``.
+    ``T`` is the floor transform (rotation about +y, translation in x and z) of
+    :func:`point_cloud_alignment`.
+
+    Parameters
+    ----------
+    P, Q : array_like, shape (..., N, 3)
+        Point clouds (y up), corresponding point by point; leading dimensions broadcast.
+    weights : array_like, shape (N,) or (..., N), optional
+        Non-negative weights (default 1).
+
+    Returns
+    -------
+    ndarray, shape (...)
+        The weighted sum of squared distances after the alignment (length units squared).
     """
     P = as_float(P)
     theta, x0, z0 = point_cloud_alignment(P, Q, weights)
@@ -148,6 +190,16 @@ def joint_names(skeleton):
     The root is left out on purpose: its rotation holds the heading, which an evaluation
     function must ignore; its height, roll and pitch have their own metric
     (:func:`root_distance`).
+
+    Parameters
+    ----------
+    skeleton : Skeleton
+        The skeleton of a clip (:class:`kinlab.mocap.Skeleton`).
+
+    Returns
+    -------
+    tuple of str
+        Bone names, in the skeleton's dof order.
     """
     return tuple(n for n in skeleton.dof_bones if n != "root" and skeleton.bones[n].rotation_dof)
 
@@ -158,11 +210,22 @@ def joint_rotations(motion, joints=None):
     Parameters
     ----------
     motion : Motion
+        The clip, with ``F`` frames.
     joints : sequence of str, optional
-        Default :func:`joint_names`.
-    """
-    from .mocap import local_rotations
+        The J joints, in this order; default :func:`joint_names`.
 
+    Returns
+    -------
+    ndarray, shape (F, J, 3, 3)
+        Local rotation of each joint in each frame.
+
+    Raises
+    ------
+    TypeError
+        If ``motion`` has no skeleton.
+    ValueError
+        If a joint has no rotation dof.
+    """
     skel = _skeleton_of(motion)
     joints = joint_names(skel) if joints is None else tuple(joints)
     L = local_rotations(skel, motion)
@@ -172,28 +235,62 @@ def joint_rotations(motion, joints=None):
     return np.stack([L[n] for n in joints], axis=1)
 
 
-def joint_angles(Ra, Rb):
+def joint_angles(Ra, Rb, check=True):
     r"""Per-joint geodesic angle :math:`\angle(R_a^\mathsf{T} R_b) \in [0, \pi]`, shape ``(..., J)``.
 
-    ``Ra``, ``Rb`` are rotation stacks ``(..., J, 3, 3)`` (for example two frames of
-    :func:`joint_rotations`); leading dimensions broadcast. The angle is the size of the
-    one rotation that takes one joint orientation to the other, whatever the Euler
-    angles that made them: unlike differences of AMC numbers, it does not jump at
-    +-180 deg and does not depend on the dof order.
+    The angle is the size of the one rotation that takes one joint orientation to the
+    other, whatever the Euler angles that made them: unlike differences of AMC numbers,
+    it does not jump at +-180 deg and does not depend on the dof order.
+
+    Parameters
+    ----------
+    Ra, Rb : array_like, shape (..., J, 3, 3)
+        Rotation stacks (for example two frames of :func:`joint_rotations`); leading
+        dimensions broadcast.
+    check : bool, default True
+        Refuse matrices that are not rotations (``ValueError``, see
+        :func:`kinlab.rotations.check_rotation_matrix`; the tolerance, 1e-6, passes
+        rotations built by forward kinematics): for a reflection such as
+        ``diag(1, 1, -1)`` the formula gives a number that is no angle. ``False`` skips
+        the test (for stacks known to be rotations, a little faster).
+
+    Returns
+    -------
+    ndarray, shape (..., J)
+        Radians in ``[0, pi]``.
     """
-    return _R.angle_between(Ra, Rb)
+    Ra = check_last(as_float(Ra), (3, 3), "Ra")
+    Rb = check_last(as_float(Rb), (3, 3), "Rb")
+    if check:
+        _R.check_rotation_matrix(Ra, name="Ra")
+        _R.check_rotation_matrix(Rb, name="Rb")
+    return _R.angle_between(Ra, Rb, check=False)
 
 
-def joint_angle_distance(Ra, Rb, weights=None):
+def joint_angle_distance(Ra, Rb, weights=None, check=True):
     r"""Sum of squared joint angles, :math:`\sum_j w_j\,\theta_j^2` (``rad^2``), shape ``(...)``.
 
     Parameters
     ----------
     Ra, Rb : array_like, shape (..., J, 3, 3)
+        Rotation stacks; leading dimensions broadcast.
     weights : array_like, shape (J,), optional
         Default 1 for every joint (see :func:`joint_weights` for other choices).
+    check : bool, default True
+        Refuse matrices that are not rotations, as :func:`joint_angles`.
+
+    Returns
+    -------
+    ndarray, shape (...)
+        Sum of squared joint angles (``rad^2``).
+
+    Raises
+    ------
+    ValueError
+        If the weights are not J finite non-negative numbers, or (with ``check``) a matrix
+        is not a rotation.
     """
-    th = joint_angles(Ra, Rb)
+    th = joint_angles(Ra, Rb, check=check)
     w = _joint_weight_vector(weights, th.shape[-1])
     return np.einsum("...j,j->...", th * th, w)
 
@@ -227,10 +324,24 @@ def joint_weights(skeleton, scheme="subtree", joints=None):
     The weights are scaled to average 1 over the joints, so that the three schemes give
     distances of the same order.
 
+    Parameters
+    ----------
+    skeleton : Skeleton
+        The skeleton whose bone lengths give the weights.
+    scheme : {"subtree", "length", "uniform"}, default "subtree"
+        The weighting scheme (see :data:`JOINT_WEIGHT_SCHEMES`).
+    joints : sequence of str, optional
+        The joints to weigh; default :func:`joint_names`.
+
     Returns
     -------
     ndarray, shape (J,)
         In the order of ``joints`` (default :func:`joint_names`).
+
+    Raises
+    ------
+    ValueError
+        For an unknown ``scheme``, or when every chosen joint has a zero-length bone.
     """
     if scheme not in JOINT_WEIGHT_SCHEMES:
         raise ValueError(f"scheme must be one of {JOINT_WEIGHT_SCHEMES}, got {scheme!r}")
@@ -252,9 +363,28 @@ def joint_weights(skeleton, scheme="subtree", joints=None):
     return w / w.mean()
 
 
-def weighted_joint_angle_distance(Ra, Rb, skeleton, scheme="subtree", joints=None):
-    """:func:`joint_angle_distance` with the weights of :func:`joint_weights` (``rad^2``)."""
-    return joint_angle_distance(Ra, Rb, joint_weights(skeleton, scheme, joints))
+def weighted_joint_angle_distance(Ra, Rb, skeleton, scheme="subtree", joints=None, check=True):
+    """:func:`joint_angle_distance` with the weights of :func:`joint_weights` (``rad^2``).
+
+    Parameters
+    ----------
+    Ra, Rb : array_like, shape (..., J, 3, 3)
+        Rotation stacks of the joints ``joints`` (default :func:`joint_names`), in that order.
+    skeleton : Skeleton
+        The skeleton whose bone lengths give the weights.
+    scheme : {"subtree", "length", "uniform"}, default "subtree"
+        The weighting scheme of :func:`joint_weights`.
+    joints : sequence of str, optional
+        The J joints of ``Ra`` and ``Rb``; default :func:`joint_names`.
+    check : bool, default True
+        Refuse matrices that are not rotations, as :func:`joint_angles`.
+
+    Returns
+    -------
+    ndarray, shape (...)
+        Weighted sum of squared joint angles (``rad^2``).
+    """
+    return joint_angle_distance(Ra, Rb, joint_weights(skeleton, scheme, joints), check=check)
 
 
 # -- root height, roll, pitch -----------------------------------------------------------------
@@ -278,10 +408,13 @@ def root_features(motion):
     Returns
     -------
     ndarray, shape (F, 3)
-    """
-    from .heading import rest_angles
-    from .mocap import FKResult, Motion, root_transform
+        Height (length units), pitch and roll (radians) per frame.
 
+    Raises
+    ------
+    TypeError
+        If ``motion`` is neither a Motion nor an FKResult.
+    """
     if isinstance(motion, FKResult):
         pos, G = motion["root"], motion.rotations["root"]
     elif isinstance(motion, Motion):
@@ -301,7 +434,8 @@ def _root_weight_vector(weights):
 def root_distance(fa, fb, weights=None):
     r"""Weighted squared difference of root height, pitch and roll, shape ``(...)``.
 
-    :math:`w_h (h_a - h_b)^2 + w_\theta\,\operatorname{wrap}(\theta_a - \theta_b)^2 + w_\phi\,\operatorname{wrap}(\phi_a - \phi_b)^2`.
+    .. math:: w_h (h_a - h_b)^2 + w_\theta\,\operatorname{wrap}(\theta_a - \theta_b)^2
+              + w_\phi\,\operatorname{wrap}(\phi_a - \phi_b)^2
 
     Parameters
     ----------
@@ -312,26 +446,29 @@ def root_distance(fa, fb, weights=None):
         The units differ, so choose them for your data: for CMU's raw units
         (5.6 cm) ``(1, 1, 1)`` makes 5.6 cm of height as bad as 57 deg of tilt;
         ``(1, (0.1 / 0.056444 / np.deg2rad(10)) ** 2, ...)`` makes 10 cm match 10 deg.
+
+    Returns
+    -------
+    ndarray, shape (...)
+        The weighted sum; leading dimensions of ``fa`` and ``fb`` broadcast.
+
+    Raises
+    ------
+    ValueError
+        If the weights are not three finite non-negative numbers.
     """
     fa = check_last(as_float(fa), (3,), "fa")
     fb = check_last(as_float(fb), (3,), "fb")
     w = _root_weight_vector(weights)
     d = fa - fb
-    d = np.concatenate([d[..., :1], _wrap(d[..., 1:])], axis=-1)
+    d = np.concatenate([d[..., :1], _R.wrap_angle(d[..., 1:])], axis=-1)
     return np.einsum("...k,k->...", d * d, w)
-
-
-def _wrap(a):
-    """Angles to [-pi, pi] (only squares of them are used, so the end point does not matter)."""
-    return a - (2 * np.pi) * np.round(a / (2 * np.pi))
 
 
 # -- point clouds over windows ------------------------------------------------------------------
 
 def _positions(clip, joints=None):
     """``(F, J, 3)`` joint positions of a Motion, an FKResult or an array."""
-    from .mocap import FKResult, Motion, forward_kinematics
-
     if isinstance(clip, Motion):
         clip = forward_kinematics(clip.skeleton, clip)
     if isinstance(clip, FKResult):
@@ -352,6 +489,25 @@ def window_point_clouds(clip, window, joints=None):
     motion's direction and speed). ``clip`` is a Motion, an FKResult or ``(F, J, 3)``
     positions; ``joints`` picks some joints by name (default all). Use
     ``np.tile(joint_weights, window)`` as the matching point weights.
+
+    Parameters
+    ----------
+    clip : Motion, FKResult or array_like, shape (F, J, 3)
+        The clip, or its joint positions.
+    window : int
+        Frames per window, ``1 <= window <= F``.
+    joints : sequence of str, optional
+        Joint names to keep (not for a positions array); default all.
+
+    Returns
+    -------
+    ndarray, shape (F - window + 1, window * J, 3)
+        One cloud per window, frame after frame.
+
+    Raises
+    ------
+    ValueError
+        If ``window`` is not a whole number in ``[1, F]``.
     """
     P = _positions(clip, joints)
     k = _check_window(window, P.shape[0])
@@ -395,13 +551,19 @@ def intervals(mask, min_length=1):
     Parameters
     ----------
     mask : array_like of bool, shape (F,)
-    min_length : int
+        One value per frame.
+    min_length : int, default 1
         Shorter runs are left out.
 
     Returns
     -------
     starts, stops : ndarray of int, shape (n,)
         Run ``r`` covers ``mask[starts[r]:stops[r]]``.
+
+    Raises
+    ------
+    ValueError
+        If ``mask`` is not 1-D.
 
     Examples
     --------
@@ -418,14 +580,10 @@ def intervals(mask, min_length=1):
 
 
 def _scale(scale):
-    from .mocap import CMU_METRES_PER_UNIT
-
     return CMU_METRES_PER_UNIT if scale is None else float(scale)
 
 
 def _fk_of(clip, what):
-    from .mocap import FKResult, Motion, forward_kinematics
-
     if isinstance(clip, Motion):
         clip = forward_kinematics(clip.skeleton, clip)
     if not isinstance(clip, FKResult):
@@ -450,11 +608,12 @@ def planted_phases(clip, joint, speed=0.3, min_duration=0.1, scale=None):
     Parameters
     ----------
     clip : Motion or FKResult
+        The clip, or its forward kinematics.
     joint : str
         A joint name (the END point of that bone), e.g. ``"ltoes"``, the tip of the left foot.
-    speed : float
+    speed : float, default 0.3
         Metres per second (after ``scale``).
-    min_duration : float
+    min_duration : float, default 0.1
         Seconds.
     scale : float, optional
         Metres per length unit (default :data:`kinlab.mocap.CMU_METRES_PER_UNIT`).
@@ -471,7 +630,17 @@ def planted_phases(clip, joint, speed=0.3, min_duration=0.1, scale=None):
 
 
 class FootSkate(NamedTuple):
-    """How far a joint slides while planted, one entry per planted phase (:func:`foot_skate`)."""
+    """How far a joint slides while planted, one entry per planted phase (:func:`foot_skate`).
+
+    Attributes
+    ----------
+    start, stop : ndarray of int, shape (n,)
+        Frames of each phase (stop exclusive).
+    slide : ndarray, shape (n,)
+        Largest floor distance from the first measured frame, metres.
+    height : ndarray, shape (n,)
+        Mean height of the joint in the phase, metres.
+    """
 
     start: np.ndarray
     stop: np.ndarray
@@ -493,10 +662,12 @@ def foot_skate(clip, joint, speed=0.3, min_duration=0.1, trim=0.1, scale=None):
     Parameters
     ----------
     clip : Motion or FKResult
+        The clip, or its forward kinematics.
     joint : str
-    speed, min_duration, scale
+        A joint name (the END point of that bone), e.g. ``"ltoes"``.
+    speed, min_duration, scale : float
         As for :func:`planted_phases`.
-    trim : float
+    trim : float, default 0.1
         Seconds left out at each end of a phase.
 
     Returns
@@ -534,12 +705,14 @@ def fit_floor(clip, joints=("lfoot", "ltoes", "rfoot", "rtoes"), speed=0.3, scal
     Parameters
     ----------
     clip : Motion or FKResult
-    joints : sequence of str
-    speed : float
+        The clip, or its forward kinematics.
+    joints : sequence of str, default ("lfoot", "ltoes", "rfoot", "rtoes")
+        The joints (END points of those bones) that touch the floor.
+    speed : float, default 0.3
         Metres per second.
     scale : float, optional
         Metres per length unit (default CMU's).
-    min_spread : float
+    min_spread : float, default 0.25
         Metres.
 
     Returns
@@ -547,6 +720,11 @@ def fit_floor(clip, joints=("lfoot", "ltoes", "rfoot", "rtoes"), speed=0.3, scal
     ndarray, shape (3,)
         ``(a, b, c)``, metres: the floor is ``y = a + b x + c z`` (see :func:`floor_height`);
         its tilt is ``atan(hypot(b, c))``.
+
+    Raises
+    ------
+    ValueError
+        If fewer than three frames have a joint slower than ``speed``.
     """
     fk = _fk_of(clip, "fit_floor")
     P = np.stack([fk[n] for n in joints]) * _scale(scale)          # (n, F, 3)
@@ -565,7 +743,20 @@ def fit_floor(clip, joints=("lfoot", "ltoes", "rfoot", "rtoes"), speed=0.3, scal
 
 
 def floor_height(floor, x, z):
-    """Height of the floor ``y = a + b x + c z`` above ``(x, z)``; ``floor`` None means ``y = 0``."""
+    """Height of the floor ``y = a + b x + c z`` above ``(x, z)``; ``floor`` None means ``y = 0``.
+
+    Parameters
+    ----------
+    floor : None or array_like, shape (3,)
+        The coefficients ``(a, b, c)`` (for example from :func:`fit_floor`), or None.
+    x, z : array_like
+        Floor coordinates; their shapes broadcast.
+
+    Returns
+    -------
+    ndarray
+        The floor's y above each ``(x, z)``, in the units of ``floor`` (and of x, z).
+    """
     if floor is None:
         return np.zeros(np.broadcast_shapes(np.shape(x), np.shape(z)))
     a, b, c = check_last(as_float(floor), (3,), "floor")
@@ -585,6 +776,7 @@ def foot_contacts(clip, height=0.06, speed=0.5, scale=None, feet=None, min_durat
     Parameters
     ----------
     clip : Motion or FKResult
+        The clip, or its forward kinematics.
     height : float
         Metres (after ``scale``) above the floor; default 6 cm.
     speed : float
@@ -599,6 +791,18 @@ def foot_contacts(clip, height=0.06, speed=0.5, scale=None, feet=None, min_durat
         The floor ``y = a + b x + c z`` in metres: ``None`` is ``y = 0``; ``"fit"``
         estimates it from the clip (:func:`fit_floor`), for captures whose floor is not
         at ``y = 0`` or not level.
+
+    Returns
+    -------
+    ndarray of bool, shape (F, n_feet)
+        One column per foot, in the order of ``feet``.
+
+    Raises
+    ------
+    TypeError
+        If ``clip`` is neither a Motion nor an FKResult.
+    ValueError
+        If ``floor`` is a string other than ``"fit"``.
     """
     fk = _fk_of(clip, "foot_contacts")
     s = _scale(scale)
@@ -620,7 +824,23 @@ def foot_contacts(clip, height=0.06, speed=0.5, scale=None, feet=None, min_durat
 
 
 def contact_distance(ca, cb):
-    """Number of feet whose contact state differs, shape ``(...)`` (from ``(..., n_feet)`` bools)."""
+    """Number of feet whose contact state differs.
+
+    Parameters
+    ----------
+    ca, cb : array_like of bool, shape (..., n_feet)
+        Contact states (rows of :func:`foot_contacts`); leading dimensions broadcast.
+
+    Returns
+    -------
+    ndarray of float, shape (...)
+        The count, as a float.
+
+    Raises
+    ------
+    ValueError
+        If the two have different numbers of feet.
+    """
     ca = np.asarray(ca, dtype=bool)
     cb = np.asarray(cb, dtype=bool)
     if ca.shape[-1:] != cb.shape[-1:]:
@@ -655,47 +875,6 @@ def _seconds_per_pair(metric, J, k):
     return 1e-8 + 2e-9 * k
 
 
-class _Progress:
-    """An ``ipywidgets.IntProgress`` inside a Jupyter kernel, a text bar on stderr elsewhere."""
-
-    def __init__(self, total, label):
-        self.total = max(int(total), 1)
-        self.label = label
-        self.widget = None
-        self._shown = -1
-        try:
-            from IPython import get_ipython
-
-            ip = get_ipython()
-            if ip is not None and getattr(ip, "kernel", None) is not None:
-                import ipywidgets
-                from IPython.display import display
-
-                self.widget = ipywidgets.IntProgress(value=0, min=0, max=self.total, description=label)
-                display(self.widget)
-        except Exception:  # noqa: BLE001 - no widget: fall back to text
-            self.widget = None
-        self.update(0)
-
-    def update(self, n):
-        if self.widget is not None:
-            self.widget.value = int(n)
-            return
-        pct = int(100 * n / self.total)
-        if pct // 5 != self._shown // 5 or n == self.total:
-            self._shown = pct
-            bar = "#" * (pct // 5)
-            sys.stderr.write(f"\r{self.label} [{bar:<20}] {pct:3d}%")
-            sys.stderr.flush()
-
-    def close(self):
-        if self.widget is not None:
-            self.widget.close()
-        else:
-            sys.stderr.write("\n")
-            sys.stderr.flush()
-
-
 def _window_sum(C, k, v, n_rows, n_cols):
     """``sum_t v_t C[t:t+n_rows, t:t+n_cols]``: the per-frame matrix summed along diagonals."""
     out = v[0] * C[:n_rows, :n_cols]
@@ -718,7 +897,7 @@ def _pair_joint_angles(fa, fb, w):
 
 def _pair_root(fa, fb, w):
     d = fa[:, None, :] - fb[None, :, :]
-    d[..., 1:] = _wrap(d[..., 1:])
+    d[..., 1:] = _R.wrap_angle(d[..., 1:])
     return np.einsum("abk,k->ab", d * d, w)
 
 
@@ -728,8 +907,6 @@ def _pair_contacts(fa, fb, _):
 
 def _frame_features(clip, metric, options):
     """Per-frame features of one clip and the pair kernel's extra argument."""
-    from .mocap import Motion
-
     if metric in ("joint_angles", "weighted_joint_angles"):
         if not isinstance(clip, Motion):
             raise TypeError(f"the {metric!r} metric needs Motions, got {type(clip).__name__}")
@@ -756,7 +933,8 @@ _PAIR = {"joint_angles": _pair_joint_angles, "weighted_joint_angles": _pair_join
          "contacts": _pair_contacts}
 
 _OPTIONS = {"joint_angles": {"joints", "weights"}, "weighted_joint_angles": {"joints", "scheme"},
-            "root": {"weights"}, "point_cloud": {"joints", "weights"}, "contacts": {"height", "speed", "scale", "min_duration", "floor"}}
+            "root": {"weights"}, "point_cloud": {"joints", "weights"},
+            "contacts": {"height", "speed", "scale", "min_duration", "floor"}}
 
 
 def _point_cloud_setup(clip, options):
@@ -803,15 +981,27 @@ def distance_matrix(a, b=None, metric="point_cloud", window=1, progress=None, fr
     window : int
         Frames per window (default 1: single frames).
     progress : bool, optional
-        Show a progress bar (``ipywidgets.IntProgress`` in a notebook, text on stderr
+        Show a progress bar (``tqdm.auto``: a widget in a notebook, text on stderr
         elsewhere). Default: only when the computation is expected to take more than a
         second (decided from the sizes, so the same call behaves the same every time).
     frame_weights : array_like (window,), optional
         Weights of the window's frames (default 1 each).
+    **options
+        The options of ``metric`` (see :data:`METRICS`), passed to the per-frame features
+        (:func:`joint_rotations`, :func:`joint_weights`, :func:`foot_contacts`) or to the
+        point-cloud sums.
 
     Returns
     -------
     ndarray, shape (Fa - window + 1, Fb - window + 1)
+        ``D[i, j]``, in the units of the metric.
+
+    Raises
+    ------
+    ValueError
+        For an unknown metric, a bad window or frame weights, or clips that do not match.
+    TypeError
+        For an option the metric does not take, or a clip of the wrong type.
     """
     if metric not in METRICS:
         raise ValueError(f"metric must be one of {', '.join(METRICS)}, got {metric!r}")
@@ -844,19 +1034,19 @@ def distance_matrix(a, b=None, metric="point_cloud", window=1, progress=None, fr
     rows = int(max(8, min(Na, 2_000_000 // max(Fb * max(J, 4), 1))))
     starts = list(range(0, Na, rows))
     show = (Na * Nb * _seconds_per_pair(metric, J, k) > 1.0) if progress is None else bool(progress)
-    bar = _Progress(len(starts), f"{metric} {Na}x{Nb}") if show else None
+    bar = tqdm(total=len(starts), desc=f"{metric} {Na}x{Nb}", unit="block") if show else None
     D = np.empty((Na, Nb))
     try:
         if metric == "point_cloud":
             _point_cloud_blocks(Pa, Pb, u, v, k, D, starts, rows, bar)
         else:
             pair = _PAIR[metric]
-            for n, r0 in enumerate(starts):          # blocks of rows, each vectorised over all pairs
+            for r0 in starts:          # blocks of rows, each vectorised over all pairs
                 r1 = min(r0 + rows, Na)
                 C = pair(fa[r0:r1 + k - 1], fb, extra)
                 D[r0:r1] = _window_sum(C, k, v, r1 - r0, Nb)
                 if bar:
-                    bar.update(n + 1)
+                    bar.update(1)
     finally:
         if bar:
             bar.close()
@@ -898,7 +1088,7 @@ def _point_cloud_blocks(Pa, Pb, u, v, k, D, starts, rows, bar):
     ZXb = np.concatenate([Pb[..., 2] * su, -Pb[..., 0] * su], axis=1)          # (z', -x')
     Ya = Pa[..., 1] * su
     Yb = Pb[..., 1] * su
-    for n, r0 in enumerate(starts):
+    for r0 in starts:
         r1 = min(r0 + rows, Na)
         sl = slice(r0, r1 + k - 1)
         B = _window_sum(XZa[sl] @ XZb.T, k, v, r1 - r0, Nb)     # sum w (x x' + z z')
@@ -911,13 +1101,21 @@ def _point_cloud_blocks(Pa, Pb, u, v, k, D, starts, rows, bar):
         np.maximum(blk, 0.0, out=blk)                          # round-off below the true minimum 0
         D[r0:r1] = blk
         if bar:
-            bar.update(n + 1)
+            bar.update(1)
 
 
 # -- transition candidates ------------------------------------------------------------------
 
 class TransitionCandidates(NamedTuple):
-    """Local minima of a distance matrix, best first: frame ``i`` of ``a`` to frame ``j`` of ``b``."""
+    """Local minima of a distance matrix, best first: frame ``i`` of ``a`` to frame ``j`` of ``b``.
+
+    Attributes
+    ----------
+    i, j : ndarray of int, shape (n,)
+        Row and column of each candidate.
+    distance : ndarray, shape (n,)
+        ``D[i, j]``, ascending.
+    """
 
     i: np.ndarray
     j: np.ndarray
@@ -945,11 +1143,13 @@ def transition_candidates(D, threshold, radius=5, band=0):
 
     Parameters
     ----------
-    D : array_like (Na, Nb)
+    D : array_like, shape (Na, Nb)
+        A distance matrix (for example from :func:`distance_matrix`); NaN counts as infinite.
     threshold : float
-    radius : int
+        Only entries below it are candidates.
+    radius : int, default 5
         Half-size of the neighbourhood (frames).
-    band : int
+    band : int, default 0
         Ignore pairs with ``|i - j| < band`` (use it for a clip against itself, whose
         diagonal is trivially 0).
 
@@ -957,6 +1157,11 @@ def transition_candidates(D, threshold, radius=5, band=0):
     -------
     TransitionCandidates
         Arrays ``i``, ``j``, ``distance``, sorted by distance (ties by ``i``, then ``j``).
+
+    Raises
+    ------
+    ValueError
+        If ``D`` is not 2-D or ``radius`` is not a non-negative whole number.
     """
     D = as_float(D)
     if D.ndim != 2:

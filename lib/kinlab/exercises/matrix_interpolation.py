@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..interpolation import lerp_matrices, polar_lerp
-from ..rotations import angle_between, matrix_from_axis_angle, nearest_rotation, random_matrices
+from ..rotations import angle_between, matrix_from_axis_angle, nearest_rotation, random_matrix
 from ..transforms import rotation_y
 from ._core import Case, compare_allclose, make_checker, not_numbers
 
@@ -23,13 +23,13 @@ def _nearest_reference(M):
 def _nearest_random(rng):
     cases = []
     for _ in range(4):  # lerp midpoints of random pairs less than 180 deg apart
-        R1 = random_matrices((), rng)
+        R1 = random_matrix((), rng)
         R2 = R1 @ matrix_from_axis_angle(rng.normal(size=3), rng.uniform(0.2, 2.8))
         t = rng.uniform(0.1, 0.9)
         cases.append(Case(lerp_matrices(R1, R2, t), label="a lerp of two rotations"))
     for _ in range(3):  # a rotation times a stretch
         S = np.diag(rng.uniform(0.3, 3.0, 3))
-        cases.append(Case(random_matrices((), rng) @ S @ random_matrices((), rng).T @ random_matrices((), rng),
+        cases.append(Case(random_matrix((), rng) @ S @ random_matrix((), rng).T @ random_matrix((), rng),
                           label="a rotation times a stretch"))
     return cases
 
@@ -68,7 +68,14 @@ check_nearest_rotation = make_checker(
     compare=lambda e, g: compare_allclose(e, g, atol=1e-8, rtol=0),
     hint="start from the singular value decomposition of section 6, and check the determinant of what you return",
     hints=_nearest_hints,
-    doc="Check nearest_rotation(M): the rotation closest to a 3x3 matrix M (Frobenius norm).",
+    doc="""Check ``nearest_rotation(M)``: the rotation closest to a 3x3 matrix ``M`` (Frobenius norm).
+
+    Parameters
+    ----------
+    student : callable
+        Your ``nearest_rotation(M)``: ``M`` an ndarray, shape (3, 3). It must return the
+        rotation matrix (determinant +1) closest to it, shape (3, 3), to 1e-8.
+    """,
 )
 
 
@@ -152,6 +159,16 @@ check_polar_time = make_checker(
     hint=("set phi(t) = s * delta in the formula for phi(t) of section 7 and solve for t"
           " (tan of both sides, then collect the terms in t)"),
     hints=_polar_time_hints,
-    doc=("Check polar_time(delta, s): the t at which the polar lerp from R_y(0) to R_y(delta) has turned"
-         " s * delta (delta in radians, 0 <= delta < pi, 0 <= s <= 1). Checked by its property, no reference."),
+    doc="""Check ``polar_time(delta, s)``: the t at which the polar lerp has turned ``s * delta``.
+
+    The polar lerp runs from R_y(0) to R_y(delta) (delta in radians, 0 <= delta < pi,
+    0 <= s <= 1). Checked by its property, no reference.
+
+    Parameters
+    ----------
+    student : callable
+        Your ``polar_time(delta, s)``: ``delta`` a float (radians, ``0 <= delta < pi``),
+        ``s`` a float in [0, 1]. It must return one number ``t`` in [0, 1] at which the
+        polar lerp has turned ``s * delta`` (to 1e-7 rad), also for ``delta = 0``.
+    """,
 )

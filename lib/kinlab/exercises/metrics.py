@@ -15,7 +15,8 @@ from __future__ import annotations
 import numpy as np
 
 from ..metrics import apply_floor_transform, point_cloud_alignment, point_cloud_distance
-from ..rotations import angle_between, matrix_from_axis_angle, random_matrices
+from ..mocap import CMU_METRES_PER_UNIT, cmu_clip, forward_kinematics
+from ..rotations import angle_between, matrix_from_axis_angle, random_matrix
 from ..transforms import rotation_y
 from ._core import Case, close, compare_allclose, make_checker
 
@@ -55,14 +56,14 @@ def _geo_hints(case, expected, got):
 
 
 def _geo_random(rng):
-    A = random_matrices((4, 5), rng)
-    B = random_matrices((4, 5), rng)
+    A = random_matrix((4, 5), rng)
+    B = random_matrix((4, 5), rng)
     small = A @ matrix_from_axis_angle(rng.normal(size=(4, 5, 3)), rng.uniform(0, 1e-3, (4, 5)))
     return [Case(A, B, label="random rotations, 4 x 5 joints"), Case(A, small, label="tiny differences")]
 
 
 def _equal_pairs():
-    R = random_matrices(40, np.random.default_rng(7))
+    R = random_matrix(40, np.random.default_rng(7))
     return Case(R, R.copy(), label="equal rotations: the angle is 0")
 
 
@@ -80,7 +81,15 @@ check_geodesic_angles = make_checker(
     hint=("the angle of the relative rotation Ra^T Rb, from its trace (the trace is the same in every "
           "basis, so compute it for a rotation about z); every pair along the leading dimensions"),
     hints=_geo_hints,
-    doc="Check geodesic_angles(Ra, Rb) -> the rotation angle between Ra and Rb, shape (...), radians.",
+    doc="""Check ``geodesic_angles(Ra, Rb)`` -> the rotation angle between ``Ra`` and ``Rb``, shape (...), radians.
+
+    Parameters
+    ----------
+    student : callable
+        Your ``geodesic_angles(Ra, Rb)``: ``Ra``, ``Rb`` ndarrays of rotation matrices of
+        one shape (..., 3, 3). It must return the angle of each relative rotation
+        ``Ra^T Rb`` in [0, pi], radians, shape (...), to 1e-7.
+    """,
 )
 
 
@@ -148,8 +157,6 @@ def _velocity_cases():
            Case(A, _moved(_window(rng, 8, 6), 2.6, -4.0, 2.0), 120.0,
                 label="another window, facing the other way (the alignment turns by more than 90 deg)")]
     try:                                             # real capture: a walk against a run (metres)
-        from ..mocap import CMU_METRES_PER_UNIT, cmu_clip, forward_kinematics
-
         walk = forward_kinematics(*cmu_clip("07_05"))
         run = forward_kinematics(*cmu_clip("09_06"))
         for i, j in ((100, 40), (300, 90)):
@@ -180,5 +187,16 @@ check_velocity_distance = make_checker(
     hint=("velocities by differences of frames (per second); B's turned by the rotation of the Kovar-Gleicher "
           "alignment of the positions; then the sum of the squared differences"),
     hints=_velocity_hints,
-    doc="Check velocity_distance(A, B, fps) -> sum |v_a - R_y(theta) v_b|^2 with theta from the positions.",
+    doc="""Check ``velocity_distance(A, B, fps)`` -> sum ``|v_a - R_y(theta) v_b|^2`` with theta from the positions.
+
+    Parameters
+    ----------
+    student : callable
+        Your ``velocity_distance(A, B, fps)``: ``A``, ``B`` ndarrays, shape (k, J, 3),
+        windows of k frames of J joint positions (y up, metres in the real cases), ``fps``
+        the frame rate (float). It must return one float: the sum over the k - 1 frame
+        differences and the joints of the squared difference of the velocities (per
+        second), ``B``'s turned by the angle ``theta`` of the Kovar-Gleicher alignment of
+        the positions (:func:`kinlab.metrics.point_cloud_alignment`).
+    """,
 )

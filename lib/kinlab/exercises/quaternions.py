@@ -1,9 +1,12 @@
 """Checkers for notebook 07 (quaternions): the product, and rotating a vector by any non-zero quaternion.
 
+A checker takes the student's own function; kinlab's answer is refused:
+
 >>> from kinlab.exercises.quaternions import check_quaternion_product
 >>> from kinlab.quaternions import multiply
->>> bool(check_quaternion_product(multiply))
-True
+>>> result = check_quaternion_product(multiply)
+>>> bool(result), result.status
+(False, 'failed')
 """
 
 from __future__ import annotations
@@ -39,7 +42,7 @@ def _product_hints(case, expected, got):
 
 def _product_cases(rng):
     cases = [Case(*rng.normal(size=(2, 4)), label="random, not unit") for _ in range(4)]
-    cases += [Case(*_Q.random_unit(2, rng), label="random unit") for _ in range(4)]
+    cases += [Case(*_R.random_quaternion(2, rng), label="random unit") for _ in range(4)]
     return cases
 
 
@@ -57,7 +60,14 @@ check_quaternion_product = make_checker(
     arg_names=("p", "q"),
     hint="use [s1, v1][s2, v2] = [s1 s2 - v1 . v2, s1 v2 + s2 v1 + v1 x v2] with p = [s1, v1], q = [s2, v2].",
     hints=_product_hints,
-    doc="Check quaternion_product(p, q) -> the Hamilton product p q, shape (4,), for any quaternions.",
+    doc="""Check ``quaternion_product(p, q)`` -> the Hamilton product p q, shape (4,), for any quaternions.
+
+    Parameters
+    ----------
+    student : callable
+        Your ``quaternion_product(p, q)``: ``p``, ``q`` ndarrays, shape (4,), order
+        ``[s, x, y, z]``, not necessarily unit. It must return ``p q``, shape (4,).
+    """,
 )
 
 
@@ -88,7 +98,7 @@ def _rotate_hints(case, expected, got):
 
 
 def _rotate_cases(rng):
-    qs = _Q.random_unit(6, rng)
+    qs = _R.random_quaternion(6, rng)
     vs = rng.normal(size=(6, 3))
     scale = rng.uniform(0.3, 3.0, 6)
     return [Case(k * q, v, label="random" if abs(k - 1) < 1e-12 else "random, not unit")
@@ -117,5 +127,13 @@ check_rotate_vector = make_checker(
     hint="write v as the pure quaternion [0, v], compute q [0, v] q^-1 with your product (q^-1 = q-bar / |q|^2),"
          " return its vector part.",
     hints=_rotate_hints,
-    doc="Check rotate_vector(q, v) -> q [0, v] q^-1 (vector part, shape (3,)) for any non-zero quaternion q.",
+    doc="""Check ``rotate_vector(q, v)`` -> q [0, v] q^-1 (vector part, shape (3,)) for any non-zero quaternion q.
+
+    Parameters
+    ----------
+    student : callable
+        Your ``rotate_vector(q, v)``: ``q`` an ndarray, shape (4,), ``[s, x, y, z]``, any
+        non-zero length; ``v`` an ndarray, shape (3,). It must return the rotated vector,
+        shape (3,).
+    """,
 )

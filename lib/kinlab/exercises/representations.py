@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import numpy as np
 
-from .. import quaternions as _Q
 from .. import rotations as _R
 from ._core import Case, compare_angles, make_checker
 
@@ -79,7 +78,7 @@ def _axis_angle_hints(case, expected, got):
 
 
 def _random_axis_angle(rng):
-    return [Case(q, label="random") for q in _Q.random_unit(6, rng) * rng.choice([-1.0, 1.0], (6, 1))]
+    return [Case(q, label="random") for q in _R.random_quaternion(6, rng) * rng.choice([-1.0, 1.0], (6, 1))]
 
 
 check_axis_angle_from_quaternion = make_checker(
@@ -97,7 +96,16 @@ check_axis_angle_from_quaternion = make_checker(
     compare=_compare_axis_angle,
     hint="angle = 2 atan2(|v|, s) after making s >= 0; axis = v / |v| (any unit axis when v = 0).",
     hints=_axis_angle_hints,
-    doc="Check axis_angle_from_quaternion(q) -> (unit axis (3,), angle in [0, pi]) for a unit quaternion q.",
+    doc="""Check ``axis_angle_from_quaternion(q)`` -> (unit axis (3,), angle in [0, pi]) for a unit quaternion q.
+
+    Parameters
+    ----------
+    student : callable
+        Your ``axis_angle_from_quaternion(q)``: ``q`` a unit quaternion, ndarray, shape
+        (4,), ``[s, x, y, z]`` (``s`` may be negative). It must return ``(axis, angle)``:
+        a unit axis, shape (3,) (any unit axis at angle 0), and the angle in [0, pi],
+        radians; checked by rebuilding the rotation.
+    """,
 )
 
 
@@ -108,12 +116,14 @@ def _lerp_angle_ref(a, b, t):
 def _lerp_angle_hints(case, expected, got):
     a, b, t = case.args
     try:
-        g = float(got)
+        g = np.asarray(got, dtype=float)
     except (TypeError, ValueError):
         return None
-    if compare_angles((1 - t) * a + t * b, g) is None:
+    if g.size != 1:
+        return None
+    if compare_angles((1 - t) * a + t * b, float(g.reshape(()))) is None:
         return ("you lerped the raw numbers. Angles wrap: from 170 deg to -170 deg is 20 deg through"
-                " 180, not 340 deg through 0. Wrap the difference b - a to [-pi, pi) first.")
+                " 180, not 340 deg through 0. Wrap the difference b - a to (-pi, pi] first.")
     return None
 
 
@@ -141,7 +151,14 @@ check_lerp_angle = make_checker(
     name="lerp_angle",
     arg_names=("a", "b", "t"),
     compare=compare_angles,
-    hint="a + t * wrap(b - a), with wrap taking the difference to [-pi, pi).",
+    hint="a + t * wrap(b - a), with wrap taking the difference to (-pi, pi].",
     hints=_lerp_angle_hints,
-    doc="Check lerp_angle(a, b, t) -> the angle t of the way from a to b the short way round (radians).",
+    doc="""Check ``lerp_angle(a, b, t)`` -> the angle t of the way from a to b the short way round (radians).
+
+    Parameters
+    ----------
+    student : callable
+        Your ``lerp_angle(a, b, t)``: angles ``a``, ``b`` (floats, radians) and ``t`` in
+        [0, 1]. It must return one angle, radians; answers equal modulo 2 pi pass.
+    """,
 )

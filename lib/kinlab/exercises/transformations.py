@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..rotations import random_matrices
+from ..rotations import random_matrix
 from ..transforms import homogeneous, invert_rigid, rotation_2d, rotation_about_point, translation
 from ._core import Case, make_checker
 
@@ -67,13 +67,21 @@ check_rotation_about_pivot = make_checker(
     arg_names=("angle", "c"),
     hint="the pivot must stay where it is: check that your matrix maps c to c.",
     hints=_hint_pivot,
-    doc="Check rotation_about_pivot(angle, c) -> 3x3 homogeneous matrix of the rotation about c.",
+    doc="""Check ``rotation_about_pivot(angle, c)`` -> 3x3 homogeneous matrix of the rotation about c.
+
+    Parameters
+    ----------
+    student : callable
+        Your ``rotation_about_pivot(angle, c)``: ``angle`` a float (radians,
+        counter-clockwise), ``c`` an ndarray, shape (2,), the pivot. It must return the
+        homogeneous matrix, shape (3, 3), :math:`T(\\mathbf c)\\,R(\\theta)\\,T(-\\mathbf c)`.
+    """,
 )
 
 
 def _random_rigid(rng, n):
     if n == 3:
-        R = random_matrices((), rng)
+        R = random_matrix((), rng)
     else:
         R = rotation_2d(rng.uniform(-np.pi, np.pi))
     return homogeneous(R, rng.uniform(-3, 3, n))
@@ -117,5 +125,12 @@ check_rigid_inverse = make_checker(
     arg_names=("M",),
     hint="test it: rigid_inverse(M) @ M should be the identity.",
     hints=_hint_inverse,
-    doc="Check rigid_inverse(M) -> the inverse of a rigid 2-D (3x3) or 3-D (4x4) transform.",
+    doc="""Check ``rigid_inverse(M)`` -> the inverse of a rigid 2-D (3x3) or 3-D (4x4) transform.
+
+    Parameters
+    ----------
+    student : callable
+        Your ``rigid_inverse(M)``: ``M`` a rigid transform ``[[R, t], [0, 1]]``, ndarray,
+        shape (3, 3) or (4, 4). It must return its inverse, same shape.
+    """,
 )

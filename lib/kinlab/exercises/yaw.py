@@ -47,9 +47,9 @@ import numpy as np
 
 from .. import mocap
 from ..heading import WashedMotion, rotate_xz
-from ..rotations import GimbalLockWarning, euler_from_matrix, matrix_from_euler, random_matrices
+from ..rotations import GimbalLockWarning, euler_from_matrix, matrix_from_euler, random_matrix
 from ..transforms import rotation_x, rotation_y, rotation_z
-from ._core import Case, CheckResult, _show, call_student, check_function, close, not_numbers, refuse_kinlab
+from ._core import Case, CheckResult, call_student, check_function, close, not_numbers, refuse_kinlab, show
 
 __all__ = ["check_heading_of", "check_yaw_roll_pitch", "check_wash_clip", "check_reanimate_root",
            "check_root_channels", "check_write_reanimated", "check_splice_clips"]
@@ -128,8 +128,8 @@ def _heading_property(M, psi, atol=TOL):
         k = np.unravel_index(np.argmax(bad), bad.shape) if bad.ndim else ()
         forward = np.einsum("...ij,j->...i", M, [0.0, 0.0, 1.0])[k]
         return (f"got psi = {_deg(psi[k])}; turning M back by it leaves the body's forward axis pointing along "
-                f"{_show(f[k])} instead of straight ahead (0, y, +z)" + (f" at index {k}" if k else "") +
-                f"\n(the body's forward axis M[:, 2] is {_show(forward)})")
+                f"{show(f[k])} instead of straight ahead (0, y, +z)" + (f" at index {k}" if k else "") +
+                f"\n(the body's forward axis M[:, 2] is {show(forward)})")
     return None
 
 
@@ -170,13 +170,35 @@ def _heading_cases():
     _, G = mocap.root_transform(_clips()[4][1].skeleton, _clips()[4][1])
     out.append(Case(G[::50], label="a stack of frames: shape (6, 3, 3) -> (6,)"))
     rng = np.random.default_rng(101)
-    out += [Case(M, label="a random rotation") for M in random_matrices(6, rng)
+    out += [Case(M, label="a random rotation") for M in random_matrix(6, rng)
             if abs(M[1, 2]) < 0.99]
     return out
 
 
 def check_heading_of(heading_of):
-    """Check ``heading_of(M) -> psi`` (radians) for a root rotation ``M (3, 3)`` or a stack ``(..., 3, 3)``."""
+    """Check ``heading_of(M) -> psi`` (radians) for a root rotation ``M (3, 3)`` or a stack ``(..., 3, 3)``.
+
+    No reference answer: ``psi`` is right when :math:`R_y(-\\psi) M` has a forward axis
+    (its third column) with no sideways part, pointing ahead (x = 0, z > 0). Any angle
+    equal modulo 2 pi passes. Cases: pure turns, the AMC numbers (180, 30, 180), rolled
+    and pitched roots, frames of the bundled CMU clips, a stack and random rotations.
+
+    Parameters
+    ----------
+    heading_of : callable
+        The student's function ``heading_of(M)``: ``M`` an ndarray, shape (3, 3) or
+        (..., 3, 3), a root rotation (column vectors, y up); it must return the heading
+        in radians, a float for one matrix or an ndarray, shape (...), for a stack. It
+        may not call kinlab's own heading functions.
+
+    Returns
+    -------
+    CheckResult
+        Truthy when every case passed; prints as the verdict: a pass line, or the first
+        failing case with what is wrong and a hint. ``status`` is ``"passed"``,
+        ``"failed"``, ``"error"``, ``"timed out"`` or ``"not implemented"``. A wrong,
+        raising or looping function gives a result that is not passed, never an exception.
+    """
     return check_function(heading_of, None, _heading_cases(), name="heading_of", arg_names=["M"],
                           verify=lambda case, got: _heading_property(case.args[0], got),
                           hints=_heading_hints,
@@ -194,7 +216,7 @@ def _arrays(got, parts, what):
     if got is None:
         return None, not_numbers(None)
     if not isinstance(got, (tuple, list)) or len(got) != len(parts):
-        return None, f"return {what}, got {_show(got)}"
+        return None, f"return {what}, got {show(got)}"
     out = []
     for (name, shape), g in zip(parts, got):
         why = not_numbers(g)
@@ -222,7 +244,8 @@ def _yrp_verify(case, got):
     rebuilt = rotation_y(yaw) @ rotation_z(roll) @ rotation_x(pitch)
     err = np.abs(rebuilt - M).max()
     if err > REBUILD_TOL:
-        return (f"R_y(yaw) R_z(roll) R_x(pitch) does not rebuild M (off by {err:.3g}); got yaw {_deg(np.ravel(yaw)[0])}, "
+        return (f"R_y(yaw) R_z(roll) R_x(pitch) does not rebuild M (off by {err:.3g}); "
+                f"got yaw {_deg(np.ravel(yaw)[0])}, "
                 f"roll {_deg(np.ravel(roll)[0])}, pitch {_deg(np.ravel(pitch)[0])}")
     if np.any(np.abs(roll) > np.pi / 2 + 1e-12):
         return "roll must be in [-90, 90] deg (choose the solution with cos(roll) >= 0)"
@@ -259,12 +282,33 @@ def _yrp_cases():
            Case(rotation_y(_D(10)) @ rotation_z(_D(90 - 1e-4)) @ rotation_x(_D(5)), label="1e-4 deg from the lock")]
     _, G = mocap.root_transform(_clips()[1][1].skeleton, _clips()[1][1])
     out.append(Case(G[::20], label="frames of the real run: a stack (8, 3, 3)"))
-    out += [Case(M, label="a random rotation") for M in random_matrices(6, np.random.default_rng(102))]
+    out += [Case(M, label="a random rotation") for M in random_matrix(6, np.random.default_rng(102))]
     return out
 
 
 def check_yaw_roll_pitch(yaw_roll_pitch):
-    """Check ``yaw_roll_pitch(M) -> (yaw, roll, pitch)`` with ``M = R_y(yaw) R_z(roll) R_x(pitch)``."""
+    """Check ``yaw_roll_pitch(M) -> (yaw, roll, pitch)`` with ``M = R_y(yaw) R_z(roll) R_x(pitch)``.
+
+    No reference answer: the angles are right when they rebuild ``M`` (to 1e-8) and
+    ``roll`` is in [-pi/2, pi/2]. Cases include the lock (roll exactly +-90 deg, where any
+    yaw and pitch that rebuild ``M`` pass), a point 1e-4 deg from it, a stack of frames
+    of a real run and random rotations.
+
+    Parameters
+    ----------
+    yaw_roll_pitch : callable
+        The student's function ``yaw_roll_pitch(M)``: ``M`` an ndarray, shape (3, 3) or
+        (..., 3, 3); it must return the three angles ``(yaw, roll, pitch)`` in radians,
+        each a float or an ndarray, shape (...) (``M``'s leading shape).
+
+    Returns
+    -------
+    CheckResult
+        Truthy when every case passed; prints as the verdict: a pass line, or the first
+        failing case with what is wrong and a hint. ``status`` is ``"passed"``,
+        ``"failed"``, ``"error"``, ``"timed out"`` or ``"not implemented"``. A wrong,
+        raising or looping function gives a result that is not passed, never an exception.
+    """
     return check_function(yaw_roll_pitch, None, _yrp_cases(), name="yaw_roll_pitch", arg_names=["M"],
                           verify=_yrp_verify, hints=_yrp_hints,
                           hint="write out R_y(yaw) R_z(roll) R_x(pitch) (sympy helps) and find entries that hold "
@@ -279,7 +323,7 @@ def _frames_of(W):
         return not_numbers(None)
     if not isinstance(W, WashedMotion):
         return (f"return a kinlab.heading.WashedMotion(motion, start_yaw, start_xz, delta_yaw, delta_xz, height, "
-                f"rest), got {_show(W)}")
+                f"rest), got {show(W)}")
     return None
 
 
@@ -308,11 +352,11 @@ def _explains(pos, G, W, what="the clip"):
         if side.max() > 1e-8 or np.any(W.rest[:, 2, 2] <= 0):
             k = int(np.argmax(side + (W.rest[:, 2, 2] <= 0)))
             return (f"rest still holds some heading: its forward axis rest[:, 2] should point straight ahead "
-                    f"(x = 0, z > 0), frame {k} has {_show(W.rest[k, :, 2])}")
+                    f"(x = 0, z > 0), frame {k} has {show(W.rest[k, :, 2])}")
     if np.abs(Hf[0] - rotation_y(W.start_yaw)).max() > 1e-8:
         return f"start_yaw = {_deg(W.start_yaw)} is not the heading of the first frame"
     if np.abs(W.start_xz - pos[0, [0, 2]]).max() > TOL * max(1.0, np.abs(pos).max()):
-        return f"start_xz = {_show(W.start_xz)} is not the first frame's floor position {_show(pos[0, [0, 2]])}"
+        return f"start_xz = {show(W.start_xz)} is not the first frame's floor position {show(pos[0, [0, 2]])}"
     if np.abs(W.height - pos[:, 1]).max() > 1e-9 * max(1.0, np.abs(pos).max()):
         return "height is not the root's world y of every frame"
     if F < 2:
@@ -334,8 +378,8 @@ def _explains(pos, G, W, what="the clip"):
     dev = np.abs(world - step).max(axis=1)
     if dev.max() > 1e-8 * max(1.0, np.abs(step).max()):
         k = int(np.argmax(dev))
-        return (f"delta_xz[{k}] = {_show(W.delta_xz[k])} turned out of frame {k}'s heading frame gives the step "
-                f"{_show(world[k])}, but the root moved by {_show(step[k])}")
+        return (f"delta_xz[{k}] = {show(W.delta_xz[k])} turned out of frame {k}'s heading frame gives the step "
+                f"{show(world[k])}, but the root moved by {show(step[k])}")
     return None
 
 
@@ -369,7 +413,31 @@ def _call_wash(wash_clip, motion, where):
 
 
 def check_wash_clip(wash_clip):
-    """Check ``wash_clip(motion) -> WashedMotion`` on real and synthetic clips, moved and turned."""
+    """Check ``wash_clip(motion) -> WashedMotion`` on real and synthetic clips, moved and turned.
+
+    No reference answer: the washed clip must explain the clip (see the module
+    docstring: ``rest`` takes only a turn about +y off the root rotation, ``start_yaw``
+    and ``start_xz`` are the first frame's, ``height`` the root's world y, ``delta_yaw``
+    the turns wrapped to (-pi, pi], ``delta_xz`` the floor steps in the previous frame's
+    heading frame), and washing the clip turned by 120 deg and shifted must give the same
+    deltas, heights and rest.
+
+    Parameters
+    ----------
+    wash_clip : callable
+        The student's function ``wash_clip(motion)``: ``motion`` a
+        :class:`kinlab.mocap.Motion`; it must return a
+        :class:`kinlab.heading.WashedMotion` of it (angles in radians, lengths in the
+        clip's raw ASF units).
+
+    Returns
+    -------
+    CheckResult
+        Truthy when every case passed; prints as the verdict: a pass line, or the first
+        failing case with what is wrong and a hint. ``status`` is ``"passed"``,
+        ``"failed"``, ``"error"``, ``"timed out"`` or ``"not implemented"``. A wrong,
+        raising or looping function gives a result that is not passed, never an exception.
+    """
     name = "wash_clip"
     refused = refuse_kinlab(wash_clip, name)
     if refused is not None:
@@ -429,7 +497,7 @@ def _rigid_check(motion, root, start_yaw, start_xz, what):
         return f"{what}: the first frame faces {_deg(got)}, not the requested start_yaw {_deg(start_yaw)}"
     target0 = np.array([start_xz[0], pos[0, 1], start_xz[1]])
     if np.abs(pos2[0] - target0).max() > TOL * max(1.0, np.abs(target0).max()):
-        return f"{what}: the first frame's root is at {_show(pos2[0])}, expected {_show(target0)} (start_xz, same height)"
+        return f"{what}: the first frame's root is at {show(pos2[0])}, expected {show(target0)} (start_xz, same height)"
     fk = _fk(motion)
     fk2 = _fk(motion, root=(pos2, G2))
     rigid = (fk.positions - pos[0]) @ A.T + target0
@@ -475,6 +543,33 @@ def check_reanimate_root(reanimate_root, wash_clip=None):
     ``wash_clip`` is the student's function of Exercise 3: the checker washes each clip
     with it and re-animates the result from the original start, from a new start, and
     with edited deltas.
+
+    No reference answer: from the original start, forward kinematics must give the clip
+    back; from a new start, the clip moved rigidly (one turn about +y, one shift on the
+    floor) so that it starts at that heading and floor position; with edited deltas, a
+    root whose washed deltas are the edited ones.
+
+    Parameters
+    ----------
+    reanimate_root : callable
+        The student's function ``reanimate_root(washed, start_yaw, start_xz)``:
+        ``washed`` a :class:`kinlab.heading.WashedMotion` of ``F`` frames, ``start_yaw``
+        the first frame's heading (float, radians), ``start_xz`` its floor position
+        (ndarray, shape (2,), raw units); it must return ``(position, rotation)``, the
+        root's world position, ndarray, shape (F, 3), and rotation, ndarray, shape
+        (F, 3, 3).
+    wash_clip : callable, optional
+        The student's ``wash_clip`` of Exercise 3, already passing :func:`check_wash_clip`.
+        Required: without it (or when it is kinlab's own function) the result is a
+        failure that asks for it.
+
+    Returns
+    -------
+    CheckResult
+        Truthy when every case passed; prints as the verdict: a pass line, or the first
+        failing case with what is wrong and a hint. ``status`` is ``"passed"``,
+        ``"failed"``, ``"error"``, ``"timed out"`` or ``"not implemented"``. A wrong,
+        raising or looping function gives a result that is not passed, never an exception.
     """
     name = "reanimate_root"
     refused = _needs_wash_clip(name, reanimate_root, wash_clip)
@@ -555,7 +650,7 @@ def _channels_verify(case, got):
         return f"expected shape ({F}, 6): one row per frame, the six values in the order {' '.join(skel.root.order)}"
     if not np.all(np.isfinite(a)):
         k = int(np.argmax(~np.all(np.isfinite(a), axis=1)))
-        return f"row {k} contains NaN or infinity: {_show(a[k])}"
+        return f"row {k} contains NaN or infinity: {show(a[k])}"
     ch = {n: np.zeros((F, len(skel.bones[n].dof))) for n in skel.dof_bones}
     ch["root"] = a
     pos2, G2 = mocap.root_transform(skel, mocap.Motion(skel, ch))
@@ -564,7 +659,7 @@ def _channels_verify(case, got):
         k = int(np.argmax(e_rot + e_pos))
         return (f"reading your values back as the AMC root (order {' '.join(skel.root.order)}, M = Rz Ry Rx, "
                 f"degrees) gives a rotation off by {e_rot[k]:.3g} and a position off by {e_pos[k]:.3g} at frame {k}: "
-                f"your row {_show(a[k])}")
+                f"your row {show(a[k])}")
     return None
 
 
@@ -604,12 +699,37 @@ def _channels_cases():
     other = _skeleton_with_order(skel, ("RX", "RY", "RZ", "TX", "TY", "TZ"))
     out.append(Case(other, pos[::40], G[::40], label="a root whose order line is RX RY RZ TX TY TZ"))
     rng = np.random.default_rng(103)
-    out.append(Case(skel, rng.normal(size=(8, 3)) * 20, random_matrices(8, rng), label="random rotations"))
+    out.append(Case(skel, rng.normal(size=(8, 3)) * 20, random_matrix(8, rng), label="random rotations"))
     return out
 
 
 def check_root_channels(root_channels):
-    """Check ``root_channels(skeleton, position, rotation) -> (F, 6)`` AMC root values in the root's order."""
+    """Check ``root_channels(skeleton, position, rotation) -> (F, 6)`` AMC root values in the root's order.
+
+    No reference answer: the values are right when, read back as the AMC root channels
+    (:func:`kinlab.mocap.root_transform`), they give ``position`` and ``rotation`` again
+    (rotation to 1e-8). Cases include roots at the lock ``RY = +-90 deg`` and a skeleton
+    whose root order is ``RX RY RZ TX TY TZ``.
+
+    Parameters
+    ----------
+    root_channels : callable
+        The student's function ``root_channels(skeleton, position, rotation)``:
+        ``skeleton`` a :class:`kinlab.mocap.Skeleton`, ``position`` an ndarray, shape
+        (F, 3) (root world position, raw units), ``rotation`` an ndarray, shape
+        (F, 3, 3) (``M = R_z(RZ) R_y(RY) R_x(RX)``); it must return an ndarray, shape
+        (F, 6), the six root values per frame in the order ``skeleton.root.order``, angles
+        in degrees. It may not call :func:`kinlab.rotations.euler_from_matrix` or
+        :func:`kinlab.rotations.euler_from_quaternion`.
+
+    Returns
+    -------
+    CheckResult
+        Truthy when every case passed; prints as the verdict: a pass line, or the first
+        failing case with what is wrong and a hint. ``status`` is ``"passed"``,
+        ``"failed"``, ``"error"``, ``"timed out"`` or ``"not implemented"``. A wrong,
+        raising or looping function gives a result that is not passed, never an exception.
+    """
     return check_function(root_channels, None, _channels_cases(), name="root_channels",
                           arg_names=["skeleton", "position", "rotation"], verify=_channels_verify,
                           hints=_channels_hints, forbid=_EULER,
@@ -624,6 +744,27 @@ def check_write_reanimated(write_reanimated):
 
     The checker reads the file itself and checks that it holds the clip moved rigidly to
     the requested start, and that the returned error is the one measured.
+
+    Three clips are written into a temporary directory; the file must read with
+    :func:`kinlab.mocap.read_amc`, keep the clip's frame numbers and every non-root
+    channel, and the reported error must match the measured one to 1 %.
+
+    Parameters
+    ----------
+    write_reanimated : callable
+        The student's function ``write_reanimated(motion, start_yaw, start_xz, path)``:
+        ``motion`` a :class:`kinlab.mocap.Motion`, ``start_yaw`` a float (radians),
+        ``start_xz`` an ndarray, shape (2,), ``path`` a str; it must write the clip moved
+        to that start as an ``.amc`` file at ``path`` and return the pair ``(motion read
+        back with read_amc, largest forward-kinematics error as one float)``.
+
+    Returns
+    -------
+    CheckResult
+        Truthy when every case passed; prints as the verdict: a pass line, or the first
+        failing case with what is wrong and a hint. ``status`` is ``"passed"``,
+        ``"failed"``, ``"error"``, ``"timed out"`` or ``"not implemented"``. A wrong,
+        raising or looping function gives a result that is not passed, never an exception.
     """
     name = "write_reanimated"
     refused = refuse_kinlab(write_reanimated, name)
@@ -643,7 +784,7 @@ def check_write_reanimated(write_reanimated):
             if got is None:
                 why = not_numbers(None)
             elif not isinstance(got, (tuple, list)) or len(got) != 2:
-                why = f"return a pair (the motion read back, the largest FK error), got {_show(got)}"
+                why = f"return a pair (the motion read back, the largest FK error), got {show(got)}"
             elif not path.is_file():
                 why = "no file was written at the path given"
             if why is None:
@@ -667,7 +808,7 @@ def check_write_reanimated(write_reanimated):
                 if why is None:
                     nope = not_numbers(e_got)
                     if nope or np.ndim(e_got) != 0:
-                        why = f"the error must be one number: {nope or _show(e_got)}"
+                        why = f"the error must be one number: {nope or show(e_got)}"
                     else:
                         pos, G = mocap.root_transform(motion.skeleton, motion)
                         pb, Gb = mocap.root_transform(back.skeleton, back)
@@ -703,6 +844,29 @@ def check_splice_clips(splice_clips, wash_clip=None):
 
     ``wash_clip`` is the student's function of Exercise 3: the spliced clip's deltas must
     be ``a``'s, then ``b``'s first step at the join, then ``b``'s.
+
+    The spliced clip must also have ``F_a + F_b`` frames numbered on from ``a``'s first,
+    start with ``a`` unchanged, and keep ``b``'s heights, roll and pitch and its other
+    joints' channels.
+
+    Parameters
+    ----------
+    splice_clips : callable
+        The student's function ``splice_clips(a, b)``: ``a``, ``b`` two
+        :class:`kinlab.mocap.Motion` of one skeleton; it must return a
+        :class:`kinlab.mocap.Motion`, ``b`` continuing where ``a`` ends.
+    wash_clip : callable, optional
+        The student's ``wash_clip`` of Exercise 3, already passing :func:`check_wash_clip`.
+        Required: without it (or when it is kinlab's own function) the result is a
+        failure that asks for it.
+
+    Returns
+    -------
+    CheckResult
+        Truthy when every case passed; prints as the verdict: a pass line, or the first
+        failing case with what is wrong and a hint. ``status`` is ``"passed"``,
+        ``"failed"``, ``"error"``, ``"timed out"`` or ``"not implemented"``. A wrong,
+        raising or looping function gives a result that is not passed, never an exception.
     """
     name = "splice_clips"
     refused = _needs_wash_clip(name, splice_clips, wash_clip)
@@ -719,7 +883,7 @@ def check_splice_clips(splice_clips, wash_clip=None):
         if got is None:
             why = not_numbers(None)
         elif not isinstance(got, mocap.Motion):
-            why = f"return a kinlab.mocap.Motion, got {_show(got)}"
+            why = f"return a kinlab.mocap.Motion, got {show(got)}"
         elif got.num_frames != Fa + Fb:
             why = f"expected {Fa} + {Fb} = {Fa + Fb} frames, got {got.num_frames}"
         elif not np.array_equal(got.frame_numbers, a.frame_numbers[0] + np.arange(Fa + Fb)):
@@ -746,7 +910,7 @@ def check_splice_clips(splice_clips, wash_clip=None):
                 k = int(np.argmax(ey + exz))
                 part = "the join" if k == Fa - 1 else ("clip a" if k < Fa - 1 else "clip b")
                 why = (f"the deltas at frame {k} -> {k + 1} ({part}) are turn {_deg(S.delta_yaw[k])}, step "
-                       f"{_show(S.delta_xz[k])}; expected turn {_deg(want_yaw[k])}, step {_show(want_xz[k])}")
+                       f"{show(S.delta_xz[k])}; expected turn {_deg(want_yaw[k])}, step {show(want_xz[k])}")
                 if k == Fa - 1:
                     hint = ("b must continue from a's last frame by b's own first step: start b's re-animation at a's "
                             "last heading plus b's first delta yaw, and a's last position plus that first step "

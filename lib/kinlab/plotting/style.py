@@ -17,8 +17,13 @@ The rules every figure follows (projector first):
 from __future__ import annotations
 
 import re
+import warnings
 
 import matplotlib as mpl
+import matplotlib.pyplot as plt
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
+from PIL import Image
 
 __all__ = ["COLORS", "AXIS_COLORS", "METHOD_COLORS", "use_style", "subplots", "widget_figure", "animation_html",
            "animation_png", "legend_outside", "freeze_layout", "offline_player_html", "ANIMATION_DPI"]
@@ -78,9 +83,25 @@ _RC = {
 }
 
 
+#: matplotlib before 3.11 (the newest release for Python 3.10) cannot fit constrained layout
+#: around some 3-D axes and says so on stderr at every draw, then draws the figure with its
+#: plain layout; 3.11 lays the same figures out. The message says nothing a student can act on.
+_OLD_3D_LAYOUT = "constrained_layout not applied because axes sizes collapsed to zero"
+
+
 def use_style():
-    """Apply the workbook style: large fonts and thick lines that read on a projector."""
+    """Apply the workbook style: large fonts and thick lines that read on a projector.
+
+    On matplotlib older than 3.11 (Python 3.10) it also silences that version's warning
+    that constrained layout gave up on a figure of 3-D axes (the figure is drawn anyway).
+    """
     mpl.rcParams.update(_RC)
+    if _mpl_version() < (3, 11):
+        warnings.filterwarnings("ignore", message=_OLD_3D_LAYOUT, category=UserWarning)
+
+
+def _mpl_version():
+    return tuple(int(p) for p in re.findall(r"\d+", mpl.__version__)[:2])
 
 
 def subplots(nrows=1, ncols=1, size=None, **kwargs):
@@ -88,18 +109,42 @@ def subplots(nrows=1, ncols=1, size=None, **kwargs):
 
     Use it for static figures in notebooks (shown by the inline backend at the end
     of the cell).
-    """
-    import matplotlib.pyplot as plt
 
+    Parameters
+    ----------
+    nrows, ncols : int
+        Grid of axes.
+    size : tuple of 2 float, optional
+        Figure size ``(w, h)`` in inches (default: the style's 8 x 4.5).
+    **kwargs
+        Passed to :func:`matplotlib.pyplot.subplots` (``sharex``, ``subplot_kw``, ...).
+
+    Returns
+    -------
+    fig : matplotlib.figure.Figure
+        The new pyplot figure.
+    ax : matplotlib.axes.Axes or ndarray of matplotlib.axes.Axes
+        The axes, as :func:`matplotlib.pyplot.subplots` returns them.
+    """
     use_style()
     return plt.subplots(nrows, ncols, figsize=size, **kwargs)
 
 
 def widget_figure(size=(7.0, 4.5), dpi=100):
-    """A figure outside pyplot, drawn with Agg, for widgets (never shown inline twice)."""
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from matplotlib.figure import Figure
+    """A figure outside pyplot, drawn with Agg, for widgets (never shown inline twice).
 
+    Parameters
+    ----------
+    size : tuple of 2 float
+        Figure size ``(w, h)`` in inches.
+    dpi : int
+        Resolution.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        A constrained-layout figure with an Agg canvas, in the workbook style.
+    """
     use_style()
     fig = Figure(figsize=size, dpi=dpi, layout="constrained")
     FigureCanvasAgg(fig)
@@ -107,7 +152,23 @@ def widget_figure(size=(7.0, 4.5), dpi=100):
 
 
 def legend_outside(ax, where="right", **kwargs):
-    """Put the legend of ``ax`` outside the axes (``"right"`` or ``"below"``), off the data."""
+    """Put the legend of ``ax`` outside the axes (``"right"`` or ``"below"``), off the data.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        The axes whose legend to draw.
+    where : {"right", "below"}
+        Right of the axes, top aligned; anything but ``"right"`` puts it below the axes,
+        centred, in ``ncol`` columns (default 3).
+    **kwargs
+        Passed to :meth:`matplotlib.axes.Axes.legend`.
+
+    Returns
+    -------
+    matplotlib.legend.Legend
+        The legend.
+    """
     if where == "right":
         return ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0, **kwargs)
     return ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.18), ncol=kwargs.pop("ncol", 3),
@@ -130,6 +191,16 @@ def freeze_layout(fig):
     run again for every frame or redraw (most of the cost of a 3-D figure), and it could
     shift the axes from one frame to the next. The figure needs a canvas (pyplot's, or
     ``FigureCanvasAgg(fig)``).
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+        The figure; if it has a layout engine, it is drawn once and the engine removed.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        ``fig``.
     """
     if fig.get_layout_engine() is not None:
         fig.canvas.draw()
@@ -152,10 +223,24 @@ def offline_player_html(html):
     Returns
     -------
     str
+        The same HTML without the Font Awesome stylesheet link, each icon ``<i>``
+        replaced by characters, and a ``<style>`` for the buttons in front.
     """
     html = re.sub(r"<link[^>]*font-awesome[^>]*>", "", html)
 
     def icon(m):
+        """The characters for one matched ``<i class="...">`` icon.
+
+        Parameters
+        ----------
+        m : re.Match
+            The match; group 1 is the icon's class attribute.
+
+        Returns
+        -------
+        str
+            Its replacement from ``_PLAYER_ICONS`` (the class itself if unknown).
+        """
         cls = " ".join(c for c in m.group(1).split() if c != "fa")
         return _PLAYER_ICONS.get(cls, cls)
 
@@ -176,9 +261,13 @@ def animation_html(anim, frame_format="png", default_mode="once", embed_limit_mb
     Parameters
     ----------
     anim : matplotlib.animation.Animation
+        The animation (its figure's layout is frozen, see :func:`freeze_layout`).
     frame_format : {"png", "jpeg"}
+        Image format of the embedded frames.
     default_mode : {"once", "loop", "reflect"}
+        What the player does at the end.
     embed_limit_mb : float
+        Size limit of the embedded frames, in MB (``animation.embed_limit``).
 
     Returns
     -------
@@ -214,10 +303,7 @@ def animation_png(anim, fps=None):
     bytes
         The APNG file.
     """
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from PIL import Image
-
-    from .blit import BlitRecorder, apng_bytes
+    from .blit import BlitRecorder, apng_bytes  # cycle: blit imports style (freeze_layout)
 
     fig = anim._fig
     fps = fps or 1000.0 / getattr(anim, "_interval", 200)

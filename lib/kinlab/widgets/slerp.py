@@ -12,6 +12,7 @@ the long way round.
 
 from __future__ import annotations
 
+import ipywidgets as w
 import numpy as np
 
 from .. import interpolation as _I
@@ -31,6 +32,20 @@ def key_quaternion(angle_deg, azimuth_deg, elevation_deg):
 
     ``n = (cos(el) cos(az), cos(el) sin(az), sin(el))``. The sign is the formula's (no
     canonical ``s >= 0``), so ``angle`` and ``angle - 360`` give ``q`` and ``-q``.
+
+    Parameters
+    ----------
+    angle_deg : float
+        Rotation angle, degrees.
+    azimuth_deg : float
+        Azimuth of the axis in the x-y plane from +x, degrees.
+    elevation_deg : float
+        Elevation of the axis above the x-y plane, degrees.
+
+    Returns
+    -------
+    ndarray, shape (4,)
+        Unit quaternion ``[s, x, y, z]``.
     """
     az, el = np.deg2rad(azimuth_deg), np.deg2rad(elevation_deg)
     n = np.array([np.cos(el) * np.cos(az), np.cos(el) * np.sin(az), np.sin(el)])
@@ -47,12 +62,27 @@ class SlerpExplorer(Explorer):
     After each update, ``state`` holds the numbers shown in the read-out: the keys, their
     dot product, whether ``q2`` was flipped, the rotation angle slerp travels, and at the
     current ``t`` the angle turned from key 1 by nlerp and slerp and ``|lerp(t)|``.
+
+    Parameters
+    ----------
+    angle1, azimuth1, elevation1 : float
+        Key 1: angle, axis azimuth and axis elevation, degrees (see :func:`key_quaternion`).
+    angle2, azimuth2, elevation2 : float
+        Key 2, the same way.
+    t : float, default 0.5
+        Initial interpolation parameter in ``[0, 1]``.
+    no_flip : bool, default False
+        Initially skip the shortest-path flip.
+    samples : int, default 61
+        Number of evenly spaced ``t`` at which the paths and curves are sampled.
+    size : (w, h) inches
+        Figure size.
+    dpi : int, default 90
+        Figure resolution, dots per inch.
     """
 
     def __init__(self, angle1=30.0, azimuth1=0.0, elevation1=60.0, angle2=150.0, azimuth2=30.0,
                  elevation2=40.0, t=0.5, no_flip=False, samples=61, size=(10.5, 5.2), dpi=90):
-        import ipywidgets as w
-
         self.samples = np.linspace(0.0, 1.0, samples)
         fig = widget_figure(size=size, dpi=dpi)
         gs = fig.add_gridspec(2, 2, width_ratios=[1.25, 1.0], height_ratios=[1.6, 1.0])
@@ -115,10 +145,29 @@ class SlerpExplorer(Explorer):
         self._recorder().draw()
 
     def png(self) -> bytes:
-        """The current picture as PNG (fast zlib level; the pixels are those of :meth:`draw`)."""
+        """The current picture as PNG (fast zlib level; the pixels are those of :meth:`draw`).
+
+        Returns
+        -------
+        bytes
+            The PNG data.
+        """
         return self._recorder().png(compress_level=1)
 
     def update(self, angle1, azimuth1, elevation1, angle2, azimuth2, elevation2, t, no_flip):
+        """Redraw the paths, the curves and the read-out for new keys and ``t``; set :attr:`state`.
+
+        Parameters
+        ----------
+        angle1, azimuth1, elevation1 : float
+            Key 1, degrees.
+        angle2, azimuth2, elevation2 : float
+            Key 2, degrees.
+        t : float
+            Interpolation parameter in ``[0, 1]``.
+        no_flip : bool
+            Skip the shortest-path flip.
+        """
         q1 = key_quaternion(angle1, azimuth1, elevation1)
         q2 = key_quaternion(angle2, azimuth2, elevation2)
         shortest = not no_flip
@@ -148,7 +197,8 @@ class SlerpExplorer(Explorer):
         self.state = dict(q1=q1, q2=q2, dot=self.paths.dot, flipped=self.paths.flipped,
                           travel=self.paths.travel, slerp_angle=float(_Q.angle_between(q1, qs)),
                           nlerp_angle=nl, lerp_norm=lerp_norm, t=float(t), shortest=shortest)
-        f = lambda q: "[" + ", ".join(f"{v:+.3f}" for v in q) + "]"
+        def _f(q):   # a quaternion as text, three decimals with signs
+            return "[" + ", ".join(f"{v:+.3f}" for v in q) + "]"
         if self.paths.dot < 0 and shortest:
             way = "q1·q2 < 0: q2 is flipped to −q2 (the short way)"
         elif self.paths.dot < 0:
@@ -156,7 +206,7 @@ class SlerpExplorer(Explorer):
         else:
             way = "q1·q2 ≥ 0: no flip needed"
         self.readout_text = (
-            f"q1 = {f(q1)} &nbsp; q2 = {f(q2)} &nbsp; q1·q2 = {self.paths.dot:+.3f}<br>"
+            f"q1 = {_f(q1)} &nbsp; q2 = {_f(q2)} &nbsp; q1·q2 = {self.paths.dot:+.3f}<br>"
             f"{way}; slerp turns {np.rad2deg(self.paths.travel):.1f}° in all, at a constant"
             f" {np.rad2deg(ref):.1f}° per unit t<br>"
             f"at t = {t:.2f}: turned from key 1 by slerp {np.rad2deg(self.state['slerp_angle']):.1f}°, "
