@@ -246,8 +246,10 @@ class SpherePictureArtist:
         proj = _unit(chord)
         om = np.arccos(np.clip(p1 @ p2, -1, 1))
         tt = np.linspace(0, 1, 100)
+
         def _slide_slerp(u):
-            # the slide's slerp from p1 to p2 at the parameters u, shape (len(u), 4)
+            # the slide's slerp formula on the sphere's points p1, p2 at the parameters u, shape (len(u), 3)
+            # (interpolation.slerp_naive is the same formula for quaternions, shape (..., 4))
             return (np.sin((1 - u) * om)[:, None] * p1 + np.sin(u * om)[:, None] * p2) / np.sin(om)
 
         arc, sl = _slide_slerp(tt), _slide_slerp(t)
