@@ -268,6 +268,10 @@ def test_a_nan_quaternion_never_gives_a_nan_matrix():
         R.matrix_from_quaternion(many)
     with pytest.raises(ValueError, match=r"1 of 5000; the first at index \(4321,\)"):
         R.matrix_from_quaternion(many, normalize=True)
+    later = np.tile([1.0, 0, 0, 0], (R._MAT_BLOCK + 50, 1))              # a bad row in a later block
+    later[R._MAT_BLOCK + 7, 0] = 1.5
+    with pytest.raises(ValueError, match=rf"\|q\| = 1.5, off by 0.5 .*\(1 of {R._MAT_BLOCK + 50} are off"):
+        R.matrix_from_quaternion(later)
 
 
 @given(st.floats(-300, 300), st.lists(st.floats(-1, 1, allow_nan=False), min_size=4, max_size=4))

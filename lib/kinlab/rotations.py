@@ -639,23 +639,16 @@ class _NotUnit(Exception):
 
 
 # The fast kernel below evaluates the same entries as matrix_from_quaternion_textbook
-# (the printed 3 x 3 formula), scaled by 2 / |q|^2 so that round-off in |q| never
-# makes R non-orthonormal. Its products are laid out as rows (one contiguous row of the
-# block per product), and one small matrix product combines them into the nine entries
-# and writes every (3, 3) matrix contiguously: no strided column writes.
-#
-# Rows of the product table P (each times f = 2 / |q|^2, except the row of ones):
-#   0: 1   1: x x   2: y y   3: z z   4: x y   5: y z   6: x z   7: s x   8: s y   9: s z
-# so that each matrix, ravelled, is its column of P times _MAT_TERMS (P.T @ _MAT_TERMS for the
-# block), e.g. R[0, 0] = 1 - (y y + z z) f, R[0, 1] = (x y - s z) f.
-_MAT_TERMS = np.zeros((10, 9))
-for _entry, _terms in enumerate([((0, 1), (2, -1), (3, -1)), ((4, 1), (9, -1)), ((6, 1), (8, 1)),
-                                 ((4, 1), (9, 1)), ((0, 1), (1, -1), (3, -1)), ((5, 1), (7, -1)),
-                                 ((6, 1), (8, -1)), ((5, 1), (7, 1)), ((0, 1), (1, -1), (2, -1))]):
-    for _row, _sign in _terms:
-        _MAT_TERMS[_row, _entry] = _sign
-del _entry, _terms, _row, _sign
-_MAT_TERMS.setflags(write=False)
+# (the printed 3 x 3 formula), scaled by f = 2 / |q|^2 so that round-off in |q| never
+# makes R non-orthonormal. Per block, every product is one contiguous row (long, SIMD-friendly
+# ufunc loops, no temporaries), the nine entries are written as rows of T in row-major
+# order, and one transposing copy puts each (3, 3) matrix contiguously into the result.
+#   D = x x, y y, z z      C = x y, y z, x z      S = s z, s x, s y      (each times f)
+#   R00, R11, R22 = 1 - (sum of the other two D)   R01, R12 = C - S (first two)
+#   R10, R21 = C + S (first two)                   R02, R20 = x z f +- s y f
+# Blocks of 16384 (T is 1.2 MB: in L2) measured fastest here; the kernel calls no BLAS, so
+# the block size never triggers OpenBLAS threads.
+_MAT_BLOCK = 16384
 
 
 def _mat_kernel_factory(check):
@@ -667,23 +660,34 @@ def _mat_kernel_factory(check):
     def kernel(q, out):
         m = len(q)
         if scratch.get("m") != m:
-            scratch.update(m=m, qt=np.empty((4, m)), n2=np.empty(m), P=np.empty((10, m)))
-            scratch["P"][0] = 1.0
-        qt, n2, P = scratch["qt"], scratch["n2"], scratch["P"]
-        np.copyto(qt, q.T)                       # s, x, y, z as contiguous rows
-        s, v = qt[0], qt[1:]
-        np.multiply(v, v, out=P[1:4])            # x x, y y, z z
-        np.multiply(s, s, out=n2)
-        n2 += P[1]
-        n2 += P[2]
-        n2 += P[3]                               # |q|^2
-        if check and m and not (n2.min() >= lo and n2.max() <= hi):
+            scratch.update(m=m, qt=np.empty((4, m)), f=np.empty(m), P=np.empty((11, m)),
+                           T=np.empty((9, m)))
+        qt, f, P, T = (scratch[k] for k in ("qt", "f", "P", "T"))
+        np.copyto(qt, q.T)                            # s, x, y, z as contiguous rows
+        s, x, y, z = qt
+        D, C, S = P[0:5], P[5:8], P[8:11]
+        np.multiply(qt[1:], qt[1:], out=D[:3])        # x x, y y, z z
+        np.multiply(s, s, out=f)
+        f += D[0]
+        f += D[1]
+        f += D[2]                                     # |q|^2
+        if check and m and not (f.min() >= lo and f.max() <= hi):
             raise _NotUnit
-        np.multiply(v[:2], v[1:], out=P[4:6])    # x y, y z
-        np.multiply(v[0], v[2], out=P[6])        # x z
-        np.multiply(s, v, out=P[7:10])           # s x, s y, s z
-        P[1:] *= np.divide(2.0, n2, out=n2)      # every product times f = 2 / |q|^2
-        np.matmul(P.T, _MAT_TERMS, out=out.reshape(m, 9))
+        np.divide(2.0, f, out=f)                      # f = 2 / |q|^2
+        np.multiply(qt[1:3], qt[2:4], out=C[:2])      # x y, y z
+        np.multiply(x, z, out=C[2])                   # x z
+        np.multiply(s, qt[3:0:-2], out=S[:2])         # s z, s x
+        np.multiply(s, y, out=S[2])                   # s y
+        P[:3] *= f
+        P[5:] *= f                                    # every product times f
+        np.copyto(D[3:], D[:2])                       # D = xx, yy, zz, xx, yy: pairs are slices
+        np.add(D[1:4], D[2:5], out=T[0::4])           # (y y + z z) f, (z z + x x) f, (x x + y y) f
+        np.subtract(1.0, T[0::4], out=T[0::4])        # R00, R11, R22
+        np.subtract(C[:2], S[:2], out=T[1:6:4])       # R01 = (x y - s z) f, R12 = (y z - s x) f
+        np.add(C[:2], S[:2], out=T[3::4])             # R10 = (x y + s z) f, R21 = (y z + s x) f
+        np.add(C[2], S[2], out=T[2])                  # R02 = (x z + s y) f
+        np.subtract(C[2], S[2], out=T[6])             # R20 = (x z - s y) f
+        np.copyto(out.reshape(m, 9), T.T)             # T's columns are the ravelled matrices
     return kernel
 
 
@@ -720,19 +724,21 @@ def matrix_from_quaternion(q, normalize=False):
 
     Notes
     -----
-    The entries are computed by a fast kernel (products as rows, combined by one small
-    matrix product); :func:`matrix_from_quaternion_textbook` is the printed formula line
-    by line, and gives the same matrices to round-off for ``|q| = 1``.
+    The entries are computed by a fast kernel (products as contiguous rows, combined row
+    by row, then one transposing copy); :func:`matrix_from_quaternion_textbook` is the
+    printed formula line by line, and gives the same matrices to round-off for ``|q| = 1``.
     """
     q = check_last(as_float(q), (4,), "q")
     if normalize:
         q = _Q.normalize(q)
     try:
-        return blockwise(_mat_kernel_factory(not normalize), [q], [(4,)], (3, 3), into=True)
+        return blockwise(_mat_kernel_factory(not normalize), [q], [(4,)], (3, 3),
+                         block=_MAT_BLOCK, into=True)
     except _NotUnit:
         _Q.check_unit(q)  # raises with the worst norm over the whole input
         # both tests agree except within round-off of the tolerance: accept
-        return blockwise(_mat_kernel_factory(False), [q], [(4,)], (3, 3), into=True)
+        return blockwise(_mat_kernel_factory(False), [q], [(4,)], (3, 3),
+                         block=_MAT_BLOCK, into=True)
 
 
 def matrix_from_quaternion_textbook(q, normalize=False):
