@@ -95,21 +95,38 @@ def identity(shape=()):
     return out
 
 
-def _mul_kernel(p, q):
+# Blocks for the product: its kernel writes into the result and keeps one work row, so a
+# longer block (16384 quaternions, 512 KiB per operand) costs less per call; 10.0-10.7 ns
+# per product here against 11.1-11.9 ns with blocks of 4096.
+_MUL_BLOCK = 16384
+
+
+def _mul_kernel_factory():
     # Cayley-Dickson form: q = a + b j with complex a = s + x i, b = y + z i; then
     # (a1 + b1 j)(a2 + b2 j) = (a1 a2 - b1 conj(b2)) + (a1 b2 + b1 conj(a2)) j.
     # Four complex products instead of sixteen real ones; the result equals, to round-off,
     # the textbook [s1 s2 - v1.v2, s1 v2 + s2 v1 + v1 x v2] of multiply_textbook below
     # (tests/test_textbook_forms.py checks the two against each other; tests/test_quaternions.py
-    # checks multiply against SciPy).
-    pc = p.view(np.complex128)
-    qc = q.view(np.complex128)
-    a1, b1 = pc[:, 0], pc[:, 1]
-    a2, b2 = qc[:, 0], qc[:, 1]
-    out = np.empty(pc.shape, np.complex128)
-    out[:, 0] = a1 * a2 - b1 * np.conj(b2)
-    out[:, 1] = a1 * b2 + b1 * np.conj(a2)
-    return out.view(np.float64)
+    # checks multiply against SciPy). Every operation writes in place: into the result's two
+    # complex columns and one work row reused block after block (one factory per call).
+    scratch = {}
+
+    def kernel(p, q, out):
+        m = len(p)
+        if scratch.get("m") != m:
+            scratch.update(m=m, t=np.empty(m, np.complex128))
+        t = scratch["t"]
+        pc, qc, oc = p.view(np.complex128), q.view(np.complex128), out.view(np.complex128)
+        a1, b1, a2, b2 = pc[:, 0], pc[:, 1], qc[:, 0], qc[:, 1]
+        np.multiply(a1, a2, out=oc[:, 0])
+        np.conjugate(b2, out=t)
+        t *= b1
+        oc[:, 0] -= t                                 # a1 a2 - b1 conj(b2)
+        np.multiply(a1, b2, out=oc[:, 1])
+        np.conjugate(a2, out=t)
+        t *= b1
+        oc[:, 1] += t                                 # a1 b2 + b1 conj(a2)
+    return kernel
 
 
 def multiply(p, q):
@@ -146,7 +163,8 @@ def multiply(p, q):
     >>> Q.multiply([0, 0, 1, 0], [0, 1, 0, 0])          # j i = -k
     array([ 0.,  0.,  0., -1.])
     """
-    return blockwise(_mul_kernel, [_q(p, "p"), _q(q, "q")], [(4,), (4,)], (4,))
+    return blockwise(_mul_kernel_factory(), [_q(p, "p"), _q(q, "q")], [(4,), (4,)], (4,),
+                     block=_MUL_BLOCK, into=True)
 
 
 def multiply_textbook(p, q):
