@@ -1,7 +1,7 @@
 """The fast kernels agree with the textbook forms printed next to them, to round-off.
 
-Each fast kernel hides its formula (complex pairs, a table of products and one matrix
-product, sines from ``tan(a/2)``, sinc weights); the readable version beside it is the
+Each fast kernel hides its formula (complex pairs, products as rows combined row by row,
+sines from ``tan(a/2)``, sinc weights); the readable version beside it is the
 reference, checked here on seeded random inputs (Hypothesis, derandomised by conftest and
 seeded below) and on the edge cases: the identity, half turns (angle pi, ``s = 0``), ``q``
 against ``-q`` and nearly opposite quaternions, batch shapes, stacks longer than a block.
@@ -75,7 +75,9 @@ def test_product_edge_cases():
 
 
 @pytest.mark.parametrize("pshape, qshape", [((), ()), ((5,), ()), ((), (5,)), ((3, 1), (1, 4)),
-                                            ((2, 3, 4), (3, 4)), ((0,), (0,)), ((BLOCK + 7,), ())])
+                                            ((2, 3, 4), (3, 4)), ((0,), (0,)), ((BLOCK + 7,), ()),
+                                            ((2 * Q._MUL_BLOCK + 9,), ()),  # its own blocks
+                                            ((3, Q._MUL_BLOCK // 2 + 5), (3, 1))])
 def test_product_batch_shapes(pshape, qshape):
     rng = np.random.default_rng(15)
     p = rng.normal(size=pshape + (4,))
@@ -116,7 +118,25 @@ def test_matrix_edge_cases():
                                    rtol=0, atol=4 * EPS)
 
 
-@pytest.mark.parametrize("shape", [(), (1,), (7,), (2, 3), (2, 0), (3 * BLOCK + 17,), (2, BLOCK + 1)])
+@pytest.mark.parametrize("axis", [0, 1, 2])
+def test_matrix_of_a_coordinate_axis_rotation_is_exact_in_that_axis(axis):
+    # R_x, R_y, R_z as the lecture prints them: 1 on the axis' diagonal, 0 elsewhere in its row and
+    # column, exactly (the diagonal is 1 - (sum of the other two squares), as printed); the other
+    # four entries are cos and sin of the angle to round-off.
+    th = np.linspace(-np.pi, np.pi, 25)
+    q = np.zeros((len(th), 4))
+    q[:, 0], q[:, 1 + axis] = np.cos(th / 2), np.sin(th / 2)
+    M = R.matrix_from_quaternion(q)
+    expected = R.elementary_rotation(axis, th)
+    others = [i for i in range(3) if i != axis]
+    np.testing.assert_array_equal(M[:, axis, axis], 1.0)
+    np.testing.assert_array_equal(M[:, axis, others], 0.0)
+    np.testing.assert_array_equal(M[:, others, axis], 0.0)
+    np.testing.assert_allclose(M, expected, rtol=0, atol=4 * EPS)
+
+
+@pytest.mark.parametrize("shape", [(), (1,), (7,), (2, 3), (2, 0), (3 * BLOCK + 17,), (2, BLOCK + 1),
+                                   (2 * R._MAT_BLOCK + 5,), (R._MAT_BLOCK - 1, 1)])  # its own blocks
 def test_matrix_batch_shapes(shape):
     q = R.random_quaternion(shape, 15)
     assert_matrix_close(q)
