@@ -75,3 +75,24 @@ def test_player_animation_shows_the_same_view(player):
     assert "floor grid" in ax.get_title() and "m" in ax.get_title()
     assert "root height" in player.readout_text and " m " in player.readout_text
     anim._draw_was_started = True          # frames drawn by hand above: no "never rendered" warning
+
+
+def _pixels(fig):
+    return np.asarray(fig.canvas.buffer_rgba())[..., :3].copy()
+
+
+@pytest.mark.parametrize("make, moves", [
+    (lambda: MocapPlayer(sample_motion("walk")), [{"frame": 0}, {"frame": 97}, {"frame": 600}]),
+    (TwoLinkIKExplorer, [{"x": -3.2, "y": 1.0}, {"x": 0.4, "y": -2.0, "elbow": "up"}, {"x": 3.9, "y": 1.0}]),
+])
+def test_blitted_frames_equal_a_full_redraw(make, moves):
+    # Both redraw only what moves over a background drawn once; the player's window follows the
+    # root, so its background must not show the limits, and its artists keep a fixed order.
+    ex = make()
+    for values in moves:
+        ex.set(**values)
+        ex.draw()
+        blit = _pixels(ex.figure)
+        ex.figure.canvas.draw()
+        full = _pixels(ex.figure)
+        assert np.mean(np.any(blit != full, axis=-1)) < 0.001, values

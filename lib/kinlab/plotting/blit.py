@@ -45,7 +45,9 @@ class BlitRecorder:
     Notes
     -----
     The background is captured on the first :meth:`draw` (the dynamic artists hidden
-    while it is drawn); artists that are invisible at a frame are skipped.
+    while it is drawn); artists that are invisible at a frame are skipped. On 3-D axes the
+    projection is recomputed before each frame, so the limits or the view may change as
+    long as nothing in the background depends on them (no tick labels, no grid).
     """
 
     def __init__(self, figure, dynamic: Sequence):
@@ -70,6 +72,10 @@ class BlitRecorder:
             self._capture()
         canvas = self.figure.canvas
         canvas.restore_region(self._background)
+        for ax in {id(a.axes): a.axes for a in self.dynamic if getattr(a, "axes", None) is not None}.values():
+            if hasattr(ax, "get_proj"):            # 3-D: the projection of the current limits and view,
+                ax.M = ax.get_proj()               # as Axes3D.draw computes it before drawing its artists
+                ax.invM = np.linalg.inv(ax.M)
         for a in self.dynamic:
             if not a.get_visible():
                 continue

@@ -120,6 +120,16 @@ class ChainArtist:
             self.end.set_data([P[-1, 0]], [P[-1, 1]])
         return self
 
+    def artists(self):
+        """Every matplotlib artist :meth:`update` moves (to blit them).
+
+        Returns
+        -------
+        list of matplotlib.artist.Artist
+            The links, then the joint and end-effector dots that were drawn.
+        """
+        return [a for a in (self.links, self.joints, self.end) if a is not None]
+
 
 def draw_chain(ax, points, **kwargs):
     """Draw a planar chain; see :class:`ChainArtist`.
@@ -226,6 +236,16 @@ class TargetArtist:
             r = np.asarray(reached, dtype=float)
             self.miss.set_data([t[0], r[0]], [t[1], r[1]])
         return self
+
+    def artists(self):
+        """Every matplotlib artist :meth:`update` moves (to blit them).
+
+        Returns
+        -------
+        list of matplotlib.artist.Artist
+            The cross and the line to the point reached.
+        """
+        return [self.marker, self.miss]
 
 
 def draw_target(ax, target, reached=None, **kwargs):

@@ -185,6 +185,16 @@ class SkeletonArtist:
             self.head.set_data_3d([h[0]], [h[1]], [h[2]])
         return self
 
+    def artists(self):
+        """Every matplotlib artist :meth:`update` moves (to blit them).
+
+        Returns
+        -------
+        list of matplotlib.artist.Artist
+            The bones (a 3-D line collection), then the joint and head dots that were drawn.
+        """
+        return [a for a in (self.bones, self.joints, self.head) if a is not None]
+
 
 def draw_skeleton(ax, pose, frame=0, skeleton=None, scale=1.0, **kwargs):
     """Draw one frame of a clip as a stick figure; returns a :class:`SkeletonArtist`.
@@ -286,6 +296,16 @@ class FloorArtist:
         self.segments = self._segments(centre)
         self.lines.set_segments(self.segments)
         return self
+
+    def artists(self):
+        """Every matplotlib artist :meth:`update` moves (to blit them).
+
+        Returns
+        -------
+        list of matplotlib.artist.Artist
+            The grid lines (one 3-D line collection).
+        """
+        return [self.lines]
 
 
 def draw_floor_grid(ax, centre=(0.0, 0.0), half=1.0, spacing=0.25, **kwargs):

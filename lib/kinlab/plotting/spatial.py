@@ -492,6 +492,16 @@ class PathArtist:
             self.head.set_data_3d([h[0]], [h[1]], [h[2]])
         return self
 
+    def artists(self):
+        """Every matplotlib artist :meth:`update` moves (to blit them).
+
+        Returns
+        -------
+        list of matplotlib.artist.Artist
+            The line, and the head marker if there is one.
+        """
+        return [a for a in (self.line, self.head) if a is not None]
+
 
 def draw_path(ax, points, **kwargs):
     """Draw a path of points ``(T, 3)`` (e.g. from :func:`sphere_path`); see :class:`PathArtist`.

@@ -3,7 +3,9 @@
 Every explorer is an :class:`~kinlab.widgets.base.Explorer`: a matplotlib figure drawn
 with Agg into an ``ipywidgets.Image``, a row of controls, and a read-out. Moving a
 control calls the explorer's ``update(**values)``, which moves the existing artists
-(``set_data``, ``set_verts``) and redraws; nothing is re-plotted. Displaying an explorer
+(``set_data``, ``set_verts``) and redraws; nothing is re-plotted. Every explorer but the gimbal
+explorer is a :class:`~kinlab.widgets.base.BlittedExplorer`: it redraws only its moving artists
+over a background drawn once. Displaying an explorer
 in a notebook shows the widget; ``explorer.figure`` is the figure itself for static use.
 
 Explorers: :class:`ArmExplorer` and :class:`ArmStepsExplorer` (notebook 01, module
@@ -12,12 +14,12 @@ Explorers: :class:`ArmExplorer` and :class:`ArmStepsExplorer` (notebook 01, modu
 :class:`~kinlab.widgets.slerp.SlerpExplorer` (notebook 08).
 """
 
-from .base import Explorer, angle_slider, float_slider
+from .base import BlittedExplorer, Explorer, angle_slider, float_slider
 from .arm import ArmExplorer, ArmStepsExplorer
 from .gimbal import *  # noqa: F401,F403
 from .gimbal import __all__ as _gimbal_all
 from .player import MocapPlayer, TwoLinkIKExplorer
 from .slerp import SlerpExplorer, key_quaternion
 
-__all__ = (["Explorer", "angle_slider", "float_slider", "ArmExplorer", "ArmStepsExplorer",
+__all__ = (["Explorer", "BlittedExplorer", "angle_slider", "float_slider", "ArmExplorer", "ArmStepsExplorer",
             "MocapPlayer", "TwoLinkIKExplorer", "SlerpExplorer", "key_quaternion"] + list(_gimbal_all))

@@ -20,42 +20,14 @@ import numpy as np
 from matplotlib.patches import Circle
 
 from .. import arm as _arm
-from ..plotting.blit import BlitRecorder
 from ..plotting.planar import ArmArtist, ArmStepsScene, setup_2d
 from ..plotting.style import COLORS, widget_figure
-from .base import Explorer, angle_slider, float_slider
+from .base import BlittedExplorer, angle_slider, float_slider
 
 __all__ = ["ArmExplorer", "ArmStepsExplorer"]
 
 
-class _Blitted(Explorer):
-    """An Explorer that redraws only its moving artists over a cached background."""
-
-    def _init_blit(self, dynamic):
-        self._dynamic = sorted(dynamic, key=lambda a: a.get_zorder())
-        self._blit = None
-
-    def _recorder(self):
-        if self._blit is None:
-            self._blit = BlitRecorder(self.figure, self._dynamic)
-        return self._blit
-
-    def draw(self):
-        """Restore the cached static background and draw the moving artists (Agg)."""
-        self._recorder().draw()
-
-    def png(self) -> bytes:
-        """The current picture as PNG (blit draw, then encode the Agg buffer).
-
-        Returns
-        -------
-        bytes
-            The PNG data.
-        """
-        return self._recorder().png(compress_level=2)   # fastest zlib level here, ~60 kB a frame
-
-
-class ArmExplorer(_Blitted):
+class ArmExplorer(BlittedExplorer):
     """Drag the knobs of the two-link arm and read off where its hand end goes.
 
     Parameters
@@ -113,7 +85,7 @@ class ArmExplorer(_Blitted):
             "u": angle_slider("shoulder u (°)", u),
             "v": angle_slider("elbow v (°)", v),
         }
-        self._init_blit(self.arm.artists() + self.rings + [self.text])
+        self.init_blit(self.arm.artists() + self.rings + [self.text])
         super().__init__(fig, controls)
 
     def update(self, Tx, Ty, u, v):
@@ -141,7 +113,7 @@ class ArmExplorer(_Blitted):
                              f"elbow gap {html.escape(gap)}")
 
 
-class ArmStepsExplorer(_Blitted):
+class ArmStepsExplorer(BlittedExplorer):
     """Scrub through the seven construction steps with one slider.
 
     The slider value ``x`` in [1, 7] means: steps 1..floor(x) done, and the fraction
@@ -169,7 +141,7 @@ class ArmStepsExplorer(_Blitted):
         self.arm, self.ghost = self.scene.arm, self.scene.ghost
         self.scene.show(float(len(self.steps)))      # lay out with the longest texts in place
         controls = {"step": float_slider("step", 1.0, 1.0, float(len(self.steps)), 0.05, fmt=".2f")}
-        self._init_blit(self.scene.dynamic)
+        self.init_blit(self.scene.dynamic)
         super().__init__(fig, controls, readout=True, columns=1)
 
     def pose(self, x):

@@ -9,7 +9,9 @@ from typing import Dict
 import ipywidgets as w
 from IPython.display import display
 
-__all__ = ["Explorer", "angle_slider", "float_slider"]
+from ..plotting.blit import BlitRecorder
+
+__all__ = ["BlittedExplorer", "Explorer", "angle_slider", "float_slider"]
 
 
 def angle_slider(description, value=0.0, min=-180.0, max=180.0, step=1.0, **kwargs):
@@ -206,3 +208,51 @@ class Explorer:
 
     def _ipython_display_(self):
         display(self.widget())
+
+
+class BlittedExplorer(Explorer):
+    """An :class:`Explorer` that redraws only its moving artists over a cached background.
+
+    A subclass calls :meth:`init_blit` with every artist that its ``update`` changes (before
+    the first draw); everything else (axes, ticks, labels, legends, titles that never
+    change) is drawn once and kept (:class:`kinlab.plotting.BlitRecorder`). On 3-D axes the
+    limits may change between frames (the projection is recomputed before each draw), as
+    long as the background does not show them (no tick labels).
+
+    Attributes
+    ----------
+    png_compress_level : int
+        zlib level of :meth:`png` (1 or 2 are the fastest here).
+    """
+
+    png_compress_level = 2
+
+    def init_blit(self, dynamic):
+        """Name the moving artists: they are drawn in z-order over the kept background.
+
+        Parameters
+        ----------
+        dynamic : iterable of matplotlib.artist.Artist
+            Every artist :meth:`update` changes.
+        """
+        self._dynamic = sorted(dynamic, key=lambda a: a.get_zorder())
+        self._blit = None
+
+    def _recorder(self):
+        if self._blit is None:
+            self._blit = BlitRecorder(self.figure, self._dynamic)
+        return self._blit
+
+    def draw(self):
+        """Restore the cached static background and draw the moving artists (Agg)."""
+        self._recorder().draw()
+
+    def png(self) -> bytes:
+        """The current picture as PNG (blit draw, then encode the Agg buffer).
+
+        Returns
+        -------
+        bytes
+            The PNG data.
+        """
+        return self._recorder().png(compress_level=self.png_compress_level)

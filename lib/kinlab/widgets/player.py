@@ -23,7 +23,7 @@ from ..plotting import (
     widget_figure,
 )
 from ..plotting.style import freeze_layout
-from .base import Explorer, float_slider
+from .base import BlittedExplorer, float_slider
 
 __all__ = ["MocapPlayer", "TwoLinkIKExplorer"]
 
@@ -34,7 +34,7 @@ def _nice(x):
     return float(max(m * e for m in (1, 2, 5) if m * e <= x))
 
 
-class MocapPlayer(Explorer):
+class MocapPlayer(BlittedExplorer):
     """Scrub through (or play) a motion-capture clip as a 3-D stick figure.
 
     Controls: a frame slider and a play button linked to it (in the browser). The view
@@ -98,6 +98,19 @@ class MocapPlayer(Explorer):
         self.play = w.Play(value=0, min=0, max=max(self.num_frames - 1, 0), step=self.step,
                            interval=int(round(1000.0 * self.step / motion.fps)), description="play")
         w.jslink((self.play, "value"), (frame, "value"))
+        # Drawn once: panes, axis labels, title; so nothing there may show the moving limits (no
+        # ticks, no pane grid: the floor grid moves with the world). Redrawn every frame, in a fixed
+        # order rather than matplotlib's depth sort (which drew the floor over the feet and hid the
+        # joint dots under the bones): floor, trails, bones, joints and head.
+        for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
+            axis.set_ticks([])
+        ax.computed_zorder = False
+        layers = [self.floor.artists(), [a for t in self.trails for a in t.artists()],
+                  [self.stick.bones], [a for a in self.stick.artists() if a is not self.stick.bones]]
+        for z, artists in enumerate(layers, start=1):
+            for a in artists:
+                a.set_zorder(z)
+        self.init_blit([a for artists in layers for a in artists])
         super().__init__(fig, {"frame": frame}, columns=1)
         freeze_layout(fig)
 
@@ -173,7 +186,7 @@ class MocapPlayer(Explorer):
         return box
 
 
-class TwoLinkIKExplorer(Explorer):
+class TwoLinkIKExplorer(BlittedExplorer):
     """Drag a target; a two-link arm reaches it by analytic IK (:func:`kinlab.ik.two_link`).
 
     Controls: target x and y, and the elbow solution (down or up). The reachable ring is
@@ -211,6 +224,7 @@ class TwoLinkIKExplorer(Explorer):
             "y": float_slider("target y", target[1], -lim, lim, 0.05),
             "elbow": w.ToggleButtons(options=["down", "up"], value="down", description="elbow"),
         }
+        self.init_blit([*self.other.artists(), *self.arm.artists(), *self.target.artists()])  # drawn in this order
         super().__init__(fig, controls, columns=3)
         freeze_layout(fig)
 

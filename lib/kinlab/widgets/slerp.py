@@ -18,11 +18,10 @@ import numpy as np
 from .. import interpolation as _I
 from .. import quaternions as _Q
 from .. import rotations as _R
-from ..plotting.blit import BlitRecorder
 from ..plotting.keyframes import InterpolationPathsArtist, lerp_marker_points, view_of_path
 from ..plotting.spatial import setup_3d
 from ..plotting.style import COLORS, METHOD_COLORS, widget_figure
-from .base import Explorer, angle_slider, float_slider
+from .base import BlittedExplorer, angle_slider, float_slider
 
 __all__ = ["SlerpExplorer", "key_quaternion"]
 
@@ -52,7 +51,7 @@ def key_quaternion(angle_deg, azimuth_deg, elevation_deg):
     return _R.quaternion_from_axis_angle(n, np.deg2rad(angle_deg))
 
 
-class SlerpExplorer(Explorer):
+class SlerpExplorer(BlittedExplorer):
     """Interpolating between two key orientations with lerp, nlerp and slerp.
 
     Controls (names for :meth:`set`): ``angle1, azimuth1, elevation1`` and ``angle2,
@@ -126,33 +125,16 @@ class SlerpExplorer(Explorer):
             "no_flip": w.Checkbox(value=no_flip, description="no shortest-path flip"),
         }
         self.state = {}
-        self._blit = None
+        self.init_blit(self._dynamic_artists())
         super().__init__(fig, controls)
 
     # -- fast redraw: the sphere, axes and legends are drawn once ----------------------
+    png_compress_level = 1
+
     def _dynamic_artists(self):
         p = self.paths
         return [*p.lines.values(), *p.tick_pts.values(), *p.heads.values(), p.key_pts, *p.key_text,
                 *self.speed_lines.values(), self.norm_line, *self.t_lines]
-
-    def _recorder(self):
-        if self._blit is None:
-            self._blit = BlitRecorder(self.figure, self._dynamic_artists())
-        return self._blit
-
-    def draw(self):
-        """Redraw only what moves: restore the static background, draw the dynamic artists."""
-        self._recorder().draw()
-
-    def png(self) -> bytes:
-        """The current picture as PNG (fast zlib level; the pixels are those of :meth:`draw`).
-
-        Returns
-        -------
-        bytes
-            The PNG data.
-        """
-        return self._recorder().png(compress_level=1)
 
     def update(self, angle1, azimuth1, elevation1, angle2, azimuth2, elevation2, t, no_flip):
         """Redraw the paths, the curves and the read-out for new keys and ``t``; set :attr:`state`.
