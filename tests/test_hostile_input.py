@@ -23,6 +23,7 @@ from kinlab import metrics as M
 from kinlab import mocap
 from kinlab import quaternions as Q
 from kinlab import rotations as R
+from kinlab.exercises._core import not_numbers
 from kinlab.mocap import Bone, Motion, ParseError, Skeleton, TruncatedFileWarning
 
 BOM = b"\xef\xbb\xbf"
@@ -426,3 +427,20 @@ def test_angular_velocity_of_increasing_uneven_times():
     t = np.array([0.0, 0.5, 2.0, 2.5])
     q = R.quaternion_from_axis_angle([[0, 0, 1]] * 4, 0.4 * t)
     np.testing.assert_allclose(I.angular_velocity(q, t), [[0, 0, 0.4]] * 4, atol=1e-12)
+
+
+# --- found while reviewing: an unknown bone, a bare object --------------------------------
+
+def test_motion_channel_of_an_unknown_bone_names_the_bones():
+    skel, motion = mocap.cmu_clip("07_05")
+    with pytest.raises(KeyError, match=r"no bone 'lfemr' in skeleton .*bones with channels are: root, lfemur"):
+        motion.channel("lfemr", "rx")
+    with pytest.raises(KeyError, match=r"bone 'lfemur' has no dof 'tx'"):
+        motion.channel("lfemur", "tx")
+    np.testing.assert_array_equal(motion.channel("lfemur", "RX"), motion.channels["lfemur"][:, 0])
+
+
+@pytest.mark.parametrize("got", [object(), [1.0, object()], np.array(object())])
+def test_a_checker_refuses_a_bare_object_in_one_sentence(got):
+    msg = not_numbers(got)                                # used to recurse without end on object()
+    assert msg.startswith("expected numbers, got an object of type object")

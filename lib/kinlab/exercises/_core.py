@@ -240,6 +240,8 @@ def not_numbers(got) -> Optional[str]:
     if a.dtype.kind == "O":
         bad = next((v for v in a.ravel() if not isinstance(v, (int, float, np.integer, np.floating, bool, np.bool_))),
                    None)
+        if bad is got:                 # an object NumPy wraps as itself (a 0-d object array)
+            return f"expected numbers, got an object of type {type(got).__name__}: {_show(got)}"
         if bad is not None:
             return not_numbers(bad) or f"expected numbers, got {type(bad).__name__} inside: {_show(got)}"
     if a.dtype.kind not in "biuf" and a.dtype.kind != "O":

@@ -861,6 +861,10 @@ class Motion:
         KeyError
             If ``bone`` is not a bone of the skeleton, or has no dof ``dof``.
         """
+        if bone not in self.skeleton.bones:
+            moving = [n for n, b in self.skeleton.bones.items() if b.dof]
+            raise KeyError(f"no bone {bone!r} in skeleton {self.skeleton.name!r}; the bones with channels "
+                           f"are: {', '.join(moving) or 'none'}")
         dofs = self.skeleton.bones[bone].dof
         d = dof.lower()
         if d not in dofs:
