@@ -24,6 +24,16 @@ def test_world_is_product_along_the_path():
     np.testing.assert_allclose(root.world_matrix("tip", {"a": 0.3, "b": -1.2}), expected)
 
 
+def test_world_matrix_of_an_identity_path_agrees_with_world_transforms():
+    # "pivot" has no transform and no geometry: its world matrix is the identity of the tree's
+    # dimension (3 x 3 here, from the sibling branch), in both methods
+    root = Node("root", children=[Node("pivot"), Node("arm", local=translation([2.0, 0.0]))])
+    np.testing.assert_array_equal(root.world_matrix("pivot"), np.eye(3))
+    np.testing.assert_array_equal(root.world_matrix("pivot"), root.world_transforms()["pivot"])
+    with pytest.raises(ValueError, match="cannot tell 2-D from 3-D"):
+        Node("alone", children=[Node("empty")]).world_matrix("empty")
+
+
 def test_world_geometry_two_link_closed_form():
     root = planar_chain()
     a, b = 0.4, 0.9

@@ -332,20 +332,20 @@ class Node:
         Returns
         -------
         ndarray, shape (..., d+1, d+1)
-            :func:`chain` of :meth:`path_to` ``(name)``: equal to
-            ``world_transforms(knobs)[name]`` whenever this succeeds (unlike
-            :meth:`world_transforms`, it takes the dimension of an all-identity path
-            only from geometry on that path).
+            :func:`chain` of :meth:`path_to` ``(name)``, equal to
+            ``world_transforms(knobs)[name]``; on a path of identities with no
+            geometry the identity of the tree's dimension, as there.
 
         Raises
         ------
         KeyError
             If there is no such node, or a knob is missing.
         ValueError
-            If every local transform on the path is the identity and no node on the
-            path has geometry (see :func:`chain`).
+            If the whole tree has neither transforms nor geometry (no dimension).
         """
         path = self.path_to(name)
+        if all(n.local_matrix(knobs) is None and n.geometry is None for n in path):
+            return self.world_transforms(knobs)[name]       # the dimension comes from the rest of the tree
         return chain(path, knobs)
 
     def world_geometry(self, knobs: Optional[Mapping] = None) -> Dict[str, np.ndarray]:
