@@ -61,6 +61,22 @@ def test_sphere_picture_points_on_sphere_and_view():
     assert ax.get_title() == "sphere"
 
 
+def test_sphere_picture_with_equal_nearly_equal_and_opposite_keys():
+    ax = _ax3d()
+    p1 = np.array([0.6, 0.0, 0.8])
+    art = kp.draw_sphere_interpolation(ax, p1, p1, n=4)           # equal keys: one point, no NaN
+    for line in (art.arc, art.slerp_pts, art.nlerp_pts):
+        np.testing.assert_allclose(np.array(line.get_data_3d()).T, np.tile(p1, (len(line.get_data_3d()[0]), 1)),
+                                   atol=1e-15)
+    p2 = np.array([0.6 * np.cos(1e-7), np.sin(1e-7), 0.8 * np.cos(1e-7)])
+    art.update(p1, p2)                                            # nearly equal: evenly spaced, on the sphere
+    sl = np.array(art.slerp_pts.get_data_3d()).T
+    np.testing.assert_allclose(np.linalg.norm(sl, axis=1), 1.0, atol=1e-15)
+    np.testing.assert_allclose(np.diff(np.linalg.norm(sl - p1, axis=1)), 1e-7 / 4, rtol=1e-6)
+    with pytest.raises(ValueError, match="opposite keys"):
+        art.update(p1, -p1)
+
+
 def test_lerp_marker_points_shrink_by_norm_squared():
     q1 = Q.identity()
     q2 = R.quaternion_from_axis_angle([0, 0, 1.0], np.pi / 2)

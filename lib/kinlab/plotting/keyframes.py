@@ -204,8 +204,9 @@ class SpherePictureArtist:
     p1 : array_like, shape (3,)
         First key (normalised to the unit sphere).
     p2 : array_like, shape (3,)
-        Second key (normalised); neither equal nor opposite to ``p1``, else the arc is
-        not defined (NaN).
+        Second key (normalised). Equal keys draw everything at the one point; opposite
+        keys raise ``ValueError`` (every great circle through them is an arc, and the
+        chord's midpoint is the centre, which nlerp cannot project).
     n : int, default: 6
         Number of steps (``n + 1`` points per method).
     wire : int, default: 11
@@ -233,24 +234,35 @@ class SpherePictureArtist:
         p1 : array_like, shape (3,)
             First key (normalised to the unit sphere).
         p2 : array_like, shape (3,)
-            Second key (normalised).
+            Second key (normalised); not opposite to ``p1``.
 
         Returns
         -------
         SpherePictureArtist
             ``self``, for chaining.
+
+        Raises
+        ------
+        ValueError
+            If the keys are opposite (within 1e-9 rad).
         """
         p1, p2 = _unit(p1), _unit(p2)
+        om = 2 * np.arctan2(np.linalg.norm(p1 - p2), np.linalg.norm(p1 + p2))   # the angle, accurate near 0 and pi
+        if om > np.pi - 1e-9:
+            raise ValueError("opposite keys: every great circle through them is an arc from one to the "
+                             "other, and the chord's midpoint is the centre (nlerp cannot project it)")
         t = np.linspace(0, 1, self.n + 1)
         chord = (1 - t)[:, None] * p1 + t[:, None] * p2
         proj = _unit(chord)
-        om = np.arccos(np.clip(p1 @ p2, -1, 1))
         tt = np.linspace(0, 1, 100)
 
         def _slide_slerp(u):
             # the slide's slerp formula on the sphere's points p1, p2 at the parameters u, shape (len(u), 3)
-            # (interpolation.slerp_naive is the same formula for quaternions, shape (..., 4))
-            return (np.sin((1 - u) * om)[:, None] * p1 + np.sin(u * om)[:, None] * p2) / np.sin(om)
+            # (interpolation.slerp_naive is the same formula for quaternions, shape (..., 4)), with
+            # sin(a om) / sin(om) written as a sinc(a om / pi) / sinc(om / pi): no 0 / 0 for equal keys
+            def weight(a):
+                return a * np.sinc(a * om / np.pi) / np.sinc(om / np.pi)
+            return weight(1 - u)[:, None] * p1 + weight(u)[:, None] * p2
 
         arc, sl = _slide_slerp(tt), _slide_slerp(t)
         self.arc.set_data_3d(*arc.T)
