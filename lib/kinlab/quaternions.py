@@ -96,8 +96,8 @@ def identity(shape=()):
 
 
 # Blocks for the product: its kernel writes into the result and keeps one work row, so a
-# longer block (16384 quaternions, 512 KiB per operand) costs less per call; 10.0-10.7 ns
-# per product here against 11.1-11.9 ns with blocks of 4096.
+# longer block (16384 quaternions, 512 KiB per operand) costs less per call; 10.0-12.4 ns
+# per product here against 11.1-14.2 ns with blocks of 4096.
 _MUL_BLOCK = 16384
 
 
