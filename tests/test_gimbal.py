@@ -138,6 +138,21 @@ def test_cube_mesh_and_linear_map():
         art.update(np.eye(2))
 
 
+def test_gimbal_explorer_blits_a_full_redraw_and_redraws_the_title_for_a_new_convention():
+    from kinlab.widgets import GimbalExplorer
+
+    e = GimbalExplorer()
+    for values in ({"alpha": 30.0, "beta": 20.0, "gamma": -40.0}, {"beta": 90.0},       # lock highlighted
+                   {"seq": "ZXZ", "beta": 0.0}, {"seq": "YXZ", "alpha": -120.0, "beta": 45.0, "gamma": 170.0}):
+        e.set(**values)
+        e.draw()
+        blit = np.asarray(e.figure.canvas.buffer_rgba())[..., :3].copy()
+        e.figure.canvas.draw()
+        full = np.asarray(e.figure.canvas.buffer_rgba())[..., :3]
+        # a background kept from another convention shows the old title: about 1 % of the pixels
+        assert np.mean(np.any(blit != full, axis=-1)) < 0.002, values
+
+
 def test_gimbal_explorer_set_drives_update():
     from kinlab.widgets import GimbalExplorer, convention_label
 

@@ -340,6 +340,16 @@ class GimbalArtist:
             self.status.set_color(COLORS["black"])
         return self
 
+    def artists(self):
+        """Every matplotlib artist :meth:`update` moves (to blit them).
+
+        Returns
+        -------
+        list of matplotlib.artist.Artist
+            The rings, their axles and labels, the object's polygons, the status text.
+        """
+        return [*self.rings, *self.axles, *self.labels, *self.mesh.artists(), self.status]
+
 
 def draw_gimbal(ax, angles=(0.0, 0.0, 0.0), seq="XYZ", lim=1.15, title=None, **kwargs):
     """Set up ``ax`` (equal, axis-free 3-D view) and draw a :class:`GimbalArtist` on it.

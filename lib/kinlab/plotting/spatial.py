@@ -329,6 +329,16 @@ class MeshArtist:
         self.coll.set_verts(self._posed(R, origin))
         return self
 
+    def artists(self):
+        """Every matplotlib artist :meth:`update` moves (to blit them).
+
+        Returns
+        -------
+        list of matplotlib.artist.Artist
+            The polygons (one 3-D polygon collection).
+        """
+        return [self.coll]
+
 
 def draw_mesh(ax, mesh, R=np.eye(3), origin=(0, 0, 0), **kwargs):
     """Draw ``mesh = (faces, colors)`` (e.g. :func:`airplane_mesh`) posed by ``R``.

@@ -3,9 +3,8 @@
 Every explorer is an :class:`~kinlab.widgets.base.Explorer`: a matplotlib figure drawn
 with Agg into an ``ipywidgets.Image``, a row of controls, and a read-out. Moving a
 control calls the explorer's ``update(**values)``, which moves the existing artists
-(``set_data``, ``set_verts``) and redraws; nothing is re-plotted. Every explorer but the gimbal
-explorer is a :class:`~kinlab.widgets.base.BlittedExplorer`: it redraws only its moving artists
-over a background drawn once. Displaying an explorer
+(``set_data``, ``set_verts``) and redraws only those over a background drawn once (each is a
+:class:`~kinlab.widgets.base.BlittedExplorer`); nothing is re-plotted. Displaying an explorer
 in a notebook shows the widget; ``explorer.figure`` is the figure itself for static use.
 
 Explorers: :class:`ArmExplorer` and :class:`ArmStepsExplorer` (notebook 01, module

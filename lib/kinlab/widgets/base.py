@@ -238,6 +238,10 @@ class BlittedExplorer(Explorer):
         self._dynamic = sorted(dynamic, key=lambda a: a.get_zorder())
         self._blit = None
 
+    def invalidate_background(self):
+        """Draw the background again at the next draw (after a change to something static)."""
+        self._blit = None
+
     def _recorder(self):
         if self._blit is None:
             self._blit = BlitRecorder(self.figure, self._dynamic)

@@ -16,7 +16,7 @@ import numpy as np
 from ..plotting.gimbal import draw_gimbal, gimbal_factors
 from ..plotting.style import freeze_layout, widget_figure
 from ..rotations import EULER_SEQUENCES, matrix_from_euler, parse_euler_sequence
-from .base import Explorer, angle_slider
+from .base import BlittedExplorer, angle_slider
 
 __all__ = ["GimbalExplorer", "convention_label"]
 
@@ -51,7 +51,7 @@ def convention_label(seq):
     return f"{seq}: fixed {low[0]}-{low[1]}-{low[2]} = moving {o[0].upper()}-{o[1].upper()}′-{o[2].upper()}″"
 
 
-class GimbalExplorer(Explorer):
+class GimbalExplorer(BlittedExplorer):
     """Three nested rings with an airplane inside, driven by Euler angles.
 
     Parameters
@@ -96,6 +96,14 @@ class GimbalExplorer(Explorer):
                               style={"description_width": "initial"}),
         }
         self._seq = None
+        # Redraw only the rings, the object and the labels over the kept background (the title
+        # changes with the convention only: then the background is drawn again).
+        # The order is fixed where Axes3D's depth sort put it (lines, then texts, then the one
+        # polygon collection above the axes), so a blitted frame is a full redraw pixel for pixel.
+        ax.computed_zorder = False
+        for a in self.artist.mesh.artists():
+            a.set_zorder(max(axis.get_zorder() for axis in (ax.xaxis, ax.yaxis, ax.zaxis)) + 1)
+        self.init_blit(self.artist.artists())
         super().__init__(fig, controls)
         freeze_layout(fig)      # constrained layout would cost a third of every redraw
 
@@ -125,6 +133,7 @@ class GimbalExplorer(Explorer):
         if seq != self._seq:
             self._relabel(seq)
             self._seq = seq
+            self.invalidate_background()            # the title changed
         ang = np.deg2rad([alpha, beta, gamma])
         self.artist.update(ang, seq)
         self.matrix = matrix_from_euler(ang, seq)
