@@ -288,3 +288,32 @@ def test_a_rerun_gives_the_same_rows(graded_class, tmp_path):
     two = json.loads((tmp_path / "out" / "grades.json").read_text(encoding="utf-8"))["students"]
     for name, row in two.items():
         assert row == one[name], name
+
+
+def test_a_kernel_that_does_not_start_is_tried_again(tmp_path, monkeypatch):
+    # A busy machine sometimes loses a kernel at start-up ("Kernel died before replying to
+    # kernel_info"): that is not the student's fault, so the grader starts another one.
+    from nbclient import NotebookClient
+
+    nb = nbformat.v4.new_notebook(cells=[new_code_cell("print(6 * 7)")])
+    path = tmp_path / "sub.ipynb"
+    nbformat.write(nb, path)
+    real = NotebookClient.setup_kernel
+    starts = []
+
+    def flaky(self, **kw):
+        starts.append(1)
+        if len(starts) < failures:
+            raise RuntimeError("Kernel died before replying to kernel_info")
+        return real(self, **kw)
+
+    monkeypatch.setattr(NotebookClient, "setup_kernel", flaky)
+    failures = grade.KERNEL_START_ATTEMPTS          # fails twice, starts the third time
+    run = grade.execute(path, tmp_path / "job1", cell_timeout=30, notebook_timeout=60)
+    assert run["status"] == "completed" and len(starts) == grade.KERNEL_START_ATTEMPTS
+    assert [c["outcome"] for c in run["cells"]] == ["ok"]
+    starts.clear()
+    failures = grade.KERNEL_START_ATTEMPTS + 1      # never starts: graded "no kernel", saying so
+    run = grade.execute(path, tmp_path / "job2", cell_timeout=30, notebook_timeout=60)
+    assert run["status"] == "no kernel" and len(starts) == grade.KERNEL_START_ATTEMPTS
+    assert f"did not start in {grade.KERNEL_START_ATTEMPTS} attempts" in run["message"]

@@ -59,6 +59,8 @@ CELL_TIMEOUT = 120
 NOTEBOOK_TIMEOUT = 600
 #: Seconds a kernel gets to answer again after an interrupt, before it is shut down.
 RECOVER_TIMEOUT = 5
+#: Kernel starts tried before a notebook is graded "no kernel".
+KERNEL_START_ATTEMPTS = 3
 #: Environment of every grading kernel (as ``make notebooks``: stable text, no GUI backend).
 KERNEL_ENV = {"PYTHONHASHSEED": "0", "MPLBACKEND": "Agg", "PYDEVD_DISABLE_FILE_VALIDATION": "1"}
 
@@ -211,54 +213,62 @@ def execute(path, job_dir, *, cell_timeout=CELL_TIMEOUT, notebook_timeout=NOTEBO
     kernel_env.update(KERNEL_ENV)
     kernel_env.update(env or {})
     kernel_env["KINLAB_GRADING"] = str(records.resolve())
-    client = NotebookClient(nb, timeout=int(cell_timeout), kernel_name="python3", allow_errors=True,
-                            interrupt_on_timeout=False, record_timing=False, startup_timeout=120,
-                            shutdown_kernel="immediate",     # every record is on disk already
-                            resources={"metadata": {"path": str(job_dir.resolve())}})
-    deadline = time.monotonic() + notebook_timeout
-    try:
-        with client.setup_kernel(env=kernel_env):
-            for i, cell in enumerate(nb.cells):
-                if cell.get("cell_type") != "code" or not cell.source.strip():
+    # A kernel that does not start (a busy machine: "Kernel died before replying to kernel_info")
+    # is tried again; nothing of the student's has run then, so nothing is graded twice.
+    for attempt in range(1, KERNEL_START_ATTEMPTS + 1):
+        client = NotebookClient(nb, timeout=int(cell_timeout), kernel_name="python3", allow_errors=True,
+                                interrupt_on_timeout=False, record_timing=False, startup_timeout=120,
+                                shutdown_kernel="immediate",     # every record is on disk already
+                                resources={"metadata": {"path": str(job_dir.resolve())}})
+        deadline = time.monotonic() + notebook_timeout
+        try:
+            with client.setup_kernel(env=kernel_env):
+                for i, cell in enumerate(nb.cells):
+                    if cell.get("cell_type") != "code" or not cell.source.strip():
+                        continue
+                    entry = {"index": i, "first_line": _first_line(cell), "outcome": "not run", "error": None,
+                             "checks": []}
+                    result["cells"].append(entry)
+                    if result["status"] != "completed":
+                        continue
+                    left = deadline - time.monotonic()
+                    if left < 1:
+                        result.update(status="stopped", message=f"the notebook ran past its limit of "
+                                                                f"{notebook_timeout:g} s before cell {i + 1}")
+                        continue
+                    limit = max(1, int(min(cell_timeout, left)))
+                    client.timeout = limit
+                    before = n_records()
+                    try:
+                        client.execute_cell(cell, i)
+                        entry["error"] = _error_of(cell)
+                        entry["outcome"] = "error" if entry["error"] else "ok"
+                    except CellTimeoutError:
+                        entry.update(outcome="timed out", error=f"ran past the time limit of {limit} s")
+                        client.km.interrupt_kernel()
+                        if not _responsive(client, RECOVER_TIMEOUT):
+                            result.update(status="stopped",
+                                          message=f"cell {i + 1} ({entry['first_line']}) ran past the time limit of "
+                                                  f"{limit} s and did not stop when interrupted: the kernel was shut down")
+                            client.km.shutdown_kernel(now=True)
+                    except DeadKernelError:
+                        entry.update(outcome="kernel died", error="the kernel died")
+                        result.update(status="kernel died",
+                                      message=f"the kernel died in cell {i + 1} ({entry['first_line']}): "
+                                              "it called os._exit, "
+                                              "crashed, or ran out of memory; the cells after it did not run")
+                    entry["checks"] = list(range(before, n_records()))
+                    save()
+        except Exception as exc:  # noqa: BLE001 - a kernel that would not start, a broken channel
+            if not result["cells"]:
+                if attempt < KERNEL_START_ATTEMPTS:     # the machine's fault, not the student's: again
+                    time.sleep(1.0)
                     continue
-                entry = {"index": i, "first_line": _first_line(cell), "outcome": "not run", "error": None,
-                         "checks": []}
-                result["cells"].append(entry)
-                if result["status"] != "completed":
-                    continue
-                left = deadline - time.monotonic()
-                if left < 1:
-                    result.update(status="stopped", message=f"the notebook ran past its limit of "
-                                                            f"{notebook_timeout:g} s before cell {i + 1}")
-                    continue
-                limit = max(1, int(min(cell_timeout, left)))
-                client.timeout = limit
-                before = n_records()
-                try:
-                    client.execute_cell(cell, i)
-                    entry["error"] = _error_of(cell)
-                    entry["outcome"] = "error" if entry["error"] else "ok"
-                except CellTimeoutError:
-                    entry.update(outcome="timed out", error=f"ran past the time limit of {limit} s")
-                    client.km.interrupt_kernel()
-                    if not _responsive(client, RECOVER_TIMEOUT):
-                        result.update(status="stopped",
-                                      message=f"cell {i + 1} ({entry['first_line']}) ran past the time limit of "
-                                              f"{limit} s and did not stop when interrupted: the kernel was shut down")
-                        client.km.shutdown_kernel(now=True)
-                except DeadKernelError:
-                    entry.update(outcome="kernel died", error="the kernel died")
-                    result.update(status="kernel died",
-                                  message=f"the kernel died in cell {i + 1} ({entry['first_line']}): "
-                                          "it called os._exit, "
-                                          "crashed, or ran out of memory; the cells after it did not run")
-                entry["checks"] = list(range(before, n_records()))
-                save()
-    except Exception as exc:  # noqa: BLE001 - a kernel that would not start, a broken channel
-        if not result["cells"]:
-            result.update(status="no kernel", message=f"the kernel did not start ({type(exc).__name__}: {exc})")
-        elif result["status"] == "completed":
-            result.update(status="kernel died", message=f"the kernel stopped answering ({type(exc).__name__})")
+                result.update(status="no kernel", message=f"the kernel did not start in {attempt} attempts "
+                                                          f"({type(exc).__name__}: {exc})")
+            elif result["status"] == "completed":
+                result.update(status="kernel died", message=f"the kernel stopped answering ({type(exc).__name__})")
+        break
     try:
         nbformat.write(nb, job_dir / "executed.ipynb")
     except Exception:  # noqa: BLE001 - the executed copy is for the instructor's eyes only
