@@ -248,8 +248,9 @@ def execute(path, job_dir, *, cell_timeout=CELL_TIMEOUT, notebook_timeout=NOTEBO
                         client.km.interrupt_kernel()
                         if not _responsive(client, RECOVER_TIMEOUT):
                             result.update(status="stopped",
-                                          message=f"cell {i + 1} ({entry['first_line']}) ran past the time limit of "
-                                                  f"{limit} s and did not stop when interrupted: the kernel was shut down")
+                                          message=f"cell {i + 1} ({entry['first_line']}) ran past the time limit "
+                                                  f"of {limit} s and did not stop when interrupted: the kernel was "
+                                                  "shut down")
                             client.km.shutdown_kernel(now=True)
                     except DeadKernelError:
                         entry.update(outcome="kernel died", error="the kernel died")
