@@ -214,10 +214,11 @@ class BlittedExplorer(Explorer):
     """An :class:`Explorer` that redraws only its moving artists over a cached background.
 
     A subclass calls :meth:`init_blit` with every artist that its ``update`` changes (before
-    the first draw); everything else (axes, ticks, labels, legends, titles that never
-    change) is drawn once and kept (:class:`kinlab.plotting.BlitRecorder`). On 3-D axes the
-    limits may change between frames (the projection is recomputed before each draw), as
-    long as the background does not show them (no tick labels).
+    the first draw); everything else (axes, ticks, labels, legends, titles) is drawn once
+    and kept (:class:`kinlab.plotting.BlitRecorder`), until :meth:`invalidate_background`
+    after a change to one of them. On 3-D axes the limits may change between frames (the
+    projection is recomputed before each draw), as long as the background does not show
+    them (no ticks, no pane grid).
 
     Attributes
     ----------
