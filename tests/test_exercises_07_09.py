@@ -30,14 +30,15 @@ def _product_formula(p, q):
 
 
 def test_product_reference_and_formula_pass():
-    assert EQ.check_quaternion_product(lambda p, q: Q.multiply(p, q))     # kinlab inside a student's function
+    wrapped = EQ.check_quaternion_product(lambda p, q: Q.multiply(p, q))  # kinlab inside a student's function
+    assert wrapped.status == "failed" and "calls kinlab.quaternions.multiply" in wrapped.message
     assert "kinlab's own kinlab.quaternions.multiply" in repr(EQ.check_quaternion_product(Q.multiply))
     r = EQ.check_quaternion_product(_product_formula)
     assert r and r.status == "passed" and "13 cases" in r.message
 
 
 @pytest.mark.parametrize("wrong, hint", [
-    (lambda p, q: Q.multiply(q, p), "q p instead of p q"),
+    (lambda p, q: _product_formula(q, p), "q p instead of p q"),
     (lambda p, q: np.concatenate([[p[0] * q[0] + p[1:] @ q[1:]], p[0] * q[1:] + q[0] * p[1:] + np.cross(p[1:], q[1:])]),
      "minus"),
     (lambda p, q: np.concatenate([[p[0] * q[0] - p[1:] @ q[1:]], p[0] * q[1:] + q[0] * p[1:]]), "cross-product term"),

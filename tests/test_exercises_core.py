@@ -57,13 +57,65 @@ def test_shape_nan_and_type_mismatches():
     assert "expected a function" in repr(check_function(3, ref, CASES, name="f"))
 
 
-def test_inputs_are_copied():
+def test_inputs_are_copied_and_a_function_that_changes_them_is_told():
+    """The student's function gets copies: the checker's own data stays as it was, and a function
+    that writes into its argument fails saying so (even when its result is right)."""
     def mutating(a):
         a[0] = 99.0
         return a.sum()
     arr = np.array([1.0, 2.0])
-    r = check_function(mutating, lambda a: 99.0 + a[1], [Case(arr)])
-    assert r.passed and arr[0] == 1.0
+    r = check_function(mutating, lambda a: 99.0 + a[1], [Case(arr)], arg_names=["a"])
+    assert not r.passed and r.status == "failed" and arr[0] == 1.0
+    assert "changed its argument `a` in place" in r.message
+
+    def grows_a_list(points):                    # nested containers are copies too
+        points.append(np.zeros(2))
+        return len(points)
+    pts = [np.ones(2)]
+    r = check_function(grows_a_list, lambda p: 2, [Case(pts)])
+    assert not r.passed and "changed its argument number 1" in r.message and len(pts) == 1
+
+    def fine(a):
+        return a * 2
+    assert check_function(fine, lambda a: a * 2, [Case(arr)]).passed
+
+
+def test_a_function_that_runs_the_reference_or_a_forbidden_function_fails():
+    """However the forbidden code is reached: directly, as __wrapped__, through a partial, from a
+    new thread, or as the checker's own reference."""
+    import functools
+    import threading
+
+    from kinlab import rotations as R
+
+    ref = R.nearest_rotation
+    M = np.diag([1.0, 2.0, 3.0])
+    via_thread = []
+
+    def in_a_thread(M):
+        t = threading.Thread(target=lambda: via_thread.append(R.nearest_rotation(M)))
+        t.start()
+        t.join()
+        return via_thread[-1]
+
+    for cheat in (lambda M: R.nearest_rotation(M), lambda M: inspect_unwrap(R.nearest_rotation)(M),
+                  functools.partial(lambda f, M: f(M), R.nearest_rotation), in_a_thread):
+        r = check_function(cheat, ref, [Case(M)], forbid=("kinlab.rotations.nearest_rotation",))
+        assert r.status == "failed" and "calls kinlab.rotations.nearest_rotation" in r.message, r.message
+    # the reference itself is watched even when forbid does not name it
+    r = check_function(lambda M: ref(M), ref, [Case(M)])
+    assert r.status == "failed" and "nearest_rotation" in r.message
+
+
+def inspect_unwrap(fn):
+    import inspect
+    return inspect.unwrap(fn)
+
+
+def test_float32_answers_are_told_to_use_float64():
+    r = check_function(lambda x: np.float32(np.pi) * np.ones(2, np.float32), lambda x: np.pi * np.ones(2),
+                       [Case(1.0)])
+    assert not r.passed and "float32" in r.message and "float64" in r.message
 
 
 def test_make_checker_random_cases_are_reproducible():
@@ -74,8 +126,9 @@ def test_make_checker_random_cases_are_reproducible():
         seen.append(v)
         return [Case(x, 1.0) for x in v]
     check = make_checker(ref, cases=CASES, random_cases=rnd, name="g")
-    assert check(lambda x, y: ref(x, y)).passed
-    check(lambda x, y: ref(x, y))
+    own = lambda x, y: np.array([x + y, x - y])  # noqa: E731 - a student's own version of ref
+    assert check(own).passed
+    check(own)
     assert np.array_equal(seen[0], seen[1])
     assert check.__name__ == "check_g"
 

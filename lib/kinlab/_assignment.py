@@ -10,6 +10,12 @@ notebook 10 is the whole of assignment 2). They are marked with :func:`assignmen
   which notebook and exercise write them (:mod:`kinlab.tools.student` finds them by
   this decorator), so the student edition never ships the answer.
 
+Code that only the instructor's edition may hold (a checker's helper that would solve an
+exercise, such as the one that moves a clip rigidly and writes its root channels again) is
+marked with :func:`instructor_only`: it works in the instructor's library, and ``make
+student`` replaces its body by a ``raise NotImplementedError`` saying it is not in the
+student edition.
+
 Other functions that solve an exercise in one call (``euler_from_matrix`` for the AMC
 root channels, say) are marked with :func:`refusable`: they keep working everywhere, but
 a checker may list them in its ``forbid`` set, and calling them from the student's
@@ -23,7 +29,8 @@ import functools
 from contextvars import ContextVar
 from typing import Callable, Dict, FrozenSet, Iterable, Tuple
 
-__all__ = ["OwnCodeRequired", "assignment", "refusable", "ASSIGNMENT_FUNCTIONS", "forbidden", "qualified_name"]
+__all__ = ["OwnCodeRequired", "assignment", "instructor_only", "refusable", "ASSIGNMENT_FUNCTIONS", "forbidden",
+           "qualified_name"]
 
 
 class OwnCodeRequired(RuntimeError):
@@ -121,6 +128,26 @@ def assignment(notebook: int, exercise: int, what: str) -> Callable:
         return _guarded(fn, where)
 
     return mark
+
+
+def instructor_only(fn):
+    """Mark code that the student edition must not hold (``make student`` stubs its body).
+
+    In the instructor's library the function is returned unchanged. In the student edition
+    its body raises ``NotImplementedError``; callers that can do without it (a checker's
+    extra cases) catch that.
+
+    Parameters
+    ----------
+    fn : callable
+        The function.
+
+    Returns
+    -------
+    callable
+        ``fn`` itself.
+    """
+    return fn
 
 
 def refusable(fn):

@@ -25,12 +25,19 @@ Writing a checker (in a topic module)::
 from ._core import (
     Case,
     CheckResult,
+    StudentLost,
+    StudentRaised,
+    StudentTimedOut,
+    call_student,
     close,
     compare_allclose,
     compare_angles,
     compare_rotation_quaternion,
     check_function,
+    extra_cases,
+    is_remote,
     make_checker,
+    scratch,
 )
 
 from . import axis_angle, euler, matrix_interpolation  # noqa: E402
@@ -41,6 +48,13 @@ from .matrix_interpolation import *  # noqa: F401,F403,E402
 __all__ = [
     "Case",
     "CheckResult",
+    "StudentLost",
+    "StudentRaised",
+    "StudentTimedOut",
+    "call_student",
+    "extra_cases",
+    "is_remote",
+    "scratch",
     "close",
     "check_function",
     "make_checker",

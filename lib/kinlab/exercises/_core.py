@@ -3,21 +3,26 @@
 from __future__ import annotations
 
 import contextlib
+import copy
 import functools
 import html
+import importlib
 import inspect
-import json
 import os
 import signal
+import stat
 import sys
+import tempfile
 import textwrap
 import threading
+import zlib
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any, Callable, Optional, Sequence
 
 import numpy as np
 
-from .._assignment import OwnCodeRequired, forbidden, qualified_name
+from .._assignment import ASSIGNMENT_FUNCTIONS, OwnCodeRequired, forbidden, qualified_name
 
 SEED = 20261212  # one fixed seed: a checker gives the same verdict every run
 #: Seconds a student's function may run on one case before the checker stops it.
@@ -103,6 +108,8 @@ def show(x) -> str:
 
 
 def _show_unsafe(x) -> str:
+    if getattr(type(x), "_kinlab_foreign", False):
+        return x.text
     if isinstance(x, np.ndarray) and x.size > 12 and x.ndim > 1:
         return f"an array of shape {x.shape}, starting {_show_unsafe(x[0])} ..."
     numbers = (int, float, np.floating)
@@ -220,6 +227,8 @@ def not_numbers(got) -> Optional[str]:
     """
     if got is None:
         return "your function returned None: did you forget `return`?"
+    if getattr(type(got), "_kinlab_foreign", False):      # what a remote student returned that is not data
+        return got.why()
     if isinstance(got, (str, bytes)):
         return f"expected numbers, got text: {_show(got)} (numbers are not strings)"
     if isinstance(got, (dict, set, frozenset)):
@@ -370,13 +379,60 @@ def compare_rotation_quaternion(expected, got, atol=1e-9) -> Optional[str]:
     return None if alt is None else msg
 
 
-class _TimedOut(BaseException):
-    """Raised inside a student's function when its time is up (BaseException: not caught by
-    a student's own ``except Exception``)."""
+class StudentTimedOut(BaseException):
+    """Raised inside a student's function when its time is up (a BaseException: a student's own
+    ``except Exception`` does not catch it); a remote student's proxy raises it too."""
+
+
+_TimedOut = StudentTimedOut          # the name the checkers of this package use
+
+
+class StudentRaised(Exception):
+    """A remote student's function raised: the type's name and the first line of its message.
+
+    Parameters
+    ----------
+    type_name : str
+        The name of the exception's type in the student's process (``"ZeroDivisionError"``).
+    message : str
+        The first line of its message.
+    """
+
+    def __init__(self, type_name: str, message: str = ""):
+        super().__init__(message)
+        self.type_name = type_name
+        self.message = message
+
+
+class StudentLost(Exception):
+    """A remote student's process ended (or broke its channel) while running the function.
+
+    Parameters
+    ----------
+    reason : str
+        What happened, one sentence for the student.
+    """
+
+
+def is_remote(student) -> bool:
+    """Whether ``student`` is a function in another process (a grading sandbox), called by proxy.
+
+    Parameters
+    ----------
+    student : object
+        What a checker was given.
+
+    Returns
+    -------
+    bool
+        True for the grader's proxies (they have ``_kinlab_remote = True`` and a
+        ``remote_call`` method), False for everything else.
+    """
+    return getattr(type(student), "_kinlab_remote", False) is True
 
 
 def _time_limit(seconds):
-    """Context manager: raise :class:`_TimedOut` after ``seconds`` (main thread, Unix only)."""
+    """Context manager: raise :class:`StudentTimedOut` after ``seconds`` (main thread, Unix only)."""
     usable = (seconds and hasattr(signal, "setitimer") and threading.current_thread() is threading.main_thread())
     if not usable:
         return contextlib.nullcontext()
@@ -384,7 +440,7 @@ def _time_limit(seconds):
     @contextlib.contextmanager
     def limit():
         def alarm(signum, frame):
-            raise _TimedOut()
+            raise StudentTimedOut()
 
         old = signal.signal(signal.SIGALRM, alarm)
         signal.setitimer(signal.ITIMER_REAL, seconds)
@@ -400,7 +456,8 @@ def _time_limit(seconds):
 def kinlab_function(fn) -> Optional[str]:
     """The qualified name of ``fn`` when it is one of kinlab's own functions, else None.
 
-    Sees through ``functools.partial`` and decorators.
+    Sees through ``functools.partial`` and decorators; for a remote student, the module and
+    name its process reported.
 
     Parameters
     ----------
@@ -412,6 +469,9 @@ def kinlab_function(fn) -> Optional[str]:
     str or None
         ``"kinlab.rotations.matrix_from_euler"`` and the like, or None.
     """
+    if is_remote(fn):
+        module, qual = getattr(fn, "remote_module", "") or "", getattr(fn, "remote_qualname", "") or "?"
+        return f"{module}.{qual}" if module == "kinlab" or module.startswith("kinlab.") else None
     while isinstance(fn, functools.partial):
         fn = fn.func
     try:
@@ -447,33 +507,184 @@ def refuse_kinlab(student, name) -> Optional[CheckResult]:
                                     "function (write it in the cell above, then pass it here)", "failed")
 
 
-def call_student(student, args=(), kwargs=None, *, name, where="", forbid=(), time_limit=None):
+# -- what a student's function may not call ----------------------------------------------------------
+#
+# A checker names, in ``forbid``, the library functions that would do its exercise. While it runs
+# the student's function in this process, a profile hook watches every Python call: running the
+# code of a named function (however it was reached: an alias, a wrapper's ``__wrapped__``, a
+# partial, another library function that calls it, a new thread) or any code of the checker
+# modules themselves (their references and private helpers) makes the answer a failure that says
+# so. In a notebook this is advice the student's own code could switch off (``sys.setprofile``);
+# when a class is graded (``make grade``) the student's code runs in a sandbox whose library has
+# those functions removed from its source, which no code in there can undo.
+
+#: Modules of this package whose code a student's function may not run (every topic module).
+_CHECKER_PACKAGE = __name__.rsplit(".", 1)[0]
+
+
+@functools.lru_cache(maxsize=None)
+def _code_of(qualname: str):
+    """The code object behind the qualified name of a function (None if it does not resolve)."""
+    module, _, attr = qualname.rpartition(".")
+    obj = None
+    while module:
+        try:
+            obj = importlib.import_module(module)
+            break
+        except ImportError:
+            module, _, head = module.rpartition(".")
+            attr = f"{head}.{attr}"
+    if obj is None:
+        return None
+    for part in attr.split("."):
+        obj = getattr(obj, part, None)
+        if obj is None:
+            return None
+    try:
+        obj = inspect.unwrap(obj)
+    except ValueError:
+        return None
+    return getattr(obj, "__code__", None)
+
+
+def _checker_code(frame) -> Optional[str]:
+    module = frame.f_globals.get("__name__") or ""
+    if module.startswith(_CHECKER_PACKAGE + ".") and module != __name__:
+        return f"{module}.{frame.f_code.co_name}"
+    return None
+
+
+@contextlib.contextmanager
+def _watching(names: Sequence[str], functions: Sequence[Callable] = ()):
+    """Within the block, record the first call into the code of ``names``, ``functions`` or the checker modules."""
+    codes = {}
+    for q in names:
+        code = _code_of(q)
+        if code is not None:
+            codes[code] = q
+    for fn in functions:
+        try:
+            code = getattr(inspect.unwrap(fn), "__code__", None)
+        except ValueError:
+            code = None
+        if code is not None:
+            codes.setdefault(code, qualified_name(inspect.unwrap(fn)))
+    seen: list = []
+
+    def hook(frame, event, arg):
+        if event == "call" and not seen:
+            q = codes.get(frame.f_code) or _checker_code(frame)
+            if q is not None:
+                seen.append(q)
+
+    old = sys.getprofile()
+    sys.setprofile(hook)
+    threading.setprofile(hook)
+    try:
+        yield seen
+    finally:
+        sys.setprofile(old)
+        threading.setprofile(None)
+
+
+def _refused_message(qual: str) -> str:
+    where = ASSIGNMENT_FUNCTIONS.get(qual, "")
+    if qual.startswith(_CHECKER_PACKAGE + "."):
+        return f"your function calls {qual}, the checker's own code: the exercise asks for your own code"
+    return str(OwnCodeRequired(qual, where))
+
+
+# -- copies in, pristine data kept: a function that changes its argument is told so --------------------
+
+def _same(a, b) -> bool:
+    """Whether ``a`` (what the checker kept) and ``b`` (the student's copy after the call) are equal."""
+    if isinstance(a, np.ndarray):
+        if not isinstance(b, np.ndarray) or a.shape != b.shape or a.dtype != b.dtype:
+            return False
+        return bool(np.array_equal(a, b, equal_nan=a.dtype.kind in "fc"))
+    if isinstance(a, (tuple, list)):
+        return type(a) is type(b) and len(a) == len(b) and all(_same(x, y) for x, y in zip(a, b))
+    if isinstance(a, dict):
+        return isinstance(b, dict) and a.keys() == b.keys() and all(_same(a[k], b[k]) for k in a)
+    if isinstance(a, (float, np.floating)) and isinstance(b, (float, np.floating)) and np.isnan(a) and np.isnan(b):
+        return True
+    if hasattr(a, "__dict__") and not isinstance(a, type) and type(a).__eq__ is object.__eq__:
+        return type(a) is type(b) and _same(vars(a), vars(b))
+    try:
+        return bool(a == b)
+    except Exception:  # noqa: BLE001 - an object that cannot compare has changed as far as we know
+        return False
+
+
+def _changed_arguments(args, kwargs, given, names=None) -> list:
+    """Names (or positions) of the arguments the student's function changed in place."""
+    out = []
+    for i, (a, g) in enumerate(zip(args, given[0])):
+        if not _same(a, g):
+            out.append(names[i] if names and i < len(names) else f"number {i + 1}")
+    out += [k for k in kwargs if not _same(kwargs[k], given[1].get(k))]
+    return out
+
+
+def changed_message(name: str, which: Sequence[str], on: str = "") -> str:
+    """The failure text for a function that changed its arguments in place.
+
+    Parameters
+    ----------
+    name : str
+        The exercise's function name.
+    which : sequence of str
+        The arguments that changed (names, or ``"number 2"``).
+    on : str, default ""
+        Where (``"\\n  on case 3 of 8: ..."``), appended.
+
+    Returns
+    -------
+    str
+        One sentence and the remedy.
+    """
+    what = ", ".join(f"`{w}`" if not w.startswith("number") else w for w in which)
+    plural = "s" if len(which) > 1 else ""
+    return (f"✘ {name} changed its argument{plural} {what} in place: a function must leave what it is given as it "
+            f"was (the caller still needs it). Work on a copy (`M = np.array(M, dtype=float)`, `motion.copy()`), "
+            f"or build new arrays instead of assigning into the input{on}")
+
+
+def call_student(student, args=(), kwargs=None, *, name, where="", forbid=(), time_limit=None, arg_names=None,
+                 watch=()):
     """Run the student's function once, safely: ``(value, None)`` or ``(None, CheckResult)``.
 
-    The call is made on copies of array arguments, with :func:`~kinlab._assignment.forbidden`
-    guarding the library functions that solve exercises (and those in ``forbid``), and
-    stopped after ``time_limit`` seconds (default :data:`TIME_LIMIT`, read at each call).
-    Every way it can go wrong becomes a one-line
-    :class:`CheckResult`: not implemented yet, calls kinlab's answer, runs too long,
-    raised an exception.
+    The student's function gets deep copies of the arguments; the checker keeps the
+    originals, so nothing the function does to its arguments changes what it is judged
+    against, and a function that changes them in place is told so (a failure). Calls into
+    the library functions named in ``forbid``, into the checker modules, and into the
+    assignment functions are refused; the call is stopped after ``time_limit`` seconds
+    (default :data:`TIME_LIMIT`, read at each call). A remote student (a grading sandbox's
+    proxy, :func:`is_remote`) is called through its proxy, with the same outcomes. Every way
+    it can go wrong becomes a one-line :class:`CheckResult`: not implemented yet, calls
+    kinlab's answer, changes its argument, runs too long, raised an exception.
 
     Parameters
     ----------
     student : callable
         The student's function.
     args : tuple, default ()
-        Positional arguments (ndarrays among them are copied).
+        Positional arguments (the function gets deep copies).
     kwargs : dict, optional
-        Keyword arguments (ndarray values are copied).
+        Keyword arguments (deep copies too).
     name : str
         The exercise's function name, for the messages (keyword-only).
     where : str, default ""
         Which case this is, appended to a failure message.
     forbid : sequence of str, default ()
-        Qualified names of refusable library functions the call may not use.
+        Qualified names of library functions the call may not run.
     time_limit : float, optional
-        Seconds before the call is stopped (default :data:`TIME_LIMIT`; only in the main
-        thread on Unix).
+        Seconds before the call is stopped (default :data:`TIME_LIMIT`; in this process only
+        in the main thread on Unix).
+    arg_names : sequence of str, optional
+        Names of the positional arguments, for the "changed its argument" message.
+    watch : sequence of callable, default ()
+        More functions whose code the call may not run (a checker's reference).
 
     Returns
     -------
@@ -486,9 +697,17 @@ def call_student(student, args=(), kwargs=None, *, name, where="", forbid=(), ti
     kwargs = kwargs or {}
     time_limit = TIME_LIMIT if time_limit is None else time_limit
     on = f"\n  on {where}" if where else ""
+    seen: list = []
+    changed: list = []
     try:
-        with forbidden(forbid), _time_limit(time_limit):
-            return student(*_copy(args), **_copy(kwargs)), None
+        if is_remote(student):
+            value, changed = student.remote_call(args, kwargs, time_limit=time_limit, arg_names=arg_names)
+        else:
+            given = copy.deepcopy((tuple(args), dict(kwargs)))
+            with forbidden(forbid), _time_limit(time_limit), _watching(tuple(forbid), watch) as seen:
+                value = student(*given[0], **given[1])
+            if not seen:
+                changed = _changed_arguments(args, kwargs, given, arg_names)
     except NotImplementedError:
         return None, CheckResult(
             name, False,
@@ -497,16 +716,182 @@ def call_student(student, args=(), kwargs=None, *, name, where="", forbid=(), ti
             "not implemented")
     except OwnCodeRequired as exc:
         return None, CheckResult(name, False, f"✘ {name}: {exc}{on}", "failed")
-    except _TimedOut:
+    except StudentTimedOut:
         return None, CheckResult(name, False, f"✘ {name} was stopped after {time_limit:g} s without returning "
                                               f"(an endless loop, or a loop over far too many items?){on}",
                                  "timed out")
     except RecursionError:
         return None, CheckResult(name, False, f"✘ {name} raised RecursionError: it calls itself without end{on}",
                                  "error")
+    except StudentLost as exc:
+        return None, CheckResult(name, False, f"✘ {name}: {exc}{on}", "error")
+    except StudentRaised as exc:
+        return None, CheckResult(name, False, f"✘ {name} raised {exc.type_name}: {exc.message}{on}", "error")
     except Exception as exc:  # noqa: BLE001 - report, never a traceback
+        if seen:
+            return None, CheckResult(name, False, f"✘ {name}: {_refused_message(seen[0])}{on}", "failed")
         text = str(exc).strip().splitlines()[0] if str(exc).strip() else ""
         return None, CheckResult(name, False, f"✘ {name} raised {type(exc).__name__}: {text}{on}", "error")
+    if seen:
+        return None, CheckResult(name, False, f"✘ {name}: {_refused_message(seen[0])}{on}", "failed")
+    if changed:
+        return None, CheckResult(name, False, changed_message(name, changed, on), "failed")
+    return value, None
+
+
+# -- extra cases: what make grade (and make check) try beyond the published ones ------------------------
+
+_EXTRA = {"seed": None}
+
+
+@contextlib.contextmanager
+def extra_cases(seed: Optional[int]):
+    """Within the block, checkers also try cases drawn from ``seed`` (None: only the published ones).
+
+    ``make grade`` draws them from a seed the students do not know, so that an answer cannot
+    be a table of the published cases' answers; ``make check`` from a seed it prints.
+
+    Parameters
+    ----------
+    seed : int or None
+        The seed of the extra cases.
+
+    Yields
+    ------
+    None
+        The block runs with the extra cases switched on.
+    """
+    old = _EXTRA["seed"]
+    _EXTRA["seed"] = seed
+    try:
+        yield
+    finally:
+        _EXTRA["seed"] = old
+
+
+def extra_rng(salt: str) -> Optional[np.random.Generator]:
+    """The generator of a checker's extra cases (None in a notebook, where there are none).
+
+    Parameters
+    ----------
+    salt : str
+        The checker's name: each checker draws its own cases.
+
+    Returns
+    -------
+    numpy.random.Generator or None
+        Seeded from the block's seed and ``salt``, or None outside :func:`extra_cases`.
+    """
+    if _EXTRA["seed"] is None:
+        return None
+    return np.random.default_rng([int(_EXTRA["seed"]) & 0xFFFFFFFF, zlib.crc32(salt.encode())])
+
+
+# -- files a student's function writes --------------------------------------------------------------------
+
+#: Largest file a checker reads back from a student's function (bytes).
+MAX_FILE_BYTES = 64 * 2**20
+
+
+class LocalScratch:
+    """A temporary folder where a student's function in this process writes its files.
+
+    Parameters
+    ----------
+    folder : path
+        The folder (made and removed by :func:`scratch`).
+    """
+
+    def __init__(self, folder):
+        self.folder = Path(folder)
+
+    def path(self, name: str) -> str:
+        """The path to hand the student's function for a file called ``name``.
+
+        Parameters
+        ----------
+        name : str
+            A plain file name.
+
+        Returns
+        -------
+        str
+            The path inside the folder.
+        """
+        return str(self.folder / name)
+
+    def fetch(self, path: str) -> Optional[Path]:
+        """The file the function wrote at ``path``, if it is a regular file of at most :data:`MAX_FILE_BYTES`.
+
+        Parameters
+        ----------
+        path : str
+            A path given by :meth:`path`.
+
+        Returns
+        -------
+        pathlib.Path or None
+            The file to read, or None when nothing (or a link, a folder, a huge file) is there.
+        """
+        p = Path(path)
+        try:
+            st = os.lstat(p)
+        except OSError:
+            return None
+        if not stat.S_ISREG(st.st_mode) or st.st_size > MAX_FILE_BYTES:
+            return None
+        return p
+
+
+@contextlib.contextmanager
+def scratch(student):
+    """A folder for the files a student's function writes, and a way to read them back.
+
+    For a function in this process a temporary folder; for a remote student (a grading
+    sandbox) a folder inside its sandbox, whose files the proxy fetches.
+
+    Parameters
+    ----------
+    student : callable
+        The student's function (or a grader's proxy).
+
+    Yields
+    ------
+    LocalScratch or the proxy's scratch
+        ``path(name) -> str`` to hand the function, ``fetch(path) -> Path or None`` to read
+        what it wrote (a regular file, not a link, of a sane size).
+    """
+    if is_remote(student):
+        with student.scratch() as sc:
+            yield sc
+    else:
+        with tempfile.TemporaryDirectory(prefix="kinlab-check-") as tmp:
+            yield LocalScratch(tmp)
+
+
+def low_precision(got) -> Optional[str]:
+    """``"float32"`` (or ``"float16"``, ``"complex64"``) when a result, or a part of it, has fewer digits than float64.
+
+    Parameters
+    ----------
+    got : object
+        What a student's function returned (tuples and lists are looked into).
+
+    Returns
+    -------
+    str or None
+        The first low-precision dtype found, or None.
+    """
+    if isinstance(got, (tuple, list)):
+        for part in got[:16]:
+            low = low_precision(part)
+            if low:
+                return low
+        return None
+    dtype = getattr(got, "dtype", None)
+    if isinstance(dtype, np.dtype) and dtype in (np.float16, np.float32, np.complex64):
+        return str(dtype)
+    return None
 
 
 def _safe(fn, *args, default=None):
@@ -581,7 +966,8 @@ def check_function(
         where = f"case {n} of {len(cases)}" + (f" ({case.label})" if case.label else "")
         got, failed = call_student(student, case.args, case.kwargs, name=name,
                                    where=f"{where}: {case.describe(arg_names)}", forbid=forbid,
-                                   time_limit=time_limit)
+                                   time_limit=time_limit, arg_names=arg_names,
+                                   watch=(reference,) if reference is not None else ())
         if failed is not None:
             return failed
         why = None
@@ -598,6 +984,11 @@ def check_function(
             why = _safe(compare, expected, got, default="could not compare the result: "
                         f"expected something like {_show(expected)}, got {_show(got)}")
         if why is not None:
+            low = low_precision(got)
+            if low:
+                why = (f"your result is {low} (about {7 if '32' in low else 3} significant digits); the checker "
+                       "compares to about 1e-9, so compute in float64, NumPy's default (drop the "
+                       f"dtype={low} or .astype({low}))\n" + why)
             lines = [f"✘ {name} is not right yet: {where}", f"  input: {case.describe(arg_names)}",
                      "  " + why.replace("\n", "\n  ")]
             specific = _safe(hints, case, expected, got) if hints else None
@@ -607,14 +998,6 @@ def check_function(
                 lines.append(f"  hint: {hint}")
             return CheckResult(name, False, "\n".join(lines), "failed")
     return CheckResult(name, True, f"✔ {name} passed all {len(cases)} cases.", "passed")
-
-
-def _copy(x):
-    if isinstance(x, tuple):
-        return tuple(np.copy(v) if isinstance(v, np.ndarray) else v for v in x)
-    if isinstance(x, dict):
-        return {k: (np.copy(v) if isinstance(v, np.ndarray) else v) for k, v in x.items()}
-    return x
 
 
 #: The Returns section of every checker made by :func:`make_checker` (appended to its ``doc``).
@@ -702,11 +1085,16 @@ def make_checker(
         """
         rng = np.random.default_rng(SEED)
         all_cases = list(cases) + (list(random_cases(rng)) if random_cases else [])
+        extra = extra_rng(check.__name__) if random_cases else None
+        if extra is not None:               # make grade / make check: cases no student has seen
+            all_cases += [Case(*c.args, label=(c.label + ", " if c.label else "") + "drawn by the grader", **c.kwargs)
+                          for c in random_cases(extra)]
         return check_function(student, reference, all_cases, name=name or getattr(student, "__name__", None),
                               arg_names=arg_names, compare=compare, hint=hint, hints=hints, forbid=forbid,
                               time_limit=time_limit, verify=verify)
 
     check.reference = reference
+    check.forbid = tuple(forbid)     # what the grader removes from the sandbox's library (make grade)
     check._kinlab_checker = True     # a checker: grading mode wraps it (see `graded`)
 
     doc = doc or f"Check your implementation of {name or 'the exercise'} (run it on fixed and random cases)."
@@ -717,25 +1105,19 @@ def make_checker(
     return check
 
 
-# -- grading a class (``make grade``) and nbgrader ------------------------------------------------------
+# -- nbgrader -----------------------------------------------------------------------------------------
 #
-# In a notebook a checker prints its verdict and nothing else happens. Two environment variables
-# change that for grading, and only then (read once, when this module is imported):
+# ``make grade`` (:mod:`kinlab.tools.grade`) runs every checker in the grader's own process, on
+# the student's function in a sandbox: nothing here takes part in it. nbgrader's ``autograde``
+# runs the notebook in the student's kernel instead, and scores a test cell 0 when it raises;
+# for it (and for ``KINLAB_GRADING_RAISE=1``) a checker whose verdict is not "passed" raises
+# :class:`CheckFailed` with the same message. Every ``check_*`` of the ``kinlab.exercises``
+# modules is wrapped when its module is imported (an import hook, installed only then). That
+# verdict is computed in the student's own kernel, so a student's code can forge it: grades
+# that must be trusted come from ``make grade`` (README, "What an instructor can rely on").
 #
-# * ``KINLAB_GRADING=<path>``: every checker appends one JSON line to ``<path>`` when it returns:
-#   ``{"checker": "check_rigid_inverse", "module": "kinlab.exercises.transformations",
-#   "status": "failed", "passed": false, "message": "..."}``. ``checker`` is the checker's own
-#   name (the module attribute), so the record names the exercise whatever the student called
-#   their function. ``make grade`` (:mod:`kinlab.tools.grade`) grades from these records.
-# * ``KINLAB_GRADING_RAISE=1``, or nbgrader's own ``NBGRADER_EXECUTION`` (set by ``nbgrader
-#   autograde`` and ``nbgrader validate``): a checker whose verdict is not "passed" raises
-#   :class:`CheckFailed` (with the same message), so that nbgrader scores the test cell 0.
-#
-# ``KINLAB_GRADING_TIME_LIMIT=<seconds>`` replaces :data:`TIME_LIMIT` (a grader may lower it).
-# Every ``check_*`` of the ``kinlab.exercises`` modules is wrapped when its module is imported
-# (an import hook, installed only in grading mode); nested checker calls record once.
+# ``KINLAB_GRADING_TIME_LIMIT=<seconds>`` replaces :data:`TIME_LIMIT`.
 
-GRADING_ENV = "KINLAB_GRADING"
 GRADING_RAISE_ENV = "KINLAB_GRADING_RAISE"
 GRADING_TIME_LIMIT_ENV = "KINLAB_GRADING_TIME_LIMIT"
 #: nbgrader sets this while it executes a notebook ("autograde" or "validate").
@@ -743,7 +1125,7 @@ NBGRADER_ENV = "NBGRADER_EXECUTION"
 
 
 class CheckFailed(AssertionError):
-    """A checker's verdict in grading mode when it is not "passed" (nbgrader: the test cell fails).
+    """A checker's verdict under nbgrader when it is not "passed" (the test cell fails).
 
     ``result`` is the :class:`CheckResult`; the exception's text is its message.
 
@@ -759,7 +1141,7 @@ class CheckFailed(AssertionError):
 
 
 def grading_settings(environ=None) -> dict:
-    """What grading mode the environment asks for: ``{"record": path or None, "raise": bool}``.
+    """Whether the environment asks checkers to raise on a failure: ``{"raise": bool}``.
 
     Parameters
     ----------
@@ -769,44 +1151,31 @@ def grading_settings(environ=None) -> dict:
     Returns
     -------
     dict
-        ``"record"``: the path of ``KINLAB_GRADING`` or None; ``"raise"``: True when
-        ``KINLAB_GRADING_RAISE`` is set (not 0/false/no) or nbgrader is executing.
+        ``"raise"``: True when ``KINLAB_GRADING_RAISE`` is set (not 0/false/no) or nbgrader
+        is executing.
     """
     env = os.environ if environ is None else environ
     flag = env.get(GRADING_RAISE_ENV, "").strip().lower() not in ("", "0", "false", "no")
-    return {"record": env.get(GRADING_ENV) or None,
-            "raise": flag or env.get(NBGRADER_ENV, "") in ("autograde", "validate")}
+    return {"raise": flag or env.get(NBGRADER_ENV, "") in ("autograde", "validate")}
 
 
 _GRADING = grading_settings()
 _grading_depth = 0
 
 
-def _record(checker: str, module: str, result: CheckResult) -> None:
-    path = _GRADING["record"]
-    if not path:
-        return
-    line = {"checker": checker, "module": module, "status": result.status, "passed": bool(result.passed),
-            "message": result.message}
-    with open(path, "a", encoding="utf-8") as fh:     # one line, flushed at once: a later crash keeps it
-        fh.write(json.dumps(line, ensure_ascii=False) + "\n")
-
-
 def graded(check: Callable, checker: Optional[str] = None, module: Optional[str] = None) -> Callable:
-    """``check`` wrapped for grading: its verdict is recorded and, in raise mode, a failure raises.
+    """``check`` wrapped for nbgrader: a verdict that is not "passed" raises :class:`CheckFailed`.
 
-    Only the outermost checker call records (a checker that calls another records once). A
-    checker that raises (wrong number of arguments, interrupted) is recorded as "error" (or
-    "timed out" for a KeyboardInterrupt: the grader stopping a cell) and the exception goes on.
+    Only the outermost checker call raises (a checker that calls another raises once).
 
     Parameters
     ----------
     check : callable
         A checker; one already wrapped is returned as it is.
     checker : str, optional
-        Its name in the records (default ``check.__name__``).
+        Its name (default ``check.__name__``).
     module : str, optional
-        Its module in the records (default ``check.__module__``).
+        Its module (default ``check.__module__``).
 
     Returns
     -------
@@ -816,11 +1185,10 @@ def graded(check: Callable, checker: Optional[str] = None, module: Optional[str]
     if getattr(check, "_kinlab_graded", False):
         return check
     checker = checker or getattr(check, "__name__", "check")
-    module = module or getattr(check, "__module__", "")
 
     @functools.wraps(check)
     def wrapper(*args, **kwargs):
-        """Call the checker, record its verdict and, in raise mode, raise on a failure.
+        """Call the checker and, in raise mode, raise on a verdict that is not "passed".
 
         Parameters
         ----------
@@ -836,19 +1204,11 @@ def graded(check: Callable, checker: Optional[str] = None, module: Optional[str]
         _grading_depth += 1
         try:
             result = check(*args, **kwargs)
-        except BaseException as exc:
-            if _grading_depth == 1:
-                status = "timed out" if isinstance(exc, KeyboardInterrupt) else "error"
-                text = str(exc).strip().splitlines()[0] if str(exc).strip() else ""
-                _record(checker, module, CheckResult(checker, False, f"✘ {checker} raised {type(exc).__name__}"
-                                                                     + (f": {text}" if text else ""), status))
-            raise
         finally:
             _grading_depth -= 1
         if _grading_depth == 0:
             if not isinstance(result, CheckResult):
                 result = CheckResult(checker, False, f"✘ {checker} returned {_show(result)}, not a verdict", "error")
-            _record(checker, module, result)
             if _GRADING["raise"] and not result.passed:
                 raise CheckFailed(result)
         return result
@@ -886,7 +1246,7 @@ def wrap_checkers(module) -> list:
 
 
 class _GradingLoader:
-    """Runs a module with its own loader, then wraps its checkers (grading mode only)."""
+    """Runs a module with its own loader, then wraps its checkers (raise mode only)."""
 
     def __init__(self, loader):
         self._loader = loader
@@ -926,7 +1286,7 @@ def _start_grading() -> None:
     limit = os.environ.get(GRADING_TIME_LIMIT_ENV)
     if limit:
         TIME_LIMIT = float(limit)
-    if not (_GRADING["record"] or _GRADING["raise"]):
+    if not _GRADING["raise"]:
         return
     if not any(isinstance(f, _GradingFinder) for f in sys.meta_path):
         sys.meta_path.insert(0, _GradingFinder())

@@ -124,13 +124,15 @@ def solution_lines(nb):
 # -- the library ------------------------------------------------------------------------------
 
 def _assignment_mark(node):
-    """``(notebook, exercise, what)`` of an ``@assignment(...)`` decorator on ``node``, else None."""
+    """``(notebook, exercise, what)`` of an ``@assignment(...)`` decorator on ``node``, ``"instructor"`` for
+    ``@instructor_only``, else None."""
     for dec in node.decorator_list:
-        if isinstance(dec, ast.Call):
-            f = dec.func
-            name = f.id if isinstance(f, ast.Name) else f.attr if isinstance(f, ast.Attribute) else None
-            if name == "assignment":
-                return tuple(ast.literal_eval(a) for a in dec.args)
+        f = dec.func if isinstance(dec, ast.Call) else dec
+        name = f.id if isinstance(f, ast.Name) else f.attr if isinstance(f, ast.Attribute) else None
+        if name == "assignment" and isinstance(dec, ast.Call):
+            return tuple(ast.literal_eval(a) for a in dec.args)
+        if name == "instructor_only":
+            return "instructor"
     return None
 
 
@@ -162,7 +164,6 @@ def stub_assignments(source: str, module: str) -> tuple[str, list[str], list[str
         mark = _assignment_mark(node)
         if mark is None:
             continue
-        notebook, exercise, what = mark
         body = node.body
         doc = isinstance(body[0], ast.Expr) and isinstance(body[0].value, ast.Constant) \
             and isinstance(body[0].value.value, str)
@@ -176,7 +177,11 @@ def stub_assignments(source: str, module: str) -> tuple[str, list[str], list[str
                 start -= 1
         end = node.end_lineno
         qual = f"{module}.{node.name}"
-        msg = f"{qual} is yours to write: notebook {notebook:02d}, Exercise {exercise} ({what})"
+        if mark == "instructor":
+            msg = f"{qual} is in the instructor's edition only"
+        else:
+            notebook, exercise, what = mark
+            msg = f"{qual} is yours to write: notebook {notebook:02d}, Exercise {exercise} ({what})"
         edits.append((start, end, [f"{indent}raise NotImplementedError({msg!r})"]))
         names.append(qual)
     removed = []
@@ -201,7 +206,7 @@ def student_library(src_dir, out_dir):
     report = {}
     for path in sorted(out_dir.rglob("*.py")):
         text = path.read_text(encoding="utf-8")
-        if "@assignment(" not in text:
+        if "@assignment(" not in text and "@instructor_only" not in text:
             continue
         module = ".".join(("kinlab",) + path.relative_to(out_dir).with_suffix("").parts).removesuffix(".__init__")
         new, removed, names = stub_assignments(text, module)
