@@ -957,7 +957,8 @@ def check_function(
     """
     name = name or getattr(student, "__name__", "your function")
     if not callable(student):
-        return CheckResult(name, False, f"✘ {name}: expected a function, got {type(student).__name__}", "error")
+        what = getattr(student, "type_name", None) or type(student).__name__   # a grader's stand-in says its type
+        return CheckResult(name, False, f"✘ {name}: expected a function, got {what}", "error")
     refused = refuse_kinlab(student, name)
     if refused is not None:
         return refused

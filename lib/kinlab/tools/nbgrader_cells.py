@@ -26,7 +26,7 @@ from __future__ import annotations
 
 import re
 
-from .student import BEGIN, MD_BEGIN
+from .student import BEGIN, MD_BEGIN, STUB
 
 #: Points of every autograded test and every manually graded answer.
 POINTS = 1
@@ -43,13 +43,14 @@ def checker_calls(source: str) -> list[str]:
 def exercise_cells(nb) -> list[tuple[int, int, str]]:
     """``(exercise cell index, checker cell index, checker name)`` of every exercise, in order.
 
-    An exercise is a code cell with a solution whose next code cell calls a checker (the first
-    one it calls). A solution cell without a checker cell after it is not graded.
+    An exercise is a code cell with a solution (the instructor's ``### BEGIN SOLUTION``, or the
+    student edition's stub in its place) whose next code cell calls a checker (the first one it
+    calls). A solution cell without a checker cell after it is not graded.
     """
     out = []
     cells = nb.cells
     for i, cell in enumerate(cells):
-        if cell.cell_type != "code" or BEGIN not in cell.source:
+        if cell.cell_type != "code" or (BEGIN not in cell.source and STUB[1] not in cell.source):
             continue
         j = next((k for k in range(i + 1, len(cells)) if cells[k].cell_type == "code"), None)
         if j is None:
