@@ -16,7 +16,7 @@ export MPLBACKEND := Agg
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
 
 .PHONY: lab test unit nbval bench notebooks student slides html figures vendor test-browser browser-deps git-filter \
-        clean help grade grade-env nbgrader-course lint
+        clean help grade grade-env nbgrader-course lint sandbox-deps
 
 help:
 	@sed -n '2,5p' Makefile
@@ -76,14 +76,23 @@ $(GRADE_STAMP): pyproject.toml
 
 grade-env: $(GRADE_STAMP)
 
-# Grade a class: every notebook under SUBMISSIONS/<student>/ in a fresh kernel, GRADE_JOBS at a time.
-#   make grade SUBMISSIONS=dir [ASSIGNMENT="04_matrix_interpolation.ipynb ..."]
-# -> build/grades/grades.csv and build/grades/feedback/<student>.html (see kinlab/tools/grade.py).
+# The grading sandbox: bubblewrap (Debian's package), installed here when missing, as chromium is.
+sandbox-deps:
+	@command -v bwrap >/dev/null 2>&1 || { \
+	  if [ "$$(id -u)" = 0 ]; then apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq bubblewrap; \
+	  else sudo apt-get update -qq && sudo DEBIAN_FRONTEND=noninteractive apt-get install -y -qq bubblewrap; fi; } \
+	  || echo "bubblewrap could not be installed: make grade will refuse to grade without a sandbox"
+
+# Grade a class: every notebook under SUBMISSIONS/<student>/ in a sandbox, GRADE_JOBS at a time.
+#   make grade SUBMISSIONS=dir [ASSIGNMENT="04_matrix_interpolation.ipynb ..."] [OUT=build/grades] [GRADE_FLAGS=--no-sandbox]
+# -> OUT/grades.csv and OUT/feedback/<student>.html (see kinlab/tools/grade.py); an earlier run's
+# grades in OUT move to OUT/earlier/<n>/.
 GRADE_JOBS ?= $(shell nproc 2>/dev/null || echo 2)
-grade: $(STAMP)
-	@test -n "$(SUBMISSIONS)" || { echo 'usage: make grade SUBMISSIONS=dir [ASSIGNMENT="NN_name.ipynb ..."]'; exit 2; }
-	$(BIN)/python -m kinlab.tools.grade "$(SUBMISSIONS)" --source notebooks --out build/grades \
-	    --jobs $(GRADE_JOBS) $(if $(ASSIGNMENT),--notebooks $(ASSIGNMENT),)
+OUT ?= build/grades
+grade: $(STAMP) sandbox-deps
+	@test -n "$(SUBMISSIONS)" || { echo 'usage: make grade SUBMISSIONS=dir [ASSIGNMENT="NN_name.ipynb ..."] [OUT=dir]'; exit 2; }
+	$(BIN)/python -m kinlab.tools.grade "$(SUBMISSIONS)" --source notebooks --out "$(OUT)" \
+	    --jobs $(GRADE_JOBS) $(if $(ASSIGNMENT),--notebooks $(ASSIGNMENT),) $(GRADE_FLAGS)
 
 # An nbgrader course folder (config + source/<assignment>/ with the nbgrader metadata rule applied):
 #   make nbgrader-course ASSIGNMENT_NAME=ps1 ASSIGNMENT="notebooks/04_matrix_interpolation.ipynb"
@@ -108,11 +117,11 @@ lab: $(LAB_STAMP)
 
 # Unit tests and every notebook under strict nbval (outputs and counts compared). The unit tests
 # include make grade on a simulated class and the nbgrader round trip (hence the instructor venv).
-test: $(STAMP) $(GRADE_STAMP)
+test: $(STAMP) $(GRADE_STAMP) sandbox-deps
 	$(BIN)/python -m pytest -n $(JOBS) --dist loadscope tests \
 	    --nbval --nbval-current-env --nbval-sanitize-with tests/nbval_sanitize.cfg notebooks
 
-unit: $(STAMP) $(GRADE_STAMP)
+unit: $(STAMP) $(GRADE_STAMP) sandbox-deps
 	$(BIN)/python -m pytest -n $(JOBS) --dist loadscope tests
 
 nbval: $(STAMP)

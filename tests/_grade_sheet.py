@@ -21,12 +21,17 @@ EXERCISES = ("rotate_point_2d", "rotation_about_pivot", "rigid_inverse", "neares
 COLUMNS = [f"90_problem_sheet:{e}" for e in EXERCISES]
 SETUP = ("%matplotlib inline\nimport numpy as np\n\nimport kinlab.notebook as nb\n"
          "from kinlab import transforms as tf\n\nnb.setup()")
+#: A worked example handed out as it is (as notebooks 00 and 07 have): it calls a graded checker on a
+#: wrong function on purpose. It is not the exercise's check: deleting the real checker cell is "missing".
+WORKED_EXAMPLE = ("# A worked example: a wrong function, checked, to show what a failure looks like.\n"
+                  "from kinlab.exercises.start import check_rotate_point_2d\n\n"
+                  "check_rotate_point_2d(lambda point, angle: point)")
 
 
 def build_sheet(edition: bool):
     """The problem sheet: the instructor's version, or (``edition``) the student edition's."""
     cells = [new_markdown_cell("# 90 · Problem sheet\n\nFive exercises from notebooks 00, 02 and 04."),
-             new_code_cell(SETUP)]
+             new_code_cell(SETUP), new_code_cell(WORKED_EXAMPLE)]
     for name in PARTS:
         source = nbformat.read(REPO / "notebooks" / name, as_version=4)
         nb = student.student_notebook(source, name)[0] if edition else source
@@ -51,14 +56,18 @@ def solutions():
 
 
 def cell_of(nb, exercise, checker=False):
-    """Index of the exercise's function cell (``def exercise(``) or of its checker cell."""
+    """Index of the exercise's function cell (``def exercise(``) or of its checker cell (the code cell after it)."""
     for i, c in enumerate(nb.cells):
-        if c.cell_type != "code":
-            continue
-        if checker and f"check_{exercise}(" in c.source:
-            return i
-        if not checker and f"def {exercise}(" in c.source:
-            return i
+        if c.cell_type == "code" and f"def {exercise}(" in c.source:
+            if not checker:
+                return i
+            for j in range(i + 1, len(nb.cells)):
+                if nb.cells[j].cell_type == "code" and f"check_{exercise}(" in nb.cells[j].source:
+                    return j
+    if checker:                         # the function was renamed: the first checker call that is not the example
+        for i, c in enumerate(nb.cells):
+            if c.cell_type == "code" and f"check_{exercise}(" in c.source and c.source != WORKED_EXAMPLE:
+                return i
     raise KeyError(exercise)
 
 

@@ -583,6 +583,18 @@ def run_notebook(path, layout: Layout, lib, *, spec=None, checkers=None, cell_ti
         return result
     graded = {e.checker for e in layout.exercises}
     handed = set(layout.handed_out)
+    plan = {}                                   # cell index -> the checker calls the grader runs there
+    for i, cell in enumerate(nb.cells):
+        if cell.get("cell_type") != "code" or not str(cell.get("source", "")).strip():
+            continue
+        source, sha = str(cell.source), _sha(str(cell.source))
+        calls = check_calls(source, graded)
+        if calls and sha in handed and sha not in layout.checker_cells:
+            calls = []                          # a worked example, handed out as it is: not the exercise's check
+        if calls:
+            plan[i] = calls
+            for name, _ in calls:
+                result["calls"].setdefault(name, []).append(i)
     session = None
     for attempt in range(1, KERNEL_START_ATTEMPTS + 1):
         session = sandbox.Session(spec, lib)
@@ -617,13 +629,9 @@ def run_notebook(path, layout: Layout, lib, *, spec=None, checkers=None, cell_ti
                                                         f"before cell {i + 1}")
                 continue
             limit = max(1.0, min(cell_timeout, left))
-            calls = check_calls(source, graded)
-            if calls and sha in handed and sha not in layout.checker_cells:
-                calls = []                     # a worked example, handed out as it is: not the exercise's check
+            calls = plan.get(i)
             if calls:
                 rest = _without(source, [node for _, node in calls])
-                for name, _ in calls:
-                    result["calls"].setdefault(name, []).append(i)
                 if any(not isinstance(s, ast.Pass) for s in ast.parse(rest).body):
                     _run(session, rest, limit, entry)
                 else:

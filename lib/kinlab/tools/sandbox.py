@@ -26,7 +26,6 @@ from __future__ import annotations
 
 import base64
 import contextlib
-import itertools
 import json
 import os
 import resource
@@ -275,11 +274,13 @@ class SandboxSpec:
                 "--ro-bind-try", "/etc/fonts", "/etc/fonts"]
         for root in _python_roots():
             cmd += ["--ro-bind", root, root]
-        for folder in self.hidden:
-            cmd += ["--tmpfs", folder]
+        for folder in self.hidden:                # an empty folder whose __init__ says it is not installed
+            cmd += ["--tmpfs", folder, "--symlink", "/kinlab/lib/kinlab/tools/_not_installed.py",
+                    f"{folder}/__init__.py", "--remount-ro", folder]
         cmd += ["--ro-bind", str(Path(lib).resolve()), "/kinlab/lib",
                 "--proc", "/proc", "--dev", "/dev",
                 "--size", str(self.limits.tmp_mb * 2**20), "--tmpfs", "/tmp",
+                "--remount-ro", "/",                  # bwrap's own root (mount points) read-only too
                 "--chdir", "/tmp"]
         env = {**sandbox_environment("/kinlab/lib", "/tmp"), "KINLAB_AGENT_FDS": fds}
         for k, v in env.items():
@@ -364,7 +365,7 @@ class Session:
         self.spec = spec
         self.lib = str(lib)
         self.proc = None
-        self.ids = itertools.count(1)
+        self.ids = iter(lambda: secrets.randbits(62) + 1, None)   # ids a student's code cannot guess ahead
         self.dead = None                      # why the student's process is gone, once it is
         self.deadline = None                  # time.monotonic() by which a check must be done (the cell limit)
         self._output = bytearray()
@@ -534,9 +535,9 @@ class Session:
         if code is not None and code < 0:
             name = signal.Signals(-code).name if -code in signal.Signals._value2member_map_ else str(-code)
             if name == "SIGXCPU":
-                return "the kernel used up its CPU time and was stopped"
-            return f"the kernel died ({name}: a crash, or out of memory)"
-        return "the kernel died (it called os._exit, crashed, or ran out of memory)"
+                return "it used up its CPU time and was stopped"
+            return f"it was killed by {name} (a crash, or out of memory)"
+        return "it called os._exit, crashed, or ran out of memory"
 
     def _lost(self, why):
         if self.dead is None:
@@ -734,7 +735,7 @@ class RemoteFunction:
         if outcome == "lost":
             if answer.get("late"):
                 raise StudentTimedOut()
-            raise StudentLost(f"the kernel died while running it ({answer.get('why', '')})")
+            raise StudentLost(f"the kernel died while running it: {answer.get('why', '')}")
         raise StudentLost(f"the sandbox gave no answer ({outcome}: {str(answer.get('error', ''))[:200]})")
 
     @contextlib.contextmanager

@@ -37,6 +37,7 @@ from __future__ import annotations
 import argparse
 import ast
 import copy
+import json
 import shutil
 import sys
 from pathlib import Path
@@ -234,24 +235,55 @@ Work through `notebooks/` in order. Every exercise has a cell for your code (it 
 notebook 10 (assignment 2) you write the yaw wash yourself: the functions of `kinlab.heading`
 that the exercises ask for are stubs in this edition.
 
+Before you hand in, or without a browser, `make check` runs your notebooks headless the way
+your instructor's `make grade` does and prints every checker's verdict (`make check
+NOTEBOOKS=notebooks/04_matrix_interpolation.ipynb` for one). Your functions are checked outside
+your notebook, with the library functions an exercise asks you to write yourself switched off,
+and on extra cases you have not seen: what passes there passes when graded.
+
 The data used in this project was obtained from mocap.cs.cmu.edu.
 The database was created with funding from NSF EIA-0196217.
 """
 
 STUDENT_MAKEFILE = """\
-# kinlab, student edition: `make lab` creates .venv when missing and opens JupyterLab.
+# kinlab, student edition: every target creates .venv when missing.
+#   make lab     open JupyterLab on the first notebook
+#   make check   run your notebooks headless and print every checker's verdict, as make grade does
 PYTHON ?= python3
 VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.kinlab-installed
 LAB_FLAGS := $(if $(filter 0,$(shell id -u 2>/dev/null)),--allow-root,)
+NOTEBOOKS ?= $(sort $(wildcard notebooks/[0-9][0-9]_*.ipynb))
 
-.PHONY: lab
+.PHONY: lab check
+
+# `make lab PYTHON=python3.X` with a .venv of another Python would use the old one: say so instead.
+ifeq ($(origin PYTHON),command line)
+ifneq ($(wildcard $(BIN)/python),)
+PY_WANT := $(shell $(PYTHON) -c 'import sys; print("%d.%d" % sys.version_info[:2])' 2>/dev/null)
+PY_HAVE := $(shell $(BIN)/python -c 'import sys; print("%d.%d" % sys.version_info[:2])' 2>/dev/null)
+ifeq ($(PY_WANT),)
+$(error PYTHON=$(PYTHON) does not run)
+endif
+ifneq ($(PY_WANT),$(PY_HAVE))
+$(error $(VENV) runs Python $(PY_HAVE) but PYTHON=$(PYTHON) is Python $(PY_WANT): remove $(VENV) to switch)
+endif
+endif
+endif
+
 lab: $(STAMP)
 \t$(BIN)/jupyter lab $(LAB_FLAGS) notebooks/00_start_here.ipynb
 
+check: $(STAMP)
+\t$(BIN)/python -m kinlab.tools.check $(NOTEBOOKS) $(if $(SEED),--seed $(SEED),)
+
+# Python >= 3.10 (pyproject.toml's requires-python), checked before a venv is made with it.
 $(STAMP): pyproject.toml
-\t@test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
+\t@test -x $(BIN)/python || { \\
+\t  $(PYTHON) -c 'import sys; sys.exit(sys.version_info < (3, 10))' 2>/dev/null || { \\
+\t    echo "kinlab needs Python 3.10 or newer; PYTHON=$(PYTHON) is: $$($(PYTHON) --version 2>&1)"; exit 1; }; \\
+\t  $(PYTHON) -m venv $(VENV); }
 \t$(BIN)/python -m pip install --quiet --upgrade pip
 \t$(BIN)/python -m pip install --quiet -e .
 \t@touch $(STAMP)
@@ -294,6 +326,12 @@ def build(paths, out_dir, repo=None):
         snb, n = student_notebook(nb, p.name)
         nbformat.write(snb, out_dir / "notebooks" / p.name)
         report[p.name] = n
+    layouts = {}
+    from .grade import layout_of  # cycle: grade reads the edition's notebooks with this module
+
+    for p in paths:
+        layouts[Path(p).name] = layout_of(nbformat.read(p, as_version=4), Path(p).name).to_json()
+    (out_dir / "notebooks" / ".kinlab-layouts.json").write_text(json.dumps(layouts, indent=1), encoding="utf-8")
     lib = student_library(repo / "lib" / "kinlab", out_dir / "lib" / "kinlab")
     report["library"] = {m: names for m, (names, _) in lib.items()}
     for name in COPIED:

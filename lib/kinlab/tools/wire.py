@@ -147,8 +147,8 @@ class _Encoder:
             return {"$": "complex", "re": _float(x.real), "im": _float(x.imag)}
         if type(x) is bytes:
             return {"$": "bytes", "b64": base64.b64encode(x).decode("ascii")}
-        if isinstance(x, np.ndarray) and type(x) is np.ndarray:
-            return self.array(x, depth)
+        if isinstance(x, np.ndarray):                   # a subclass (np.matrix) travels as its plain array
+            return self.array(np.asarray(x) if type(x) is not np.ndarray else x, depth)
         if isinstance(x, np.generic) and type(x).__module__ == "numpy":
             key = f"{x.dtype.kind}{x.dtype.itemsize}"
             if key in _DTYPES:
