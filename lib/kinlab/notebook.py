@@ -8,9 +8,13 @@ rounded LaTeX (:func:`show_matrix`).
 
 from __future__ import annotations
 
+import atexit
 import importlib
 import importlib.metadata as md
 import platform
+import shutil
+import tempfile
+from pathlib import Path
 
 import numpy as np
 from IPython.display import Markdown, Math, display
@@ -19,7 +23,7 @@ from packaging.requirements import Requirement
 from .plotting.style import use_style
 
 __all__ = ["setup", "fmt", "deg", "roundoff", "matrix_latex", "show_matrix", "table", "versions",
-           "check_environment", "uses_your"]
+           "check_environment", "uses_your", "scratch_dir"]
 
 
 def setup(sympy=False):
@@ -226,6 +230,29 @@ class uses_your:
                   "waited for it: not implemented yet. Finish the exercise, then run the cells again.")
             return True
         return False
+
+
+_SCRATCH: dict = {}
+
+
+def scratch_dir() -> Path:
+    """This process's own temporary folder for the files a notebook writes (made once, removed at exit).
+
+    Every kernel gets another folder (``tempfile.mkdtemp(prefix="kinlab-")``), so notebooks
+    run side by side (``make notebooks`` with several workers, two students on one machine)
+    never write over each other's files.
+
+    Returns
+    -------
+    pathlib.Path
+        The folder; the same one for every call in this process.
+    """
+    folder = _SCRATCH.get("folder")
+    if folder is None or not folder.is_dir():
+        folder = Path(tempfile.mkdtemp(prefix="kinlab-"))
+        _SCRATCH["folder"] = folder
+        atexit.register(shutil.rmtree, folder, ignore_errors=True)
+    return folder
 
 
 def versions():
