@@ -9,10 +9,21 @@ import textwrap
 from pathlib import Path
 
 import nbformat
+import pytest
+
+from kinlab.tools import student
 
 REPO = Path(__file__).resolve().parents[1]
 NB10 = REPO / "notebooks" / "10_yaw_wash.ipynb"
 NOTEBOOKS = sorted((REPO / "notebooks").glob("[0-9][0-9]_*.ipynb"))
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.name)
+def test_the_student_edition_shows_no_instructors_answer(path):
+    nb, _ = student.student_notebook(nbformat.read(path, as_version=4), path.name)
+    for i, c in enumerate(nb.cells):
+        if c.cell_type == "markdown":
+            assert "Instructor's answer" not in c.source, f"{path.name} cell {i}"
 
 
 def test_each_process_gets_its_own_scratch_folder_removed_at_exit():
