@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import ast
 import os
+import re
 import subprocess
 import sys
 import textwrap
@@ -16,6 +18,41 @@ from kinlab.tools import student
 REPO = Path(__file__).resolve().parents[1]
 NB10 = REPO / "notebooks" / "10_yaw_wash.ipynb"
 NOTEBOOKS = sorted((REPO / "notebooks").glob("[0-9][0-9]_*.ipynb"))
+
+
+@pytest.fixture(scope="module")
+def edition(tmp_path_factory):
+    out = tmp_path_factory.mktemp("edition")
+    report = student.student_library(REPO / "lib" / "kinlab", out / "lib" / "kinlab")
+    nb = nbformat.read(NB10, as_version=4)
+    (out / "notebooks").mkdir()
+    nbformat.write(student.student_notebook(nb, NB10.name)[0], out / "notebooks" / NB10.name)
+    return out, report
+
+
+def _provided(source):
+    """The names of ``__all__`` in a module's source that are not ``raise NotImplementedError`` stubs."""
+    tree = ast.parse(source)
+    names = next(ast.literal_eval(n.value) for n in tree.body if isinstance(n, ast.Assign)
+                 and getattr(n.targets[0], "id", "") == "__all__")
+    defs = {n.name: n for n in tree.body if isinstance(n, (ast.FunctionDef, ast.ClassDef))}
+
+    def stub(node):
+        body = [b for b in node.body if not (isinstance(b, ast.Expr) and isinstance(b.value, ast.Constant))]
+        return isinstance(node, ast.FunctionDef) and len(body) == 1 and isinstance(body[0], ast.Raise)
+
+    return {n for n in names if not (n in defs and stub(defs[n]))}
+
+
+def test_the_student_editions_kinlab_heading_holds_what_notebook_10_says(edition):
+    out, _ = edition
+    shipped = (out / "lib" / "kinlab" / "heading.py").read_text(encoding="utf-8")
+    cell0 = nbformat.read(out / "notebooks" / NB10.name, as_version=4).cells[0].source
+    said = set(re.findall(r"`H\.(\w+)`", cell0))
+    assert _provided(shipped) == said
+    assert "empty" not in cell0
+    for line in shipped.splitlines():               # nothing of the answers in what stays
+        assert "np.cumsum(self.delta_yaw)" not in line and "rotate_xz(-yaw[:-1]" not in line
 
 
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.name)

@@ -51,7 +51,12 @@ definition (and its singularities) matters for what you *do* with the deltas.
 
 Students write these functions themselves in notebook 10 (they are marked with
 :func:`kinlab._assignment.assignment`): the student edition ships them as stubs, and an
-exercise checker refuses an answer that calls them.
+exercise checker refuses an answer that calls them. What the student edition keeps is
+what the notebooks give: :class:`WashedMotion` (the container a wash returns; its
+:meth:`~WashedMotion.heading` sums the deltas with :func:`integrate_heading`, a stub
+there), :func:`wrap`, :func:`twist_yaw`, :func:`swing_twist`, :func:`rest_angles`,
+:func:`rotate_xz` and :func:`root_transform` (notebooks 03 and 11 and :mod:`kinlab.metrics`
+use them), and :func:`wash_report`, which measures the student's own wash and re-animation.
 """
 
 from __future__ import annotations
@@ -677,6 +682,9 @@ class WashedMotion:
     def heading(self, start_yaw=None):
         """The integrated (unwrapped) heading ``(F,)`` from ``start_yaw`` (default: the original).
 
+        The headings of :func:`integrate_heading` (part of notebook 10's Exercise 4: in the
+        student edition, and for an answer inside a check, it is not available).
+
         Parameters
         ----------
         start_yaw : float, optional
@@ -688,7 +696,7 @@ class WashedMotion:
             Radians, not wrapped.
         """
         s = self.start_yaw if start_yaw is None else start_yaw
-        return float(s) + np.concatenate([[0.0], np.cumsum(self.delta_yaw)])
+        return integrate_heading(self.delta_yaw, np.zeros_like(self.delta_xz), s)[0]
 
     def with_deltas(self, delta_yaw=None, delta_xz=None) -> "WashedMotion":
         """A copy with other deltas (for example a slower turn: ``w.with_deltas(0.5 * w.delta_yaw)``).
@@ -920,6 +928,10 @@ class WashReport:
         The AMC ``RY`` channel, radians.
     moved_root : (ndarray (F, 3), ndarray (F, 3, 3))
         The root re-animated from the new start.
+    heading, moved_heading : ndarray (F,)
+        The heading the wash took off every frame (the angle of its heading frame
+        ``G rest^T``, unwrapped, from ``washed.start_yaw``), and the same for the root
+        re-animated from the new start (from ``start_yaw``), radians.
     """
 
     frames: int
@@ -934,6 +946,8 @@ class WashReport:
     washed: WashedMotion
     raw_ry: np.ndarray
     moved_root: tuple
+    heading: np.ndarray
+    moved_heading: np.ndarray
 
     def rows(self):
         """``(quantity, value)`` rows: angles in degrees, errors as bounds when at round-off.
@@ -1003,6 +1017,7 @@ def wash_report(motion, wash_fn: Optional[Callable] = None, reanimate_fn: Option
         start_yaw = w.start_yaw + np.pi / 2
     start_xz = _floor_point(start_xz)
     skel = motion.skeleton
+    _, G = root_transform(motion)
     fk = forward_kinematics(skel, motion)
     back = forward_kinematics(skel, motion, root=root_fn(w, w.start_yaw, w.start_xz))
     moved = root_fn(w, start_yaw, start_xz)
@@ -1013,7 +1028,7 @@ def wash_report(motion, wash_fn: Optional[Callable] = None, reanimate_fn: Option
     seq, rot_cols, _ = _six_channel_layout(skel)
     ry = motion.channels["root"][:, rot_cols[seq.index("y")]]
     ry = np.deg2rad(ry) if motion.degrees else ry
-    heading = w.heading()
+    heading = _frame_headings(G, w.rest, w.start_yaw)
     return WashReport(
         frames=motion.num_frames, seconds=motion.duration,
         total_turn=float(heading[-1] - heading[0]),
@@ -1021,4 +1036,14 @@ def wash_report(motion, wash_fn: Optional[Callable] = None, reanimate_fn: Option
         max_ry_vs_yaw=float(np.abs(wrap(ry - heading)).max()),
         round_trip_error=float(np.abs(back.positions - fk.positions).max()),
         rigid_error=float(np.abs(fk2.positions - rigid).max()),
-        start_yaw=float(start_yaw), start_xz=start_xz, washed=w, raw_ry=ry, moved_root=moved)
+        start_yaw=float(start_yaw), start_xz=start_xz, washed=w, raw_ry=ry, moved_root=moved, heading=heading,
+        moved_heading=_frame_headings(np.asarray(moved[1], dtype=float), w.rest, start_yaw))
+
+
+def _frame_headings(G, rest, first):
+    """The angles ``(F,)`` of the heading frames ``G rest^T`` (rotations about +y), unwrapped, starting at ``first``.
+
+    :func:`twist_yaw` of a rotation about +y is its angle; no exercise is computed here.
+    """
+    psi = np.unwrap(twist_yaw(np.matmul(G, np.swapaxes(rest, -1, -2))))
+    return psi + 2.0 * np.pi * np.round((float(first) - psi[0]) / (2.0 * np.pi))

@@ -388,10 +388,10 @@ def wash_overview(motion, wash_fn=None, reanimate_fn=None, start_yaw=None, start
     rep = H.wash_report(motion, wash_fn, reanimate_fn, start_yaw, start_xz)
     pos, _ = H.root_transform(motion)
     pos2, _ = rep.moved_root
-    heading = rep.washed.heading()
+    heading = rep.heading
     fig, (a, b) = plt.subplots(1, 2, figsize=size)
     plot_floor_path(a, pos, heading, label="original", color=COLORS["blue"], scale=scale, units=units)
-    plot_floor_path(a, pos2, rep.washed.heading(rep.start_yaw), label="re-animated from a new start",
+    plot_floor_path(a, pos2, rep.moved_heading, label="re-animated from a new start",
                     color=COLORS["orange"], scale=scale, units=units, ls="--")
     a.legend(loc="best")
     a.set_title("Root path from above (dots: start, arrows: heading)")
