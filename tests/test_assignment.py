@@ -196,7 +196,11 @@ def test_yaw_roll_pitch_mistakes(sol):
                 np.arctan2(-M[..., 1, 2], M[..., 1, 1]))
 
     _fails(Y.check_yaw_roll_pitch(no_lock), "lock of Y-Z-X")
-    yxz = lambda M: tuple(euler_from_matrix(M, "YXZ")[..., k] for k in range(3))   # noqa: E731
+
+    def yxz(M):              # yaw, pitch, roll (Y-X-Z), by hand: the library's euler_from_matrix is refused here
+        return (np.arctan2(M[..., 0, 2], M[..., 2, 2]), np.arcsin(-M[..., 1, 2]),
+                np.arctan2(M[..., 1, 0], M[..., 1, 1]))
+
     _fails(Y.check_yaw_roll_pitch(yxz), "yaw, pitch, roll")
     _fails(Y.check_yaw_roll_pitch(lambda M: tuple(np.degrees(a) for a in sol["yaw_roll_pitch"](M))), "radians")
 
