@@ -229,12 +229,14 @@ def test_what_is_refused_is_not_needed_by_what_an_answer_may_use(sol):
     _, run = mocap.cmu_clip("09_06")
 
     def everything_allowed(tmp):
+        loaded = (mocap.cmu_clip("07_05"), mocap.sample_motion("walk"), mocap.sample_skeleton(),
+                  mocap.cmu_skeleton("07_05"))
         w = sol["wash_clip"](run)
         back, err = sol["write_reanimated"](run, 0.5, np.array([1.0, 2.0]), str(tmp / "x.amc"))
         spliced = sol["splice_clips"](run.select(slice(0, 50)), run.select(slice(50, None)))
         fig, rep = kp.wash_overview(run, sol["wash_clip"], sol["reanimate_root"])
         plt.close(fig)
-        return (w, back, err, spliced, rep, H.twist_yaw(mocap.root_transform(run.skeleton, run)[1]),
+        return (w, back, err, spliced, rep, loaded, H.twist_yaw(mocap.root_transform(run.skeleton, run)[1]),
                 H.rotate_xz(0.3, [1.0, 0.0]), H.wrap(4.0), H.rest_angles(np.eye(3)), sol["heading_of"](np.eye(3)),
                 sol["yaw_roll_pitch"](np.eye(3)), sol["root_channels"](run.skeleton, np.zeros((1, 3)), np.eye(3)[None]))
 
