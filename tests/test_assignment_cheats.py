@@ -184,6 +184,24 @@ def test_the_library_cannot_do_the_exercise(sol, name):
         _fails(check(name, cheat, sol), f"your function calls {who}")
 
 
+def test_the_given_helpers_do_not_do_exercises_1_and_2_so_they_stay_allowed():
+    """twist_yaw, swing_twist and rest_angles are other decompositions: they fail on a tilted root."""
+    def swing(M):
+        tw, _ = H.swing_twist(R.quaternion_from_matrix(M))
+        return 2 * np.arctan2(tw[..., 2], tw[..., 0])
+
+    def rest(M):
+        M = np.asarray(M)
+        pitch_roll = H.rest_angles(M)                      # Y-X-Z's pitch and roll, not Y-Z-X's
+        return np.arctan2(-M[..., 2, 0], M[..., 0, 0]), pitch_roll[..., 1], pitch_roll[..., 0]
+
+    for f in (H.twist_yaw.__call__, swing):
+        _fails(Y.check_heading_of(f), "yaw 40, pitch 20, roll 10 deg")
+    _fails(Y.check_yaw_roll_pitch(rest), "does not rebuild M")
+    assert not any(q.endswith(("twist_yaw", "swing_twist", "rest_angles")) for c in CHECKERS.values()
+                   for q in c.forbid)
+
+
 def _exercise_cells(nb):
     return {int(m.group(1)): c.source for c in nb.cells if c.cell_type == "markdown"
             for m in [re.search(r"\*\*Exercise (\d) · ", c.source)] if m}
