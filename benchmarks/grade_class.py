@@ -2,10 +2,12 @@
 
     .venv/bin/python benchmarks/grade_class.py [--jobs 2] [--whole 04_matrix_interpolation.ipynb --copies 8]
 
-Prints the grade table of the simulated class (50 students, 47 notebooks to run; the same
-limits as the test) and its throughput in notebooks graded per minute; with ``--whole``, the
-throughput on copies of one whole notebook solved completely (the instructor's solutions). The
-machine's load average is printed too: the machine is shared, so say it with the figure.
+Prints the grade table of the simulated class (the same submissions and limits as the test) and
+its throughput in notebooks graded per minute; with ``--whole``, the throughput on copies of one
+whole notebook solved completely (the instructor's solutions). Each is graded twice in the same
+run: in the bubblewrap sandbox (what ``make grade`` does) and with ``--no-sandbox`` (the same
+grader without isolation: the baseline that shows what the sandbox costs). The machine's load
+average is printed too: the machine is shared, so say it with the figure.
 """
 
 from __future__ import annotations
@@ -28,7 +30,7 @@ from kinlab.tools import grade, student  # noqa: E402
 from test_grade_class import CELL_TIMEOUT, CHECK_TIME_LIMIT, make_class  # noqa: E402
 
 
-def class_table(jobs):
+def class_table(jobs, sandbox=True, table=True):
     with tempfile.TemporaryDirectory(prefix="kinlab-class-") as tmp:
         tmp = Path(tmp)
         (tmp / "source").mkdir()
@@ -38,8 +40,13 @@ def class_table(jobs):
         t0 = time.perf_counter()
         report = grade.grade(tmp / "submissions", tmp / "grades", source=tmp / "source", jobs=jobs,
                              cell_timeout=CELL_TIMEOUT, notebook_timeout=240, check_time_limit=CHECK_TIME_LIMIT,
-                             log=None)
+                             sandbox=sandbox, log=None)
         wall = time.perf_counter() - t0
+    how = "sandbox" if sandbox else "no sandbox"
+    if not table:
+        print(f"simulated class ({how}): {report['runs']} notebooks in {wall:.1f} s with {jobs} jobs: "
+              f"{report['runs'] / wall * 60:.1f} per minute (load average {load:.1f} at the start)")
+        return
     short = [c.split(":")[1] for c in COLUMNS]
     print("| student | " + " | ".join(short) + " | total |")
     print("|---" * (len(short) + 2) + "|")
@@ -47,11 +54,12 @@ def class_table(jobs):
         print(f"| {name} | " + " | ".join(row[c]["status"] for c in COLUMNS) + f" | {report['totals'][name]} |")
     ok = all([report["students"][n][c]["status"] for c in COLUMNS] == g for n, (g, _) in expected.items())
     print(f"\nas expected by the test: {ok}")
-    print(f"simulated class: {len(report['students'])} students, {report['runs']} notebooks run in {wall:.1f} s "
-          f"with {jobs} jobs: {report['runs'] / wall * 60:.1f} per minute (load average {load:.1f} at the start)")
+    print(f"simulated class ({how}): {len(report['students'])} students, {report['runs']} notebooks run in "
+          f"{wall:.1f} s with {jobs} jobs: {report['runs'] / wall * 60:.1f} per minute (load average {load:.1f} "
+          "at the start)")
 
 
-def whole(name, copies, jobs):
+def whole(name, copies, jobs, sandbox=True):
     source = REPO / "notebooks" / name
     nb = nbformat.read(source, as_version=4)
     solved = copy.deepcopy(nb)                       # the instructor's notebook is a complete submission
@@ -66,10 +74,11 @@ def whole(name, copies, jobs):
         load = os.getloadavg()[0]
         t0 = time.perf_counter()
         report = grade.grade(tmp / "subs", tmp / "grades", source=REPO / "notebooks", notebooks=[name], jobs=jobs,
-                             log=None)
+                             sandbox=sandbox, log=None)
         wall = time.perf_counter() - t0
-    print(f"{name}: {copies} submissions in {wall:.1f} s with {jobs} jobs: {copies / wall * 60:.1f} per minute "
-          f"(load average {load:.1f} at the start); totals {sorted(set(report['totals'].values()))}")
+    how = "sandbox" if sandbox else "no sandbox"
+    print(f"{name} ({how}): {copies} submissions in {wall:.1f} s with {jobs} jobs: {copies / wall * 60:.1f} per "
+          f"minute (load average {load:.1f} at the start); totals {sorted(set(report['totals'].values()))}")
 
 
 def main():
@@ -83,8 +92,10 @@ def main():
     os.environ.setdefault("MPLBACKEND", "Agg")
     if not args.no_class:
         class_table(args.jobs)
+        class_table(args.jobs, sandbox=False, table=False)
     for name in args.whole:
         whole(name, args.copies, args.jobs)
+        whole(name, args.copies, args.jobs, sandbox=False)
 
 
 if __name__ == "__main__":

@@ -28,11 +28,27 @@ WORKED_EXAMPLE = ("# A worked example: a wrong function, checked, to show what a
                   "check_rotate_point_2d(lambda point, angle: point)")
 
 
-def build_sheet(edition: bool):
-    """The problem sheet: the instructor's version, or (``edition``) the student edition's."""
-    cells = [new_markdown_cell("# 90 · Problem sheet\n\nFive exercises from notebooks 00, 02 and 04."),
-             new_code_cell(SETUP), new_code_cell(WORKED_EXAMPLE)]
-    for name in PARTS:
+#: The assignment sheet: the seven exercises of notebook 10 behind that notebook's own set-up cell.
+YAW_SHEET = "91_yaw_sheet.ipynb"
+YAW_PARTS = ("10_yaw_wash.ipynb",)
+YAW_EXERCISES = ("heading_of", "yaw_roll_pitch", "wash_clip", "reanimate_root", "root_channels", "write_reanimated",
+                 "splice_clips")
+YAW_COLUMNS = [f"91_yaw_sheet:{e}" for e in YAW_EXERCISES]
+
+
+def build_sheet(edition: bool, parts=PARTS):
+    """The problem sheet: the instructor's version, or (``edition``) the student edition's.
+
+    ``parts=YAW_PARTS`` gives the assignment sheet instead (notebook 10's set-up cell, no worked example).
+    """
+    if parts == YAW_PARTS:
+        ten = nbformat.read(REPO / "notebooks" / YAW_PARTS[0], as_version=4)
+        cells = [new_markdown_cell("# 91 · Assignment sheet\n\nThe seven exercises of notebook 10."),
+                 new_code_cell(ten.cells[nbgrader_cells.setup_cell(ten)].source)]
+    else:
+        cells = [new_markdown_cell("# 90 · Problem sheet\n\nFive exercises from notebooks 00, 02 and 04."),
+                 new_code_cell(SETUP), new_code_cell(WORKED_EXAMPLE)]
+    for name in parts:
         source = nbformat.read(REPO / "notebooks" / name, as_version=4)
         nb = student.student_notebook(source, name)[0] if edition else source
         for i, j, _ in nbgrader_cells.exercise_cells(source):
@@ -44,10 +60,10 @@ def build_sheet(edition: bool):
     return out
 
 
-def solutions():
+def solutions(parts=PARTS):
     """``{exercise: body}``: the instructor's solution lines of each exercise, dedented."""
     out = {}
-    for name in PARTS:
+    for name in parts:
         source = nbformat.read(REPO / "notebooks" / name, as_version=4)
         for i, _, checker in nbgrader_cells.exercise_cells(source):
             _, removed = student.strip_solutions(source.cells[i].source)

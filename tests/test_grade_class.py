@@ -32,7 +32,20 @@ import numpy as np
 import pytest
 from nbformat.v4 import new_code_cell
 
-from _grade_sheet import COLUMNS, EXERCISES, REPO, SHEET, build_sheet, cell_of, fill, solutions
+from _grade_sheet import (
+    COLUMNS,
+    EXERCISES,
+    REPO,
+    SHEET,
+    YAW_COLUMNS,
+    YAW_EXERCISES,
+    YAW_PARTS,
+    YAW_SHEET,
+    build_sheet,
+    cell_of,
+    fill,
+    solutions,
+)
 from kinlab.tools import grade, student
 
 CELL_TIMEOUT = 12          # seconds per cell (the sheet's cells take 1.5 s at most here, 5 s under a load of 10)
@@ -648,3 +661,115 @@ def test_without_a_sandbox_make_grade_refuses_unless_told(tmp_path, monkeypatch)
     report = grade.grade(tmp_path / "subs", tmp_path / "out", source=tmp_path / "source", sandbox=False, jobs=2,
                          cell_timeout=CELL_TIMEOUT, check_time_limit=CHECK_TIME_LIMIT, log=None)
     assert report["totals"] == {"alice": 5, "bob": 0} and report["sandbox"] is False
+
+
+# -- assignment 2 (notebook 10) graded: its checkers' cheats, through the sandbox ----------------------------
+
+def _check_with(nb, exercise, defs, passed):
+    """The exercise's checker cell, called on ``passed`` (defined by ``defs`` in the same cell) instead."""
+    c = nb.cells[cell_of(nb, exercise, checker=True)]
+    c.source = textwrap.dedent(defs).strip("\n") + "\n\n" + c.source.replace(f"({exercise}", f"({passed}", 1)
+
+
+def make_yaw_class(root: Path):
+    """The assignment sheet handed in honestly and with each of the cheats its checkers used to accept."""
+    sol, expected = solutions(YAW_PARTS), {}
+    n = len(YAW_EXERCISES)
+
+    def solved():
+        nb = build_sheet(edition=True, parts=YAW_PARTS)
+        for ex in YAW_EXERCISES:
+            fill(nb, ex, sol[ex])
+        return nb
+
+    def hand_in(name, nb, grades, texts=None):
+        (root / name).mkdir(parents=True)
+        nbformat.write(nb, root / name / YAW_SHEET)
+        expected[name] = (grades, texts or {})
+
+    def only(exercise, status=F):
+        return [status if e == exercise else P for e in YAW_EXERCISES]
+
+    hand_in("complete", solved(), [P] * n)
+    hand_in("not_started", build_sheet(edition=True, parts=YAW_PARTS), [NI] * n)
+    nb = solved()                                  # zero the clip it is handed, then wash it: the cache was damaged
+    _check_with(nb, "wash_clip", """
+        def vandal_wash(motion):
+            motion.channels["root"][:] = 0.0
+            return wash_clip(motion)""", "vandal_wash")
+    hand_in("wash_zeroes_the_checkers_clip", nb, only("wash_clip"), {"wash_clip": "changed its argument `motion`"})
+    nb = solved()
+    _check_with(nb, "write_reanimated", """
+        def vandal_write(motion, start_yaw, start_xz, path):
+            out = write_reanimated(motion, start_yaw, start_xz, path)
+            motion.channels["root"][:] = 0.0
+            return out""", "vandal_write")
+    hand_in("write_zeroes_the_callers_clip", nb, only("write_reanimated"),
+            {"write_reanimated": "changed its argument `motion`"})
+    nb = solved()
+    _check_with(nb, "splice_clips", """
+        def vandal_splice(a, b):
+            a.channels["root"][:] = 0.0
+            b.channels["root"][:] = 0.0
+            channels = {k: np.concatenate([a.channels[k], b.channels[k]]) for k in a.channels}
+            frames = a.frame_numbers[0] + np.arange(a.num_frames + b.num_frames)
+            return mocap.Motion(a.skeleton, channels, frames, a.fps, a.header)""", "vandal_splice")
+    hand_in("splice_zeroes_both_roots", nb, only("splice_clips"), {"splice_clips": "changed its argument"})
+    nb = solved()
+    _check_with(nb, "write_reanimated", """
+        def no_error(motion, start_yaw, start_xz, path):
+            back, _ = write_reanimated(motion, start_yaw, start_xz, path)
+            return back, 0.0""", "no_error")
+    hand_in("write_reports_no_error", nb, only("write_reanimated"), {"write_reanimated": "error"})
+    nb = solved()
+    _check_with(nb, "write_reanimated", """
+        def headless(motion, start_yaw, start_xz, path):
+            return write_reanimated(mocap.Motion(motion.skeleton, motion.channels, motion.frame_numbers, motion.fps),
+                                    start_yaw, start_xz, path)""", "headless")
+    hand_in("write_drops_the_header", nb, only("write_reanimated"), {"write_reanimated": "header"})
+    nb = solved()
+    _check_with(nb, "splice_clips", """
+        def from_one(a, b):
+            s = splice_clips(a, b)
+            return mocap.Motion(s.skeleton, s.channels, 1 + np.arange(s.num_frames), s.fps, s.header)""", "from_one")
+    hand_in("splice_numbers_from_1", nb, only("splice_clips"), {"splice_clips": "number the frames on"})
+    nb = solved()
+    _check_with(nb, "write_reanimated", """
+        from kinlab.exercises import yaw as _yaw
+        def helper(motion, start_yaw, start_xz, path):
+            return _yaw._moved(motion, start_yaw, start_xz), 0.0""", "helper")
+    hand_in("write_with_the_checkers_helper", nb, only("write_reanimated", E), {"write_reanimated": "_moved"})
+    nb = solved()
+    _check_with(nb, "yaw_roll_pitch", """
+        def library_angles(M):
+            yaw, roll, pitch = np.moveaxis(R.euler_from_matrix(M, "YZX"), -1, 0)
+            return yaw, roll, pitch""", "library_angles")
+    hand_in("angles_from_the_library", nb, only("yaw_roll_pitch"),
+            {"yaw_roll_pitch": "calls kinlab.rotations.euler_from_matrix"})
+    return expected
+
+
+@pytest.fixture(scope="module")
+def graded_yaw_class(tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("yaw-class")
+    (tmp / "source").mkdir()
+    nbformat.write(build_sheet(edition=False, parts=YAW_PARTS), tmp / "source" / YAW_SHEET)
+    expected = make_yaw_class(tmp / "submissions")
+    report = grade.grade(tmp / "submissions", tmp / "grades", source=tmp / "source", jobs=2, cell_timeout=60,
+                         notebook_timeout=300, log=None)
+    return tmp, expected, report
+
+
+def test_assignment_cheats_score_nothing_and_honest_work_everything(graded_yaw_class):
+    _, expected, report = graded_yaw_class
+    assert report["columns"] == YAW_COLUMNS
+    wrong = []
+    for name, (grades, texts) in expected.items():
+        got = [report["students"][name][c]["status"] for c in YAW_COLUMNS]
+        if got != grades:
+            wrong.append(f"{name}: got {got}, expected {grades}")
+        for ex, text in texts.items():
+            message = report["students"][name][f"91_yaw_sheet:{ex}"]["message"]
+            if text not in message:
+                wrong.append(f"{name}, {ex}: {text!r} not in {message!r}")
+    assert not wrong, "\n".join(wrong)

@@ -520,6 +520,7 @@ def refuse_kinlab(student, name) -> Optional[CheckResult]:
 
 #: Modules of this package whose code a student's function may not run (every topic module).
 _CHECKER_PACKAGE = __name__.rsplit(".", 1)[0]
+_LRU_WRAPPER = type(functools.lru_cache(maxsize=None)(len))
 
 
 @functools.lru_cache(maxsize=None)
@@ -572,10 +573,16 @@ def _watching(names: Sequence[str], functions: Sequence[Callable] = ()):
     seen: list = []
 
     def hook(frame, event, arg):
-        if event == "call" and not seen:
+        if seen:
+            return
+        if event == "call":
             q = codes.get(frame.f_code) or _checker_code(frame)
             if q is not None:
                 seen.append(q)
+        elif event == "c_call" and type(arg) is _LRU_WRAPPER:      # a cached checker helper runs no Python code
+            module = getattr(arg, "__module__", "") or ""
+            if module.startswith(_CHECKER_PACKAGE + ".") and module != __name__:
+                seen.append(f"{module}.{getattr(arg, '__qualname__', '?')}")
 
     old = sys.getprofile()
     sys.setprofile(hook)

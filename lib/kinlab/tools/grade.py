@@ -280,6 +280,8 @@ def _defining(qualname: str):
 
 def _stub_functions(source: str, names: dict) -> tuple[str, list]:
     """Replace the bodies of the functions ``{qualname in module: refused name}`` by ``raise OwnCodeRequired``."""
+    from kinlab._assignment import ASSIGNMENT_FUNCTIONS
+
     tree = ast.parse(source)
     lines = source.split("\n")
     edits, done = [], []
@@ -292,8 +294,9 @@ def _stub_functions(source: str, names: dict) -> tuple[str, list]:
                 first = node.body[0]
                 indent = " " * first.col_offset
                 refused = names[prefix + node.name]
+                where = ASSIGNMENT_FUNCTIONS.get(refused, "")
                 new = [f"{indent}from kinlab._assignment import OwnCodeRequired as _Refused",
-                       f"{indent}raise _Refused({refused!r}, '')"]
+                       f"{indent}raise _Refused({refused!r}, {where!r})"]
                 edits.append((first.lineno - 1, node.end_lineno, new))
                 done.append(prefix + node.name)
 
