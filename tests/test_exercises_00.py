@@ -14,10 +14,17 @@ def _rz_deg(a):
     return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
 
 
+def _rz_forgot_radians(a):
+    c, s = np.cos(a), np.sin(a)
+    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+
+
 def test_rotation_z_degrees():
     assert start.check_rotation_z_degrees(_rz_deg)
-    r = start.check_rotation_z_degrees(lambda a: T.rotation_z(a))
+    r = start.check_rotation_z_degrees(_rz_forgot_radians)
     assert not r and "convert with np.deg2rad" in r.message
+    r = start.check_rotation_z_degrees(lambda a: T.rotation_z(np.deg2rad(a)))   # right, but kinlab's answer
+    assert not r and "calls kinlab.transforms.rotation_z" in r.message
     r = start.check_rotation_z_degrees(lambda a: _rz_deg(a).T)
     assert not r and "transpose" in r.message
     r = start.check_rotation_z_degrees(lambda a: "todo")

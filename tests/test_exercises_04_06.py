@@ -82,9 +82,18 @@ def polar_time_ok(delta, s):
 
 
 def _turned(delta, t):
+    """The angle the polar lerp has turned at t: section 7's formula (the student's own code may use it;
+    kinlab's polar_lerp and nearest_rotation are refused by the checkers of notebook 04)."""
+    return float(np.arctan2(t * np.sin(delta), 1 - t + t * np.cos(delta)))
+
+
+def test_the_formula_for_the_angle_turned_is_the_polar_lerp():
     from kinlab import interpolation as I
 
-    return float(R.angle_between(np.eye(3), I.polar_lerp(np.eye(3), rotation_y(delta), t)))
+    for delta in (0.0, 0.4, 2.6, 3.1):
+        for t in (0.0, 0.3, 0.8, 1.0):
+            want = float(R.angle_between(np.eye(3), I.polar_lerp(np.eye(3), rotation_y(delta), t)))
+            assert abs(_turned(delta, t) - want) < 1e-12
 
 
 def test_polar_time_checker_accepts_any_correct_method():
@@ -100,7 +109,7 @@ def test_polar_time_checker_accepts_any_correct_method():
 
     _passes(XM.check_polar_time(tan_form))
 
-    def bisection(delta, s):                          # solving phi(t) = s delta numerically is fine too
+    def bisection(delta, s):       # solving phi(t) = s delta numerically with one's own phi is fine too
         lo, hi = 0.0, 1.0
         for _ in range(80):
             mid = (lo + hi) / 2
@@ -108,6 +117,18 @@ def test_polar_time_checker_accepts_any_correct_method():
         return (lo + hi) / 2
 
     _passes(XM.check_polar_time(bisection))
+
+    def bisection_on_kinlab(delta, s):                # the same with kinlab's polar lerp: refused
+        from kinlab import interpolation as I
+
+        lo, hi = 0.0, 1.0
+        for _ in range(80):
+            mid = (lo + hi) / 2
+            turned = R.angle_between(np.eye(3), I.polar_lerp(np.eye(3), rotation_y(delta), mid))
+            lo, hi = (mid, hi) if turned < s * delta else (lo, mid)
+        return (lo + hi) / 2
+
+    _fails(XM.check_polar_time(bisection_on_kinlab), "calls kinlab.interpolation.polar_lerp")
 
 
 def test_polar_time_checker_catches_typical_mistakes():
@@ -170,10 +191,11 @@ def test_euler_to_matrix_checker():
 # ---- 05: lock sign ---------------------------------------------------------------------
 
 def lock_sign_ok(seq, middle):
-    # numeric: move a by +d and c by -d; if nothing changes only a + c matters
+    # numeric, with the student's own euler_to_matrix of Exercise 1 (R.matrix_from_euler is refused):
+    # move a by +d and c by -d; if nothing changes only a + c matters
     d = 0.3
-    M = R.matrix_from_euler([0.2, middle, 0.5], seq)
-    M2 = R.matrix_from_euler([0.2 + d, middle, 0.5 - d], seq)
+    M = e2m_ok([0.2, middle, 0.5], seq)
+    M2 = e2m_ok([0.2 + d, middle, 0.5 - d], seq)
     return 1 if np.allclose(M, M2) else -1
 
 

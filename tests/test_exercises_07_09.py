@@ -67,10 +67,12 @@ def _rotate_with_conjugate(q, v):        # right for unit q only
 
 
 def test_rotate_reference_passes():
-    assert EQ.check_rotate_vector(_rotate_by_products)
-    assert EQ.check_rotate_vector(lambda q, v: Q.rotate(q, v, normalize=True))
-    r = EQ.check_rotate_vector(lambda q, v: R.matrix_from_quaternion(Q.normalize(q)) @ v)
+    r = EQ.check_rotate_vector(_rotate_by_products)
     assert r and "13 cases" in r.message
+    # kinlab's rotation, or its matrix, inside a student's function: refused (these passed before)
+    _fails_with(EQ.check_rotate_vector(lambda q, v: Q.rotate(q, v, normalize=True)), "calls kinlab.quaternions.rotate")
+    _fails_with(EQ.check_rotate_vector(lambda q, v: R.matrix_from_quaternion(Q.normalize(q)) @ v),
+                "calls kinlab.rotations.matrix_from_quaternion")
 
 
 @pytest.mark.parametrize("wrong, hint", [
@@ -96,8 +98,8 @@ def test_rotate_stub():
 
 # -- 08: slerp --------------------------------------------------------------------------
 
-def _slerp_textbook_guarded(q1, q2, t):
-    if q1 @ q2 < 0:
+def _slerp_textbook_guarded(q1, q2, t, shortest=True):
+    if shortest and q1 @ q2 < 0:
         q2 = -q2
     om = 2 * np.arctan2(np.linalg.norm(q1 - q2), np.linalg.norm(q1 + q2))
     if om < 1e-7:
@@ -106,24 +108,35 @@ def _slerp_textbook_guarded(q1, q2, t):
     return (np.sin((1 - t) * om) * q1 + np.sin(t * om) * q2) / np.sin(om)
 
 
+def _nlerp(q1, q2, t):
+    if q1 @ q2 < 0:
+        q2 = -q2
+    q = (1 - t) * q1 + t * q2
+    return q / np.linalg.norm(q)
+
+
 def test_slerp_reference_passes():
-    assert ES.check_slerp(lambda a, b, t: I.slerp(a, b, t))
     assert ES.check_slerp(_slerp_textbook_guarded)
     # returning -q instead of q is accepted (the same rotation)
-    assert ES.check_slerp(lambda a, b, t: -I.slerp(a, b, t))
+    assert ES.check_slerp(lambda a, b, t: -_slerp_textbook_guarded(a, b, t))
+    # kinlab's slerp inside a student's function: refused (this passed before)
+    _fails_with(ES.check_slerp(lambda a, b, t: I.slerp(a, b, t)), "calls kinlab.interpolation.slerp")
 
 
 def _slerp_flip_only(q1, q2, t):
+    """The slide's formula (arccos, no guard) after the flip."""
     if q1 @ q2 < 0:
         q2 = -q2
-    return I.slerp_naive(q1, q2, t)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        om = np.arccos(np.clip(q1 @ q2, -1.0, 1.0))
+        return (np.sin((1 - t) * om) * q1 + np.sin(t * om) * q2) / np.sin(om)
 
 
 @pytest.mark.parametrize("wrong, label, hint", [
     (_slerp_flip_only, "keys 1e-9 rad apart", "NaN"),
-    (lambda a, b, t: I.slerp(a, b, t, shortest=False), "q1 . q2 < 0", "long way round"),
-    (lambda a, b, t: I.slerp(a, b, 1 - t), "t = 0 gives q1", "wrong way"),
-    (lambda a, b, t: I.nlerp(a, b, t), "random", "that is nlerp"),  # right at t = 1/2 (same midpoint)
+    (lambda a, b, t: _slerp_textbook_guarded(a, b, t, shortest=False), "q1 . q2 < 0", "long way round"),
+    (lambda a, b, t: _slerp_textbook_guarded(a, b, 1 - t), "t = 0 gives q1", "wrong way"),
+    (_nlerp, "random", "that is nlerp"),  # right at t = 1/2 (same midpoint)
     (lambda a, b, t: (1 - t) * a + t * b, "halfway", "not a unit quaternion"),
 ])
 def test_slerp_typical_mistakes(wrong, label, hint):
@@ -147,13 +160,21 @@ def _aa_acos(q):
     return (v / r if r else np.array([1.0, 0, 0])), 2 * np.arccos(min(q[0], 1.0))
 
 
+def _aa_atan2(q, axis_at_zero=(1.0, 0.0, 0.0)):
+    q = np.asarray(q, float)
+    if q[0] < 0:
+        q = -q
+    r = np.linalg.norm(q[1:])
+    return (q[1:] / r if r > 0 else np.array(axis_at_zero)), 2 * np.arctan2(r, q[0])
+
+
 def test_axis_angle_reference_passes():
-    assert ER.check_axis_angle_from_quaternion(lambda q: R.axis_angle_from_quaternion(q))
+    assert ER.check_axis_angle_from_quaternion(_aa_atan2)
     # at the identity any unit axis is right
-    def any_axis(q):
-        axis, angle = R.axis_angle_from_quaternion(q)
-        return (np.array([0.0, 0.0, 1.0]) if angle == 0 else axis), angle
-    assert ER.check_axis_angle_from_quaternion(any_axis)
+    assert ER.check_axis_angle_from_quaternion(lambda q: _aa_atan2(q, (0.0, 0.0, 1.0)))
+    # kinlab's conversion inside a student's function: refused (this passed before)
+    _fails_with(ER.check_axis_angle_from_quaternion(lambda q: R.axis_angle_from_quaternion(q)),
+                "calls kinlab.rotations.axis_angle_from_quaternion")
 
 
 @pytest.mark.parametrize("wrong, label, hint", [
@@ -177,10 +198,16 @@ def test_axis_angle_bad_return_and_stub():
     assert ER.check_axis_angle_from_quaternion(stub).status == "not implemented"
 
 
+def _wrap(a):
+    return (a + np.pi) % (2 * np.pi) - np.pi
+
+
 def test_lerp_angle():
-    assert ER.check_lerp_angle(lambda a, b, t: a + t * R.wrap_angle(b - a))
+    assert ER.check_lerp_angle(lambda a, b, t: a + t * _wrap(b - a))
     # an answer 2 pi off is the same angle
-    assert ER.check_lerp_angle(lambda a, b, t: a + t * R.wrap_angle(b - a) + 2 * np.pi)
+    assert ER.check_lerp_angle(lambda a, b, t: a + t * _wrap(b - a) + 2 * np.pi)
+    # kinlab's wrap inside a student's function: refused (this passed before)
+    _fails_with(ER.check_lerp_angle(lambda a, b, t: a + t * R.wrap_angle(b - a)), "calls kinlab.rotations.wrap_angle")
     r = ER.check_lerp_angle(lambda a, b, t: (1 - t) * a + t * b)
     _fails_with(r, "across 180", "hint:", "Wrap the difference")
     assert ER.check_lerp_angle(stub).status == "not implemented"

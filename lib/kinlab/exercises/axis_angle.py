@@ -2,6 +2,10 @@
 
 * :func:`check_rodrigues` -- the matrix of a rotation about any (not necessarily unit) axis
 * :func:`check_compose_axis_angle` -- axis and angle of "rotation 1, then rotation 2"
+
+Both refuse every kinlab function that builds a rotation matrix, turns a vector, or reads the
+axis or the angle off a rotation (:data:`kinlab.exercises._forbid.NOTEBOOK_06`): Rodrigues'
+formula and reading the product are the exercises.
 """
 
 from __future__ import annotations
@@ -10,8 +14,12 @@ import numpy as np
 
 from ..rotations import axis_angle_from_matrix, matrix_from_axis_angle
 from ._core import Case, compare_allclose, make_checker
+from ._forbid import NOTEBOOK_06, own
+from ._numeric import read_only
 
 __all__ = ["check_rodrigues", "check_compose_axis_angle"]
+
+_FORBID = NOTEBOOK_06 + own(__name__, "_rodrigues_reference", "_compose_reference", "_as_rotation")
 
 
 def _skew(n):
@@ -48,18 +56,19 @@ def _rodrigues_random(rng):
 
 check_rodrigues = make_checker(
     _rodrigues_reference,
-    cases=[
+    cases=read_only([
         Case(np.array([1.0, 0.0, 0.0]), np.pi / 2, label="90 deg about x: must be R_x(90 deg)"),
         Case(np.array([0.0, 0.0, 2.0]), np.pi / 2, label="an axis of length 2"),
         Case(np.array([1.0, 1.0, 0.0]), np.pi, label="a half turn"),
         Case(np.array([0.0, 1.0, 0.0]), 0.0, label="angle 0"),
         Case(np.array([1.0, 2.0, 3.0]), -0.4, label="a negative angle"),
-    ],
+    ]),
     random_cases=_rodrigues_random,
     name="rodrigues",
     arg_names=["axis", "angle"],
     hint="R = I + sin(angle) K + (1 - cos(angle)) K @ K with K = [n]_x for the UNIT axis n",
     hints=_rodrigues_hints,
+    forbid=_FORBID,
     doc="""Check ``rodrigues(axis, angle)``: the 3x3 rotation by ``angle`` (radians) about ``axis`` (any length).
 
     Parameters
@@ -68,7 +77,8 @@ check_rodrigues = make_checker(
         Your ``rodrigues(axis, angle)``: ``axis`` an ndarray, shape (3,), of any non-zero
         length (normalise it), ``angle`` a float in radians. It must return the rotation
         matrix, shape (3, 3), for column vectors (right-handed), compared with the
-        reference entry by entry.
+        reference entry by entry. kinlab's rotation builders
+        (:func:`kinlab.rotations.matrix_from_axis_angle` and the like) are refused.
     """,
 )
 
@@ -123,13 +133,13 @@ def _compose_random(rng):
 
 check_compose_axis_angle = make_checker(
     _compose_reference,
-    cases=[
+    cases=read_only([
         Case(np.array([0.0, 0.0, 1.0]), 0.5, np.array([0.0, 0.0, 1.0]), 0.7, label="a common axis: angles add"),
         Case(np.array([1.0, 0.0, 0.0]), np.pi / 2, np.array([0.0, 1.0, 0.0]), np.pi / 2,
              label="90 deg about x, then 90 deg about y"),
         Case(np.array([0.0, 1.0, 0.0]), 2.0, np.array([0.0, 1.0, 0.0]), -2.0, label="back to the identity"),
         Case(np.array([1.0, 1.0, 0.0]), 3.0, np.array([0.0, 1.0, 1.0]), 2.5, label="non-unit axes"),
-    ],
+    ]),
     random_cases=_compose_random,
     name="compose_axis_angle",
     arg_names=["axis1", "angle1", "axis2", "angle2"],
@@ -137,6 +147,7 @@ check_compose_axis_angle = make_checker(
     hint=("axis-angle pairs do not compose directly: go through matrices (Rodrigues, multiply, axis from the "
           "eigenvector, angle from the trace)"),
     hints=_compose_hints,
+    forbid=_FORBID,
     doc="""Check ``compose_axis_angle(axis1, angle1, axis2, angle2) -> (axis, angle)`` of rotation 1 then rotation 2.
 
     Parameters
@@ -146,5 +157,8 @@ check_compose_axis_angle = make_checker(
         (ndarray, shape (3,), any non-zero length) and angles (float, radians). It must
         return the pair ``(axis, angle)`` (axis shape (3,)) of rotation 1 followed by
         rotation 2, ``R2 @ R1``; any pair of that rotation passes (compared as matrices).
+        Use your ``rodrigues``: kinlab's builders and the functions that read an axis or an
+        angle off a rotation (:func:`kinlab.rotations.axis_angle_from_matrix` and the like)
+        are refused.
     """,
 )

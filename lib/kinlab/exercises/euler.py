@@ -2,6 +2,11 @@
 
 * :func:`check_euler_to_matrix` -- the rotation matrix of Euler angles in any convention
 * :func:`check_lock_sign` -- which combination of the first and third angle survives a lock
+
+Both refuse :func:`kinlab.rotations.matrix_from_euler`, the functions that return its matrices or
+the order of its factors, and :func:`kinlab.symbolic.gimbal_lock`
+(:data:`kinlab.exercises._forbid.NOTEBOOK_05`); ``tf.rotation_x``, ``rotation_y`` and
+``rotation_z`` are the building blocks.
 """
 
 from __future__ import annotations
@@ -10,8 +15,12 @@ import numpy as np
 
 from ..rotations import EULER_SEQUENCES, elementary_rotation, matrix_from_euler, parse_euler_sequence
 from ._core import Case, make_checker
+from ._forbid import NOTEBOOK_05, own
+from ._numeric import read_only
 
 __all__ = ["check_euler_to_matrix", "check_lock_sign", "lock_values"]
+
+_FORBID = NOTEBOOK_05 + own(__name__, "_e2m_reference", "_lock_sign_reference")
 
 
 def _e2m_reference(angles, seq):
@@ -48,19 +57,20 @@ def _e2m_hints(case, expected, got):
 
 check_euler_to_matrix = make_checker(
     _e2m_reference,
-    cases=[
+    cases=read_only([
         Case(np.deg2rad([30.0, 40.0, 50.0]), "xyz", label="fixed x-y-z, the handout's convention"),
         Case(np.deg2rad([30.0, 40.0, 50.0]), "XYZ", label="moving X-Y'-Z''"),
         Case(np.deg2rad([30.0, 40.0, 50.0]), "ZYX", label="moving Z-Y'-X'' (= fixed x-y-z with reversed angles)"),
         Case(np.deg2rad([20.0, 90.0, 35.0]), "xyz", label="at gimbal lock"),
         Case(np.deg2rad([10.0, 70.0, -40.0]), "zxz", label="proper Euler, fixed axes"),
         Case(np.deg2rad([10.0, 180.0, -40.0]), "ZXZ", label="proper Euler at its lock"),
-    ],
+    ]),
     random_cases=_e2m_random,
     name="euler_to_matrix",
     arg_names=["angles", "seq"],
     hint="build R_x, R_y, R_z and multiply them in the order the convention says",
     hints=_e2m_hints,
+    forbid=_FORBID,
     doc="""Check ``euler_to_matrix(angles, seq)``: ``angles`` (3,) radians, ``seq`` one of the 24 conventions.
 
     Parameters
@@ -69,7 +79,8 @@ check_euler_to_matrix = make_checker(
         Your ``euler_to_matrix(angles, seq)``: ``angles`` an ndarray, shape (3,), radians,
         in the written order; ``seq`` a str such as ``"xyz"`` (fixed axes) or ``"ZXZ"``
         (moving axes). It must return the rotation matrix, shape (3, 3), equal to
-        :func:`kinlab.rotations.matrix_from_euler`.
+        :func:`kinlab.rotations.matrix_from_euler`, built from ``rotation_x``, ``rotation_y``
+        and ``rotation_z`` (``matrix_from_euler`` and its wrappers are refused).
     """,
 )
 
@@ -148,6 +159,7 @@ check_lock_sign = make_checker(
     compare=_lock_compare,
     hint="at the lock the matrix is R_p(t1 + s t3) R_q(middle); s = +1 or -1",
     hints=_lock_hints,
+    forbid=_FORBID,
     doc="""Check ``lock_sign(seq, middle)``: +1 if at the lock only a + c matters, -1 if only a - c.
 
     Parameters
@@ -155,6 +167,8 @@ check_lock_sign = make_checker(
     student : callable
         Your ``lock_sign(seq, middle)``: ``seq`` one of the 24 conventions, ``middle`` a
         middle angle (float, radians) at which it locks (:func:`lock_values`). It must
-        return the number +1 or -1 (an int or float, not a bool).
+        return the number +1 or -1 (an int or float, not a bool). It may use your own
+        ``euler_to_matrix``, not :func:`kinlab.rotations.matrix_from_euler` or
+        :func:`kinlab.symbolic.gimbal_lock`.
     """,
 )

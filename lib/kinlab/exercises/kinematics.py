@@ -8,8 +8,9 @@
   does not print the formulas). Checked by its properties: the arm must reach the target
   with ``0 <= v <= pi``; there is no hidden reference.
 
-Both refuse answers that call :func:`kinlab.ik.planar_chain_points` or
-:func:`kinlab.ik.two_link`.
+Both refuse answers that call a solver of :mod:`kinlab.ik` (:func:`~kinlab.ik.planar_chain_points`,
+:func:`~kinlab.ik.two_link`, :func:`~kinlab.ik.two_bone_ik`, :func:`~kinlab.ik.solve_planar_ik`) or
+:func:`kinlab.keyframing.two_link_ik` (:data:`kinlab.exercises._forbid.NOTEBOOK_03`).
 """
 
 from __future__ import annotations
@@ -18,10 +19,12 @@ import numpy as np
 
 from ..ik import planar_chain_points, two_link
 from ._core import Case, close, make_checker, not_numbers
+from ._forbid import NOTEBOOK_03, own
+from ._numeric import read_only
 
 __all__ = ["check_chain_points", "check_two_link_angles"]
 
-_FORBID = ("kinlab.ik.planar_chain_points", "kinlab.ik.two_link")
+_FORBID = NOTEBOOK_03 + own(__name__, "_chain_reference")
 
 
 def _as(x):
@@ -81,10 +84,11 @@ def _chain_random(rng):
 
 check_chain_points = make_checker(
     _chain_reference,
-    cases=[Case(np.array([2.0, 1.5]), np.array([0.0, 0.0]), label="two links, stretched along x"),
-           Case(np.array([2.0, 1.5]), np.array([np.pi / 2, -np.pi / 2]), label="up, then turned back to +x"),
-           Case(np.array([1.0, 1.0, 1.0]), np.array([0.0, np.pi / 2, np.pi / 2]), label="three links, a U shape"),
-           Case(np.array([1.2, 1.0, 0.8, 0.5]), np.array([0.3, 0.3, 0.3, 0.3]), label="four links curling")],
+    cases=read_only([
+        Case(np.array([2.0, 1.5]), np.array([0.0, 0.0]), label="two links, stretched along x"),
+        Case(np.array([2.0, 1.5]), np.array([np.pi / 2, -np.pi / 2]), label="up, then turned back to +x"),
+        Case(np.array([1.0, 1.0, 1.0]), np.array([0.0, np.pi / 2, np.pi / 2]), label="three links, a U shape"),
+        Case(np.array([1.2, 1.0, 0.8, 0.5]), np.array([0.3, 0.3, 0.3, 0.3]), label="four links curling")]),
     random_cases=_chain_random,
     name="chain_points",
     arg_names=["lengths", "angles"],
@@ -100,8 +104,8 @@ check_chain_points = make_checker(
         Your ``chain_points(lengths, angles)``: ``lengths`` and ``angles`` ndarrays,
         shape (n,), for any number n of links; each angle (radians) relative to the
         previous link. It must return the joints from the base at the origin to the end,
-        shape (n + 1, 2). It may not call :func:`kinlab.ik.planar_chain_points` or
-        :func:`kinlab.ik.two_link`.
+        shape (n + 1, 2). It may not call :func:`kinlab.ik.planar_chain_points` or the other
+        solvers of :mod:`kinlab.ik`.
     """,
 )
 
@@ -211,6 +215,6 @@ check_two_link_angles = make_checker(
         link lengths (floats). It must return the shoulder and elbow angles ``(u, v)`` in
         radians (two numbers) with ``0 <= v <= pi`` that put the hand on the target. No
         reference: checked by where the arm ends. It may not call
-        :func:`kinlab.ik.two_link` or :func:`kinlab.ik.planar_chain_points`.
+        :func:`kinlab.ik.two_link` or the other solvers of :mod:`kinlab.ik`.
     """,
 )

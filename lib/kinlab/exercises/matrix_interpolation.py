@@ -2,18 +2,27 @@
 
 * :func:`check_nearest_rotation` -- the rotation closest to a matrix (polar factor, SVD)
 * :func:`check_polar_time` -- re-time the polar lerp: the t at which it has turned a given fraction
+
+Both refuse :func:`kinlab.rotations.nearest_rotation` and :func:`kinlab.interpolation.polar_lerp`
+(:data:`kinlab.exercises._forbid.NOTEBOOK_04`). The polar lerp that ``check_polar_time`` runs is
+built from functions bound here at import, so a notebook that replaces ``R.nearest_rotation``
+by its own (``R.nearest_rotation = nearest_rotation``) does not change what the check measures.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from ..interpolation import lerp_matrices, polar_lerp
+from ..interpolation import lerp_matrices
 from ..rotations import angle_between, matrix_from_axis_angle, nearest_rotation, random_matrix
 from ..transforms import rotation_y
 from ._core import Case, compare_allclose, make_checker, not_numbers
+from ._forbid import NOTEBOOK_04, own
+from ._numeric import read_only
 
 __all__ = ["check_nearest_rotation", "check_polar_time"]
+
+_FORBID = NOTEBOOK_04 + own(__name__, "_nearest_reference", "_polar_lerp", "_turned", "_forward_fraction")
 
 
 def _nearest_reference(M):
@@ -56,25 +65,27 @@ def _nearest_hints(case, expected, got):
 
 check_nearest_rotation = make_checker(
     _nearest_reference,
-    cases=[
+    cases=read_only([
         Case(np.eye(3), label="already a rotation"),
         Case(lerp_matrices(np.eye(3), rotation_y(np.pi / 2), 0.5), label="halfway from R_y(0) to R_y(90 deg)"),
         Case(2.0 * rotation_y(0.7), label="a scaled rotation"),
         Case(np.diag([3.0, 2.0, -1.0]), label="det < 0: U V^T alone is a reflection"),
-    ],
+    ]),
     random_cases=_nearest_random,
     name="nearest_rotation",
     arg_names=["M"],
     compare=lambda e, g: compare_allclose(e, g, atol=1e-8, rtol=0),
     hint="start from the singular value decomposition of section 6, and check the determinant of what you return",
     hints=_nearest_hints,
+    forbid=_FORBID,
     doc="""Check ``nearest_rotation(M)``: the rotation closest to a 3x3 matrix ``M`` (Frobenius norm).
 
     Parameters
     ----------
     student : callable
         Your ``nearest_rotation(M)``: ``M`` an ndarray, shape (3, 3). It must return the
-        rotation matrix (determinant +1) closest to it, shape (3, 3), to 1e-8.
+        rotation matrix (determinant +1) closest to it, shape (3, 3), to 1e-8, from
+        ``np.linalg.svd`` (:func:`kinlab.rotations.nearest_rotation` is refused).
     """,
 )
 
@@ -83,9 +94,15 @@ check_nearest_rotation = make_checker(
 # No reference solution: the answer t is checked by what it must do (the polar lerp at t
 # has turned s * delta), so nothing here prints or encodes the formula.
 
+def _polar_lerp(R1, R2, t):
+    """The polar lerp, from the library functions bound at import (not ``kinlab.interpolation``'s,
+    whose ``_R.nearest_rotation`` a notebook can replace)."""
+    return nearest_rotation(lerp_matrices(R1, R2, t))
+
+
 def _turned(delta, t):
     """Angle (rad) the polar lerp from R_y(0) to R_y(delta) has turned at parameter t."""
-    return float(angle_between(np.eye(3), polar_lerp(np.eye(3), rotation_y(delta), t)))
+    return float(angle_between(np.eye(3), _polar_lerp(np.eye(3), rotation_y(delta), t)))
 
 
 def _forward_fraction(delta, s):
@@ -159,6 +176,7 @@ check_polar_time = make_checker(
     hint=("set phi(t) = s * delta in the formula for phi(t) of section 7 and solve for t"
           " (tan of both sides, then collect the terms in t)"),
     hints=_polar_time_hints,
+    forbid=_FORBID,
     doc="""Check ``polar_time(delta, s)``: the t at which the polar lerp has turned ``s * delta``.
 
     The polar lerp runs from R_y(0) to R_y(delta) (delta in radians, 0 <= delta < pi,
@@ -169,6 +187,8 @@ check_polar_time = make_checker(
     student : callable
         Your ``polar_time(delta, s)``: ``delta`` a float (radians, ``0 <= delta < pi``),
         ``s`` a float in [0, 1]. It must return one number ``t`` in [0, 1] at which the
-        polar lerp has turned ``s * delta`` (to 1e-7 rad), also for ``delta = 0``.
+        polar lerp has turned ``s * delta`` (to 1e-7 rad), also for ``delta = 0``. The polar
+        lerp itself (:func:`kinlab.interpolation.polar_lerp`, :func:`kinlab.rotations.nearest_rotation`)
+        is refused: a numerical solution must use your own formula for the angle turned.
     """,
 )

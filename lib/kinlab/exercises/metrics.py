@@ -8,6 +8,10 @@
   ``sum |v_a - R_y(theta) v_b|^2`` over the window's frame differences and joints, with
   ``theta`` the angle that lines the positions of ``B`` up with those of ``A``. Its
   reference is not printed in the notebook.
+
+Both refuse :func:`kinlab.rotations.angle_between`, :func:`kinlab.metrics.joint_angles` and every
+function that reads an angle off a rotation (:data:`kinlab.exercises._forbid.NOTEBOOK_11`);
+:func:`kinlab.metrics.point_cloud_alignment` is the building block of the second.
 """
 
 from __future__ import annotations
@@ -19,8 +23,12 @@ from ..mocap import CMU_METRES_PER_UNIT, cmu_clip, forward_kinematics
 from ..rotations import angle_between, matrix_from_axis_angle, random_matrix
 from ..transforms import rotation_y
 from ._core import Case, close, compare_allclose, make_checker
+from ._forbid import NOTEBOOK_11, own
+from ._numeric import read_only
 
 __all__ = ["check_geodesic_angles", "check_velocity_distance"]
+
+_FORBID = NOTEBOOK_11 + own(__name__, "_velocity_reference")
 
 
 def _as(x):
@@ -69,11 +77,11 @@ def _equal_pairs():
 
 check_geodesic_angles = make_checker(
     angle_between,
-    cases=[Case(np.eye(3), rotation_y(0.5), label="0.5 rad about y"),
-           Case(rotation_y(np.array([0.3, -2.0])), rotation_y(np.array([0.1, 2.0])),
-                label="across 180 deg: the angle is 4 - 2 pi, not 4"),
-           Case(np.eye(3), matrix_from_axis_angle([1.0, 1.0, 0.0], np.pi), label="a half turn: pi"),
-           _equal_pairs()],
+    cases=read_only([Case(np.eye(3), rotation_y(0.5), label="0.5 rad about y"),
+                     Case(rotation_y(np.array([0.3, -2.0])), rotation_y(np.array([0.1, 2.0])),
+                          label="across 180 deg: the angle is 4 - 2 pi, not 4"),
+                     Case(np.eye(3), matrix_from_axis_angle([1.0, 1.0, 0.0], np.pi), label="a half turn: pi"),
+                     _equal_pairs()]),
     random_cases=_geo_random,
     name="geodesic_angles",
     arg_names=["Ra", "Rb"],
@@ -81,6 +89,7 @@ check_geodesic_angles = make_checker(
     hint=("the angle of the relative rotation Ra^T Rb, from its trace (the trace is the same in every "
           "basis, so compute it for a rotation about z); every pair along the leading dimensions"),
     hints=_geo_hints,
+    forbid=_FORBID,
     doc="""Check ``geodesic_angles(Ra, Rb)`` -> the rotation angle between ``Ra`` and ``Rb``, shape (...), radians.
 
     Parameters
@@ -88,7 +97,9 @@ check_geodesic_angles = make_checker(
     student : callable
         Your ``geodesic_angles(Ra, Rb)``: ``Ra``, ``Rb`` ndarrays of rotation matrices of
         one shape (..., 3, 3). It must return the angle of each relative rotation
-        ``Ra^T Rb`` in [0, pi], radians, shape (...), to 1e-7.
+        ``Ra^T Rb`` in [0, pi], radians, shape (...), to 1e-7, from the trace
+        (:func:`kinlab.rotations.angle_between`, :func:`kinlab.metrics.joint_angles` and the
+        other functions that read an angle off a rotation are refused).
     """,
 )
 
@@ -179,7 +190,7 @@ def _velocity_random(rng):
 
 check_velocity_distance = make_checker(
     _velocity_reference,
-    cases=_velocity_cases(),
+    cases=read_only(_velocity_cases()),
     random_cases=_velocity_random,
     name="velocity_distance",
     arg_names=["A", "B", "fps"],
@@ -187,6 +198,7 @@ check_velocity_distance = make_checker(
     hint=("velocities by differences of frames (per second); B's turned by the rotation of the Kovar-Gleicher "
           "alignment of the positions; then the sum of the squared differences"),
     hints=_velocity_hints,
+    forbid=_FORBID,
     doc="""Check ``velocity_distance(A, B, fps)`` -> sum ``|v_a - R_y(theta) v_b|^2`` with theta from the positions.
 
     Parameters

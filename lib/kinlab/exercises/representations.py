@@ -5,16 +5,25 @@
   the rotation from the answer.
 * :func:`check_lerp_angle`: ``f(a, b, t)`` interpolates one angle (a heading) the short
   way round; answers equal modulo 2 pi are right.
+
+Both refuse the functions that read an axis or an angle off a rotation, the angle wrap and
+slerp (:data:`kinlab.exercises._forbid.NOTEBOOK_09`). The checks use library functions bound
+here at import, so a notebook that installs its own (``R.wrap_angle = ...``) does not change
+what is checked.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from .. import rotations as _R
+from ..rotations import axis_angle_from_quaternion, quaternion_from_axis_angle, random_quaternion, wrap_angle
 from ._core import Case, compare_angles, make_checker
+from ._forbid import NOTEBOOK_09, own
+from ._numeric import read_only
 
 __all__ = ["check_axis_angle_from_quaternion", "check_lerp_angle"]
+
+_FORBID = NOTEBOOK_09 + own(__name__, "_lerp_angle_ref")
 
 _ATOL = 1e-12
 
@@ -44,12 +53,12 @@ def _compare_axis_angle(expected_q, got):
         return f"the axis must be a unit vector; |axis| = {np.linalg.norm(axis):.6g}"
     if not (-1e-12 <= angle <= np.pi + 1e-12):
         return f"the angle must be in [0, pi]; got {angle:.6g} rad"
-    q = _R.quaternion_from_axis_angle(axis, angle)
+    q = quaternion_from_axis_angle(axis, angle)
     e = np.asarray(expected_q, float)
     err = min(np.abs(q - e).max(), np.abs(q + e).max())
     if err <= _ATOL:
         return None
-    ax_e, an_e = _R.axis_angle_from_quaternion(e)
+    ax_e, an_e = axis_angle_from_quaternion(e)
     return (f"expected a rotation of {an_e:.12g} rad about {np.round(ax_e, 6).tolist()},\n"
             f"     got {angle:.12g} rad about {np.round(axis, 6).tolist()}"
             f" (rebuilt quaternion off by {err:.3g})")
@@ -78,24 +87,30 @@ def _axis_angle_hints(case, expected, got):
 
 
 def _random_axis_angle(rng):
-    return [Case(q, label="random") for q in _R.random_quaternion(6, rng) * rng.choice([-1.0, 1.0], (6, 1))]
+    return [Case(q, label="random") for q in random_quaternion(6, rng) * rng.choice([-1.0, 1.0], (6, 1))]
+
+
+def _the_quaternion(q):
+    """The reference "answer" is the rotation itself (compared by rebuilding it): a copy of ``q``."""
+    return np.array(q, dtype=float)
 
 
 check_axis_angle_from_quaternion = make_checker(
-    lambda q: np.asarray(q, float),
-    cases=[
-        Case(_R.quaternion_from_axis_angle([0, 0, 1.0], np.pi / 3), label="60 deg about z"),
+    _the_quaternion,
+    cases=read_only([
+        Case(quaternion_from_axis_angle([0, 0, 1.0], np.pi / 3), label="60 deg about z"),
         Case(np.array([1.0, 0, 0, 0]), label="identity: angle 0, any unit axis"),
-        Case(_R.quaternion_from_axis_angle([0, 0, 1.0], np.radians(300)), label="s < 0 (300 deg about z)"),
+        Case(quaternion_from_axis_angle([0, 0, 1.0], np.radians(300)), label="s < 0 (300 deg about z)"),
         Case(np.array([0.0, 0.0, 0.6, 0.8]), label="half turn: s = 0"),
-        Case(_R.quaternion_from_axis_angle([1.0, -2.0, 2.0], 1e-8), label="tiny angle, 1e-8 rad"),
-    ],
+        Case(quaternion_from_axis_angle([1.0, -2.0, 2.0], 1e-8), label="tiny angle, 1e-8 rad"),
+    ]),
     random_cases=_random_axis_angle,
     name="axis_angle_from_quaternion",
     arg_names=("q",),
     compare=_compare_axis_angle,
     hint="angle = 2 atan2(|v|, s) after making s >= 0; axis = v / |v| (any unit axis when v = 0).",
     hints=_axis_angle_hints,
+    forbid=_FORBID,
     doc="""Check ``axis_angle_from_quaternion(q)`` -> (unit axis (3,), angle in [0, pi]) for a unit quaternion q.
 
     Parameters
@@ -105,12 +120,14 @@ check_axis_angle_from_quaternion = make_checker(
         (4,), ``[s, x, y, z]`` (``s`` may be negative). It must return ``(axis, angle)``:
         a unit axis, shape (3,) (any unit axis at angle 0), and the angle in [0, pi],
         radians; checked by rebuilding the rotation.
+        :func:`kinlab.rotations.axis_angle_from_quaternion` and the other functions that read
+        an axis or an angle off a rotation are refused.
     """,
 )
 
 
 def _lerp_angle_ref(a, b, t):
-    return a + t * _R.wrap_angle(b - a)
+    return a + t * wrap_angle(b - a)
 
 
 def _lerp_angle_hints(case, expected, got):
@@ -153,6 +170,7 @@ check_lerp_angle = make_checker(
     compare=compare_angles,
     hint="a + t * wrap(b - a), with wrap taking the difference to (-pi, pi].",
     hints=_lerp_angle_hints,
+    forbid=_FORBID,
     doc="""Check ``lerp_angle(a, b, t)`` -> the angle t of the way from a to b the short way round (radians).
 
     Parameters
@@ -160,5 +178,6 @@ check_lerp_angle = make_checker(
     student : callable
         Your ``lerp_angle(a, b, t)``: angles ``a``, ``b`` (floats, radians) and ``t`` in
         [0, 1]. It must return one angle, radians; answers equal modulo 2 pi pass.
+        :func:`kinlab.rotations.wrap_angle` and slerp are refused.
     """,
 )

@@ -1,4 +1,8 @@
-"""Checkers for notebook 00 (the worked exercise and the warm-up)."""
+"""Checkers for notebook 00 (the worked exercise and the warm-up).
+
+Both refuse every kinlab function that builds a rotation or turns a point
+(:data:`kinlab.exercises._forbid.NOTEBOOK_00`): the answers are a few lines of NumPy.
+"""
 
 from __future__ import annotations
 
@@ -6,9 +10,12 @@ import numpy as np
 
 from ..transforms import rotation_2d, rotation_z
 from ._core import Case, close, make_checker
-from ._numeric import numbers
+from ._forbid import NOTEBOOK_00, own
+from ._numeric import numbers, read_only
 
 __all__ = ["check_rotation_z_degrees", "check_rotate_point_2d"]
+
+_FORBID = NOTEBOOK_00 + own(__name__, "_ref_rotation_z_degrees", "_ref_rotate_point_2d")
 
 
 def _ref_rotation_z_degrees(angle_deg):
@@ -29,6 +36,7 @@ check_rotation_z_degrees = make_checker(
     _ref_rotation_z_degrees,
     cases=[Case(0.0, label="no turn"), Case(90.0, label="quarter turn"), Case(180.0, label="half turn"),
            Case(-30.0, label="negative angle")],
+    forbid=_FORBID,
     random_cases=lambda rng: [Case(float(a)) for a in rng.uniform(-360, 360, 6)],
     name="rotation_z_degrees",
     arg_names=["angle_deg"],
@@ -40,7 +48,8 @@ check_rotation_z_degrees = make_checker(
     ----------
     student : callable
         Your ``rotation_z_degrees(angle_deg)``: ``angle_deg`` a float, degrees. It must
-        return :math:`R_z`, shape (3, 3), for column vectors (counter-clockwise seen from +z).
+        return :math:`R_z`, shape (3, 3), for column vectors (counter-clockwise seen from +z),
+        with NumPy only: kinlab's rotations are refused.
     """,
 )
 
@@ -62,9 +71,10 @@ def _rotate_hints(case, expected, got):
 
 check_rotate_point_2d = make_checker(
     _ref_rotate_point_2d,
-    cases=[Case(np.array([1.0, 0.0]), np.pi / 2, label="x axis, quarter turn"),
-           Case(np.array([0.0, 2.0]), np.pi, label="half turn"),
-           Case(np.array([3.0, -1.0]), 0.0, label="no turn")],
+    cases=read_only([Case(np.array([1.0, 0.0]), np.pi / 2, label="x axis, quarter turn"),
+                     Case(np.array([0.0, 2.0]), np.pi, label="half turn"),
+                     Case(np.array([3.0, -1.0]), 0.0, label="no turn")]),
+    forbid=_FORBID,
     random_cases=lambda rng: [Case(rng.normal(size=2), float(rng.uniform(-np.pi, np.pi))) for _ in range(6)],
     name="rotate_point_2d",
     arg_names=["point", "angle"],
@@ -76,6 +86,7 @@ check_rotate_point_2d = make_checker(
     ----------
     student : callable
         Your ``rotate_point_2d(point, angle)``: ``point`` an ndarray, shape (2,),
-        ``angle`` a float, radians. It must return the turned point, shape (2,).
+        ``angle`` a float, radians. It must return the turned point, shape (2,), with
+        NumPy only: kinlab's rotations are refused.
     """,
 )

@@ -5,6 +5,10 @@ r"""Checkers for notebook 02 (transformations): rotate about a pivot, invert a r
   :math:`T(\mathbf c)\,R(\theta)\,T(-\mathbf c)`.
 * ``rigid_inverse(M)``: the inverse of a rigid transform ``[[R, t], [0, 1]]`` (2-D 3x3
   or 3-D 4x4) without a general matrix inverse: ``[[R^T, -R^T t], [0, 1]]``.
+
+Both refuse :func:`kinlab.transforms.rotation_about_point`, :func:`kinlab.transforms.invert_rigid`
+and the placements that take their points as arguments
+(:data:`kinlab.exercises._forbid.NOTEBOOK_02`).
 """
 
 from __future__ import annotations
@@ -14,8 +18,12 @@ import numpy as np
 from ..rotations import random_matrix
 from ..transforms import homogeneous, invert_rigid, rotation_2d, rotation_about_point, translation
 from ._core import Case, make_checker
+from ._forbid import NOTEBOOK_02, own
+from ._numeric import read_only
 
 __all__ = ["check_rotation_about_pivot", "check_rigid_inverse"]
+
+_FORBID = NOTEBOOK_02 + own(__name__, "_reference_pivot")
 
 
 def _reference_pivot(angle, c):
@@ -55,18 +63,19 @@ def _hint_pivot(case, expected, got):
 
 check_rotation_about_pivot = make_checker(
     _reference_pivot,
-    cases=[
+    cases=read_only([
         Case(np.pi / 2, np.array([1.0, 0.0]), label="90° about (1, 0)"),
         Case(0.0, np.array([2.0, -1.0]), label="zero angle: the identity"),
         Case(np.pi / 3, np.array([0.0, 0.0]), label="pivot at the origin: a plain rotation"),
         Case(-np.pi / 4, np.array([-1.5, 2.0]), label="negative angle"),
-    ],
+    ]),
     random_cases=lambda rng: [Case(rng.uniform(-np.pi, np.pi), rng.uniform(-3, 3, 2), label="random")
                               for _ in range(8)],
     name="rotation_about_pivot",
     arg_names=("angle", "c"),
     hint="the pivot must stay where it is: check that your matrix maps c to c.",
     hints=_hint_pivot,
+    forbid=_FORBID,
     doc="""Check ``rotation_about_pivot(angle, c)`` -> 3x3 homogeneous matrix of the rotation about c.
 
     Parameters
@@ -74,7 +83,9 @@ check_rotation_about_pivot = make_checker(
     student : callable
         Your ``rotation_about_pivot(angle, c)``: ``angle`` a float (radians,
         counter-clockwise), ``c`` an ndarray, shape (2,), the pivot. It must return the
-        homogeneous matrix, shape (3, 3), :math:`T(\\mathbf c)\\,R(\\theta)\\,T(-\\mathbf c)`.
+        homogeneous matrix, shape (3, 3), :math:`T(\\mathbf c)\\,R(\\theta)\\,T(-\\mathbf c)`, from
+        ``translation``, ``rotation_2d`` and ``homogeneous`` (:func:`kinlab.transforms.rotation_about_point`
+        is refused).
     """,
 )
 
@@ -108,12 +119,12 @@ def _hint_inverse(case, expected, got):
 
 
 def _inverse_cases():
-    return [
+    return read_only([
         Case(np.eye(3), label="identity (2-D)"),
         Case(translation([2.0, -1.0]), label="pure translation (2-D)"),
         Case(homogeneous(rotation_2d(np.pi / 2), [1.0, 0.0]), label="rotate 90° then move (2-D)"),
         Case(np.eye(4), label="identity (3-D)"),
-    ]
+    ])
 
 
 check_rigid_inverse = make_checker(
@@ -125,12 +136,14 @@ check_rigid_inverse = make_checker(
     arg_names=("M",),
     hint="test it: rigid_inverse(M) @ M should be the identity.",
     hints=_hint_inverse,
+    forbid=_FORBID,
     doc="""Check ``rigid_inverse(M)`` -> the inverse of a rigid 2-D (3x3) or 3-D (4x4) transform.
 
     Parameters
     ----------
     student : callable
         Your ``rigid_inverse(M)``: ``M`` a rigid transform ``[[R, t], [0, 1]]``, ndarray,
-        shape (3, 3) or (4, 4). It must return its inverse, same shape.
+        shape (3, 3) or (4, 4). It must return its inverse, same shape
+        (:func:`kinlab.transforms.invert_rigid` is refused).
     """,
 )
