@@ -23,7 +23,7 @@ from ._numeric import read_only
 
 __all__ = ["check_axis_angle_from_quaternion", "check_lerp_angle"]
 
-_FORBID = NOTEBOOK_09 + own(__name__, "_lerp_angle_ref")
+_FORBID = NOTEBOOK_09 + own(__name__, "_the_quaternion", "_lerp_angle_ref")
 
 _ATOL = 1e-12
 
