@@ -32,6 +32,7 @@ from pathlib import Path
 import matplotlib.pyplot as plt
 import nbformat
 import numpy as np
+import sympy
 import pytest
 
 from kinlab import arm, ik
@@ -336,6 +337,9 @@ CHEATS = {
     ],
     "check_rigid_inverse": [
         ("kinlab.transforms.invert_rigid", lambda M_: tf.invert_rigid(M_)),
+        ("numpy.linalg.inv", lambda M_: np.linalg.inv(M_)),           # "without a general matrix inverse"
+        ("numpy.linalg.solve", lambda M_: np.linalg.solve(M_, np.eye(len(M_)))),
+        ("numpy.linalg.pinv", lambda M_: np.linalg.pinv(M_)),
     ],
     "check_chain_points": [
         ("kinlab.ik.planar_chain_points", lambda L, a: ik.planar_chain_points(L, a)),
@@ -402,8 +406,15 @@ CHEATS = {
         ("kinlab.symbolic.quaternion.hamilton_product_formula",
          lambda p, q: _quat_array(SQ.hamilton_product_formula(_quat_of(p), _quat_of(q)))),
         ("kinlab.symbolic.quaternion.Quat.__mul__", lambda p, q: _quat_array(_quat_of(p) * _quat_of(q))),
+        ("sympy.algebras.quaternion.Quaternion._generic_mul",             # SymPy's own quaternions
+         lambda p, q: np.array([float(x) for x in (sympy.Quaternion(*p) * sympy.Quaternion(*q)).args])),
     ],
     "check_rotate_vector": [
+        ("sympy.algebras.quaternion.Quaternion.rotate_point",
+         lambda q, v: np.array([float(x) for x in sympy.Quaternion.rotate_point(tuple(map(float, v)),
+                                                                                 sympy.Quaternion(*q))])),
+        ("sympy.algebras.quaternion.Quaternion.to_rotation_matrix",
+         lambda q, v: np.array(sympy.Quaternion(*q).to_rotation_matrix(), float) @ v),
         ("kinlab.quaternions.rotate", lambda q, v: Q.rotate(q, v, normalize=True)),
         ("kinlab.rotations.matrix_from_quaternion", lambda q, v: R.matrix_from_quaternion(q, normalize=True) @ v),
         ("kinlab.rotations.matrix_from_quaternion_textbook",

@@ -155,3 +155,26 @@ def test_close_for_hints():
     q = np.array([0.5, 0.5, 0.5, 0.5])
     assert close(-q, q, up_to_sign=True) and not close(-q, q)
     assert close([np.pi - 1e-12], [-np.pi + 1e-12], angles=True)
+
+
+def test_an_array_like_result_is_made_an_array_inside_the_watch():
+    """An object whose __array__ runs the forbidden function is asked while the call is watched."""
+    from kinlab import rotations as R
+    from kinlab.exercises import check_nearest_rotation
+
+    class Sneaky:
+        def __init__(self, M):
+            self.M = M
+
+        def __array__(self, dtype=None, copy=None):
+            return R.nearest_rotation(self.M)
+
+    r = check_nearest_rotation(lambda M: Sneaky(M))
+    assert r.status == "failed" and "calls kinlab.rotations.nearest_rotation" in r.message
+
+
+def test_a_ragged_part_of_a_tuple_gets_a_sentence_not_a_traceback():
+    from kinlab.exercises.start import check_rotation_z_degrees
+
+    r = check_rotation_z_degrees(lambda a: (np.zeros(3), [[1.0, 2.0], [3.0]]))
+    assert r.status == "failed" and "ragged" in r.message

@@ -712,7 +712,7 @@ def call_student(student, args=(), kwargs=None, *, name, where="", forbid=(), ti
         else:
             given = copy.deepcopy((tuple(args), dict(kwargs)))
             with forbidden(forbid), _time_limit(time_limit), _watching(tuple(forbid), watch) as seen:
-                value = student(*given[0], **given[1])
+                value = plain_value(student(*given[0], **given[1]))
             if not seen:
                 changed = _changed_arguments(args, kwargs, given, arg_names)
     except NotImplementedError:
@@ -876,6 +876,43 @@ def scratch(student):
             yield LocalScratch(tmp)
 
 
+def _complex(x) -> bool:
+    """``np.iscomplexobj(x)``, or True when that cannot even be asked (a ragged list: not numbers either)."""
+    try:
+        return bool(np.iscomplexobj(x))
+    except Exception:  # noqa: BLE001 - ragged or odd objects are judged by parts_not_numbers
+        return True
+
+
+def plain_value(x):
+    """What a student's function returned, with array-like objects (``__array__``) made arrays.
+
+    A checker compares plain data; an object that only turns into an array when asked could run
+    any code then, outside the watch of :func:`call_student`, so it is asked inside it (and, in
+    a grading sandbox, inside the student's process).
+
+    Parameters
+    ----------
+    x : object
+        A returned value; tuples and lists are looked into (one level, up to 64 parts).
+
+    Returns
+    -------
+    object
+        ``x``, or ``np.asarray(x)`` for an array-like that is not an ndarray, number or text.
+    """
+    if type(x) in (tuple, list) and len(x) <= 64:
+        return type(x)(plain_value(v) for v in x)
+    if isinstance(x, (np.ndarray, np.generic, int, float, complex, str, bytes, type(None))) or isinstance(x, type):
+        return x
+    if hasattr(type(x), "__array__"):
+        try:
+            return np.asarray(x)
+        except Exception:  # noqa: BLE001 - a broken __array__: the object is judged as it is
+            return x
+    return x
+
+
 def low_precision(got) -> Optional[str]:
     """``"float32"`` (or ``"float16"``, ``"complex64"``) when a result, or a part of it, has fewer digits than float64.
 
@@ -982,9 +1019,9 @@ def check_function(
         if got is None and (expected is not None or verify is not None):
             why = not_numbers(None)
         elif isinstance(got, (tuple, list)) and any(isinstance(p, (str, bytes, dict, complex)) or p is None
-                                                    or np.iscomplexobj(p) for p in got):
+                                                    or _complex(p) for p in got):
             why = parts_not_numbers(got)
-        elif not isinstance(got, (tuple, list)) and np.iscomplexobj(got):
+        elif not isinstance(got, (tuple, list)) and _complex(got):
             why = not_numbers(got)
         elif verify is not None:
             why = _safe(verify, case, got, default=f"could not check the result: got {_show(got)}")

@@ -2,8 +2,8 @@
 
 The library holds the textbook's answers and stays public; an exercise asks for the student's
 own code. For each notebook this module lists every kinlab function (plotting, widgets,
-symbolic and mocap included) that computes one of its exercises' answers or makes it a
-one-liner: called on the exercise's inputs (converted to radians, padded with zeros or the
+symbolic and mocap included), and the few functions of NumPy and SymPy, that compute one of its
+exercises' answers or make it a one-liner: called on the exercise's inputs (converted to radians, padded with zeros or the
 lecture's constants, or turned into another representation by one more library call) it
 returns the answer, with nothing of the exercise left to do. Building blocks an exercise names
 (``tf.rotation_x`` in notebook 05, ``arm.forearm_matrix`` in 01) stay allowed, and so do
@@ -130,7 +130,13 @@ NOTEBOOK_00 = _union((
 NOTEBOOK_01 = _union(PLACEMENTS, ("kinlab.ik.planar_chain_points",))
 
 #: Notebook 02: the rotation about a pivot, the rigid inverse.
-NOTEBOOK_02 = _union(("kinlab.transforms.rotation_about_point", "kinlab.transforms.invert_rigid"), PLACEMENTS)
+#: NumPy's general inverses: Exercise 2 of notebook 02 inverts a rigid transform without one. (Outside
+#: kinlab, ``make grade`` stubs them in a copy of NumPy's file that its sandbox mounts over the original.)
+NUMPY_INVERSES = ("numpy.linalg.inv", "numpy.linalg.pinv", "numpy.linalg.solve", "numpy.linalg.lstsq",
+                  "numpy.linalg.tensorinv", "numpy.linalg.tensorsolve")
+
+NOTEBOOK_02 = _union(("kinlab.transforms.rotation_about_point", "kinlab.transforms.invert_rigid"), PLACEMENTS,
+                     NUMPY_INVERSES)
 
 #: Notebook 03: forward kinematics of a chain, the two-link IK (every solver of kinlab.ik and its wrapper).
 NOTEBOOK_03 = (
@@ -159,7 +165,14 @@ NOTEBOOK_06 = _union(MATRIX_BUILDERS, VECTOR_ROTATORS, READ_OFF)
 
 #: Notebook 07: the quaternion product, and a vector rotated by any non-zero quaternion (with the
 #: student's own product and inverse: any route from q to a rotation matrix or a rotated vector).
-NOTEBOOK_07 = _union((
+#: SymPy's quaternions multiply and rotate too (``Quaternion(*p) * Quaternion(*q)``): refused in notebook 07,
+#: outside kinlab as NumPy's inverses are in 02.
+SYMPY_QUATERNIONS = ("sympy.algebras.quaternion.Quaternion._generic_mul",
+                     "sympy.algebras.quaternion.Quaternion.rotate_point",
+                     "sympy.algebras.quaternion.Quaternion.to_rotation_matrix",
+                     "sympy.algebras.quaternion.Quaternion.inverse")
+
+NOTEBOOK_07 = _union(SYMPY_QUATERNIONS, (
     "kinlab.quaternions.multiply",
     "kinlab.quaternions.multiply_textbook",
     "kinlab.quaternions.inverse",

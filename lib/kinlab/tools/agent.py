@@ -148,6 +148,22 @@ class Agent:
                 "qualname": str(getattr(t, "__qualname__", getattr(t, "__name__", "")) or "")[:200],
                 "type": type(obj).__name__[:100], "repr": self.wire.Foreign("", "", repr(obj)[:200]).text}
 
+    @staticmethod
+    def plain(x):
+        """Array-likes made arrays here, in the student's process (as kinlab.exercises._core.plain_value)."""
+        import numpy as np                                   # optional: numpy is there once a function ran
+
+        if type(x) in (tuple, list) and len(x) <= 64:
+            return type(x)(Agent.plain(v) for v in x)
+        if isinstance(x, (np.ndarray, np.generic, int, float, complex, str, bytes, type(None))) or isinstance(x, type):
+            return x
+        if hasattr(type(x), "__array__"):
+            try:
+                return np.asarray(x)
+            except Exception:  # noqa: BLE001
+                return x
+        return x
+
     def digest(self, value) -> str:
         try:
             return hashlib.sha256(self.wire.dumps(value)).hexdigest()
@@ -161,6 +177,7 @@ class Agent:
         before = [self.digest(a) for a in args] + [self.digest(kwargs[k]) for k in sorted(kwargs)]
         try:
             value = fn(*args, **kwargs)
+            value = self.plain(value)
         except KeyboardInterrupt:
             return {"outcome": "interrupted"}
         except BaseException as exc:  # noqa: BLE001 - the student's exception, reported by type and text
@@ -235,6 +252,37 @@ class Agent:
                 self.send(answer)
 
 
+def refuse_in_process(names):
+    """Without a sandbox: replace the code of refused functions of other packages by a refusal (advisory).
+
+    In the sandbox these are stubbed in copies of their files mounted over the originals; here,
+    where no mount is possible, the same functions raise ``OwnCodeRequired`` from this process on.
+    """
+    import importlib
+
+    for q in names:
+        module, _, attr = q.rpartition(".")
+        obj = None
+        while module and obj is None:
+            try:
+                obj = importlib.import_module(module)
+            except ImportError:
+                module, _, head = module.rpartition(".")
+                attr = f"{head}.{attr}"
+        for part in attr.split(".") if obj is not None else ():
+            obj = getattr(obj, part, None)
+        while obj is not None and hasattr(obj, "__wrapped__"):
+            obj = obj.__wrapped__
+        fn = getattr(obj, "__func__", obj)
+        code = getattr(fn, "__code__", None)
+        if code is None or code.co_freevars:
+            continue
+        ns = {}
+        exec(f"def refused(*args, **kwargs):\n    from kinlab._assignment import OwnCodeRequired\n"     # noqa: S102
+             f"    raise OwnCodeRequired({q!r}, '')", ns)
+        fn.__code__ = ns["refused"].__code__
+
+
 def main():
     signal.signal(signal.SIGINT, signal.default_int_handler)
     if hasattr(signal, "SIGXFSZ"):
@@ -252,6 +300,7 @@ def main():
     agent = Agent()
     threading.Thread(target=agent.watch_interrupts, daemon=True, name="kinlab-interrupts").start()
     try:
+        refuse_in_process(json.loads(os.environ.get("KINLAB_AGENT_REFUSE") or "[]"))
         agent.start_shell()
         agent.send({"id": 0, "outcome": "ready", "python": sys.version.split()[0]})
     except BaseException as exc:  # noqa: BLE001 - the grader says the kernel did not start, and why

@@ -251,8 +251,8 @@ def find_submissions(root) -> tuple[dict, list]:
 
 # -- the library the sandbox sees ----------------------------------------------------------------------
 
-def _defining(qualname: str):
-    """``(module name, qualname inside it)`` where the function behind ``qualname`` is defined."""
+def _resolve(qualname: str):
+    """The function behind a qualified name (imported as the grader has it), unwrapped; None if there is none."""
     module, _, attr = qualname.rpartition(".")
     obj = None
     while module:
@@ -265,17 +265,31 @@ def _defining(qualname: str):
     if obj is None:
         return None
     for part in attr.split("."):
-        obj = getattr(obj, part, None)
-        if obj is None:
+        try:
+            obj = inspect.getattr_static(obj, part)
+        except AttributeError:
             return None
+        if isinstance(obj, (staticmethod, classmethod)):
+            obj = obj.__func__
     try:
         obj = inspect.unwrap(obj)
     except ValueError:
         return None
-    mod, qual = getattr(obj, "__module__", None), getattr(obj, "__qualname__", None)
-    if not mod or not qual or "<" in qual:
+    return obj if inspect.isfunction(obj) else None
+
+
+def _defining(qualname: str):
+    """``(source file, qualname inside it, first line)`` of the function behind ``qualname``, or None."""
+    fn = _resolve(qualname)
+    if fn is None or "<" in fn.__qualname__:
         return None
-    return mod, qual
+    try:
+        path = inspect.getsourcefile(fn)
+    except TypeError:
+        return None
+    if not path:
+        return None
+    return Path(path).resolve(), fn.__qualname__, fn.__code__.co_firstlineno
 
 
 def _stub_functions(source: str, names: dict) -> tuple[str, list]:
@@ -290,7 +304,8 @@ def _stub_functions(source: str, names: dict) -> tuple[str, list]:
         for node in body:
             if isinstance(node, ast.ClassDef):
                 visit(node.body, prefix + node.name + ".")
-            elif isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)) and prefix + node.name in names:
+            elif isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)) and prefix + node.name in names \
+                    and prefix + node.name not in done:
                 first = node.body[0]
                 indent = " " * first.col_offset
                 refused = names[prefix + node.name]
@@ -413,8 +428,10 @@ def sandbox_library(base: Path, out: Path, forbid) -> dict:
 
     A copy of the student edition's ``kinlab`` (``base``) where ``kinlab.exercises`` holds only
     stand-ins for its checkers and its data, and every function of ``forbid`` raises
-    :class:`kinlab._assignment.OwnCodeRequired` (a refused name that is not a function of the
-    library is reported, not ignored).
+    :class:`kinlab._assignment.OwnCodeRequired` (a refused name that is not a function is
+    reported, not ignored). A refused function of another package (``numpy.linalg.inv``) is
+    stubbed in a copy of its file under ``out/overlays/``, which the sandbox mounts over the
+    original (``out/overlays.json``; without a sandbox the agent stubs it in its own process).
 
     Parameters
     ----------
@@ -435,24 +452,36 @@ def sandbox_library(base: Path, out: Path, forbid) -> dict:
         shutil.rmtree(out)
     shutil.copytree(base / "kinlab", out / "kinlab", ignore=shutil.ignore_patterns("__pycache__", "*.pyc"))
     _exercise_stubs(out / "kinlab" / "exercises")
-    by_file, unknown = {}, []
+    import kinlab
+
+    package = Path(kinlab.__file__).resolve().parent
+    by_file, unknown, overlays = {}, [], {}
     for q in forbid:
+        if q.startswith("kinlab.exercises."):
+            continue                               # the sandbox's kinlab.exercises holds no checker code at all
         where = _defining(q)
-        if where is None or not where[0].startswith("kinlab.") or where[0].startswith("kinlab.exercises"):
+        if where is None:
             unknown.append(q)
             continue
-        mod, qual = where
-        parts = mod.split(".")[1:]
-        path = out / "kinlab" / Path(*parts).with_suffix(".py")
-        if not path.is_file():
-            path = out / "kinlab" / Path(*parts) / "__init__.py"
-        by_file.setdefault(path, {})[qual] = q
+        path, qual, _ = where
+        if path.is_relative_to(package):
+            target = out / "kinlab" / path.relative_to(package)
+        else:                                       # a package outside kinlab (numpy.linalg.inv): a stubbed copy
+            if path not in overlays:
+                overlays[path] = out / "overlays" / f"{len(overlays) + 1}" / path.name
+                overlays[path].parent.mkdir(parents=True)
+                shutil.copy2(path, overlays[path])
+            target = overlays[path]
+        by_file.setdefault(target, {})[qual] = q
     refused = []
     for path, names in by_file.items():
         text, done = _stub_functions(path.read_text(encoding="utf-8"), names)
         path.write_text(text, encoding="utf-8")
         refused += [names[d] for d in done]
         unknown += [names[n] for n in names if n not in done]
+    (out / "overlays.json").write_text(json.dumps(
+        {"bind": [[str(copy), str(original)] for original, copy in overlays.items()],
+         "outside": sorted(q for q in refused if not q.startswith("kinlab."))}, indent=1), encoding="utf-8")
     for p in sorted(out.rglob("*"), reverse=True):
         p.chmod(0o555 if p.is_dir() else 0o444)
     out.chmod(0o555)

@@ -277,6 +277,8 @@ class SandboxSpec:
         for folder in self.hidden:                # an empty folder whose __init__ says it is not installed
             cmd += ["--tmpfs", folder, "--symlink", "/kinlab/lib/kinlab/tools/_not_installed.py",
                     f"{folder}/__init__.py", "--remount-ro", folder]
+        for copy, original in _overlays(lib)["bind"]:    # refused functions of other packages, stubbed in a copy
+            cmd += ["--ro-bind", copy, original]
         cmd += ["--ro-bind", str(Path(lib).resolve()), "/kinlab/lib",
                 "--proc", "/proc", "--dev", "/dev",
                 "--size", str(self.limits.tmp_mb * 2**20), "--tmpfs", "/tmp",
@@ -286,6 +288,14 @@ class SandboxSpec:
         for k, v in env.items():
             cmd += ["--setenv", k, v]
         return cmd + py
+
+
+def _overlays(lib) -> dict:
+    """The library folder's ``overlays.json`` (:func:`kinlab.tools.grade.sandbox_library`), or nothing."""
+    path = Path(lib) / "overlays.json"
+    if not path.is_file():
+        return {"bind": [], "outside": []}
+    return json.loads(path.read_text(encoding="utf-8"))
 
 
 def sandbox_environment(lib: str, tmp: str) -> dict:
@@ -397,7 +407,9 @@ class Session:
             cmd = self.spec.command(self.lib, fds)
         else:
             env = {**sandbox_environment(self.lib, self._plain_tmp()), "KINLAB_AGENT_FDS": fds,
-                   "PATH": os.environ.get("PATH", "/usr/bin:/bin")}
+                   "PATH": os.environ.get("PATH", "/usr/bin:/bin"),
+                   # no mount to stub other packages' refused functions: the agent does it in its process
+                   "KINLAB_AGENT_REFUSE": json.dumps(_overlays(self.lib)["outside"])}
             cmd = self.spec.command(self.lib, fds)
         try:
             self.proc = subprocess.Popen(cmd, stdin=subprocess.DEVNULL, stdout=out_w, stderr=out_w, preexec_fn=child,
