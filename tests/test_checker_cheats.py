@@ -32,8 +32,8 @@ from pathlib import Path
 import matplotlib.pyplot as plt
 import nbformat
 import numpy as np
-import sympy
 import pytest
+import sympy
 
 from kinlab import arm, ik
 from kinlab import heading as H

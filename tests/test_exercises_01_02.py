@@ -124,9 +124,11 @@ def inverse_ok(M):
     return homogeneous(R.T, -R.T @ t)
 
 
-def test_inverse_reference_passes_and_numpy_agrees():
+def test_inverse_reference_passes_and_a_general_inverse_is_refused():
+    """The exercise inverts a rigid transform without a general inverse: np.linalg.inv (which agrees) is refused."""
     assert X.check_rigid_inverse(inverse_ok)
-    assert X.check_rigid_inverse(np.linalg.inv)
+    r = X.check_rigid_inverse(np.linalg.inv)
+    assert r.status == "failed" and "calls numpy.linalg.inv" in r.message
 
 
 @pytest.mark.parametrize("wrong, words", [

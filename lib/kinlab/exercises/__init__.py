@@ -38,6 +38,7 @@ from ._core import (
     is_remote,
     make_checker,
     scratch,
+    time_limit,
 )
 
 from . import axis_angle, euler, matrix_interpolation  # noqa: E402
@@ -55,6 +56,7 @@ __all__ = [
     "extra_cases",
     "is_remote",
     "scratch",
+    "time_limit",
     "close",
     "check_function",
     "make_checker",

@@ -746,6 +746,30 @@ def call_student(student, args=(), kwargs=None, *, name, where="", forbid=(), ti
     return value, None
 
 
+@contextlib.contextmanager
+def time_limit(seconds: Optional[float]):
+    """Within the block, a checker gives a student's function ``seconds`` per case (None: unchanged).
+
+    Parameters
+    ----------
+    seconds : float or None
+        The limit (``make grade --check-time-limit``); :data:`TIME_LIMIT` again afterwards.
+
+    Yields
+    ------
+    None
+        The block runs with the limit.
+    """
+    global TIME_LIMIT
+    old = TIME_LIMIT
+    if seconds:
+        TIME_LIMIT = float(seconds)
+    try:
+        yield
+    finally:
+        TIME_LIMIT = old
+
+
 # -- extra cases: what make grade (and make check) try beyond the published ones ------------------------
 
 _EXTRA = {"seed": None}

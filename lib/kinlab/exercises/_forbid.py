@@ -2,13 +2,13 @@
 
 The library holds the textbook's answers and stays public; an exercise asks for the student's
 own code. For each notebook this module lists every kinlab function (plotting, widgets,
-symbolic and mocap included), and the few functions of NumPy and SymPy, that compute one of its
-exercises' answers or make it a one-liner: called on the exercise's inputs (converted to radians, padded with zeros or the
-lecture's constants, or turned into another representation by one more library call) it
-returns the answer, with nothing of the exercise left to do. Building blocks an exercise names
-(``tf.rotation_x`` in notebook 05, ``arm.forearm_matrix`` in 01) stay allowed, and so do
-routes that still need the exercise's own reasoning (a bisection on the student's own
-formula, an identity the student derived).
+symbolic and mocap included), and the few functions of NumPy and SymPy, that compute one of
+its exercises' answers or make it a one-liner: called on the exercise's inputs (converted to
+radians, padded with zeros or the lecture's constants, or turned into another representation
+by one more library call) it returns the answer, with nothing of the exercise left to do.
+Building blocks an exercise names (``tf.rotation_x`` in notebook 05, ``arm.forearm_matrix`` in
+01) stay allowed, and so do routes that still need the exercise's own reasoning (a bisection
+on the student's own formula, an identity the student derived).
 
 Wrappers that only reach an answer through a refused function (``polar_lerp`` through
 ``nearest_rotation``) are refused through it anyway (the checker sees calls made inside other

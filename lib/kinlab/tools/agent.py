@@ -151,7 +151,7 @@ class Agent:
     @staticmethod
     def plain(x):
         """Array-likes made arrays here, in the student's process (as kinlab.exercises._core.plain_value)."""
-        import numpy as np                                   # optional: numpy is there once a function ran
+        import numpy as np  # optional: numpy is there once a function ran
 
         if type(x) in (tuple, list) and len(x) <= 64:
             return type(x)(Agent.plain(v) for v in x)

@@ -564,7 +564,7 @@ class _Resolved:
 
 
 def run_notebook(path, layout: Layout, lib, *, spec=None, checkers=None, cell_timeout=CELL_TIMEOUT,
-                 notebook_timeout=NOTEBOOK_TIMEOUT, check_time_limit=None, seed=None) -> dict:
+                 notebook_timeout=NOTEBOOK_TIMEOUT, check_time_limit=None, seed=None, exercises=None) -> dict:
     """Run one submitted notebook in a sandbox and grade its exercises; what happened.
 
     Parameters
@@ -585,6 +585,10 @@ def run_notebook(path, layout: Layout, lib, *, spec=None, checkers=None, cell_ti
         Seconds a checker gives the student's function per case (default the checkers' 10 s).
     seed : int, optional
         Seed of the checkers' extra cases.
+    exercises : sequence of str, optional
+        The checkers to run (default: all of ``layout``'s); the other exercises' checker cells
+        are still the grader's (not run in the sandbox) but give no verdict, and the run ends
+        after the last cell that calls one of ``exercises``.
 
     Returns
     -------
@@ -597,7 +601,7 @@ def run_notebook(path, layout: Layout, lib, *, spec=None, checkers=None, cell_ti
     """
     import nbformat
 
-    from kinlab.exercises import _core
+    import kinlab.exercises as ex
 
     from . import sandbox
 
@@ -627,27 +631,32 @@ def run_notebook(path, layout: Layout, lib, *, spec=None, checkers=None, cell_ti
             plan[i] = calls
             for name, _ in calls:
                 result["calls"].setdefault(name, []).append(i)
+    wanted = set(exercises) if exercises is not None else graded
+    last = max([i for i, calls in plan.items() if any(n in wanted for n, _ in calls)], default=-1)
+    if exercises is not None:
+        result["calls"] = {k: v for k, v in result["calls"].items() if k in wanted}
     session = None
     for attempt in range(1, KERNEL_START_ATTEMPTS + 1):
         session = sandbox.Session(spec, lib)
         try:
             session.start()
             break
-        except _core.StudentLost as exc:
+        except ex.StudentLost as exc:
             session.stop()
             session = None
             if attempt == KERNEL_START_ATTEMPTS:
                 result.update(status="no kernel", message=f"the kernel did not start in {attempt} attempts ({exc})")
                 return result
             time.sleep(1.0)
-    old_limit = _core.TIME_LIMIT
-    if check_time_limit:
-        _core.TIME_LIMIT = float(check_time_limit)
     deadline = time.monotonic() + notebook_timeout
+    limit_block = ex.time_limit(check_time_limit)
+    limit_block.__enter__()
     try:
         for i, cell in enumerate(nb.cells):
             if cell.get("cell_type") != "code" or not str(cell.get("source", "")).strip():
                 continue
+            if exercises is not None and i > last:
+                break                               # nothing of this group's after here
             source = str(cell.source)
             sha = _sha(source)
             entry = {"index": i, "first_line": _first_line(source), "outcome": "not run", "error": None,
@@ -670,6 +679,8 @@ def run_notebook(path, layout: Layout, lib, *, spec=None, checkers=None, cell_ti
                     entry.update(outcome="ok")
                 t_end = time.monotonic() + limit
                 for name, node in calls:
+                    if name not in wanted:
+                        continue                    # another group's exercise: graded in its own sandbox
                     verdict = _check(session, source, node, name, checkers, t_end, seed, cell_timeout=limit)
                     verdict["cell"] = i
                     result["verdicts"][name] = verdict
@@ -689,7 +700,7 @@ def run_notebook(path, layout: Layout, lib, *, spec=None, checkers=None, cell_ti
                                                                 "after it did not run")
                     entry.update(outcome="kernel died", error=session.dead)
     finally:
-        _core.TIME_LIMIT = old_limit
+        limit_block.__exit__(None, None, None)
         result["output"] = session.output_tail()[-4000:] if session is not None else ""
         if session is not None:
             session.stop()
@@ -713,7 +724,7 @@ def _run(session, source, limit, entry):
 
 def _check(session, source, node, name, checkers, t_end, seed, cell_timeout):
     """Run the instructor's checker ``name`` here, on the function(s) the cell names, in the sandbox."""
-    from kinlab.exercises import _core
+    import kinlab.exercises as ex
 
     where = f"the checker cell ({_first_line(source)})"
     check = checkers.get(name)
@@ -741,7 +752,7 @@ def _check(session, source, node, name, checkers, t_end, seed, cell_timeout):
         return {"status": "timed out", "message": f"{where}: evaluating {expr} ran past the time limit"}
     args, kwargs = values[: len(arg_src)], dict(zip(kw_src, values[len(arg_src):]))
     try:
-        with _core.extra_cases(seed):
+        with ex.extra_cases(seed):
             verdict = check(*args, **kwargs)
     except TypeError as exc:
         return {"status": "error", "message": f"{where} raised TypeError: {exc}"}
@@ -749,13 +760,72 @@ def _check(session, source, node, name, checkers, t_end, seed, cell_timeout):
         return {"status": "error", "message": f"✘ {name} could not finish: {type(exc).__name__}: {exc}"}
     if time.monotonic() > t_end + 1 and not getattr(verdict, "passed", False):
         return {"status": "timed out", "message": f"{where} ran past the time limit of {cell_timeout:g} s"}
-    if not isinstance(verdict, _core.CheckResult):
+    if not isinstance(verdict, ex.CheckResult):
         return {"status": "error", "message": f"{name} gave no verdict"}
     status = verdict.status if verdict.status in STATUSES else "error"
     return {"status": status, "message": verdict.message}
 
 
 # -- from what happened to grades ----------------------------------------------------------------------
+
+def exercise_groups(layout: Layout, checkers: dict, base, folder, source=None, *, spec=None, log=print) -> list:
+    """The sandboxes a notebook needs: ``[(checkers, library folder, sandbox_library info)]``.
+
+    One sandbox refuses the union of its exercises' ``forbid`` lists. The workbook's notebooks
+    need one each (every checker of a notebook refuses the same functions). A notebook that mixes
+    exercises of several notebooks (a problem sheet) may need more: with ``source`` (the
+    instructor's notebook) the grader first grades it in a sandbox that refuses the union, and
+    every exercise whose own solution is refused there (another exercise refuses a function it
+    builds on, as notebook 00 refuses ``tf.rotation_2d`` and 02 builds with it) moves to a
+    sandbox of its own group; each student's notebook then runs once per group.
+    """
+    pending, out = [[e.checker for e in layout.exercises]], []
+    while pending:
+        group = pending.pop(0)
+        lib = Path(folder) / str(len(out) + 1)
+        info = sandbox_library(base, lib, notebook_forbid(Layout(layout.name, [Exercise(layout.name, c)
+                                                                                for c in group]), checkers))
+        if source is None or len(group) == 1 and not out and not pending:
+            out.append((group, lib, info))
+            continue
+        run = run_notebook(source, layout, lib, spec=spec, checkers=checkers, exercises=group)
+        refused = [c for c in group if run["verdicts"].get(c, {}).get("status") == "failed"
+                   and "your function calls" in run["verdicts"][c].get("message", "")]
+        for c in group:
+            v = run["verdicts"].get(c)
+            if (c not in refused or len(group) == 1) and (v is None or v["status"] != "passed"):
+                log(f"  {layout.name}: the instructor's own solution of {c} does not pass: "
+                    f"{(v or {}).get('message', 'no verdict')[:200]}")
+        if refused and len(refused) < len(group):
+            keep = [c for c in group if c not in refused]
+            shutil.rmtree(lib)
+            pending[:0] = [keep, refused]
+            continue
+        if refused and len(refused) > 1:        # all of them refused: one sandbox each
+            shutil.rmtree(lib)
+            pending[:0] = [[c] for c in refused]
+            continue
+        out.append((group, lib, info))
+    if len(out) > 1:
+        log(f"  {layout.name}: {len(out)} sandboxes per submission (its exercises refuse functions others build on): "
+            + "; ".join(", ".join(c.removeprefix("check_") for c in g) for g, _, _ in out))
+    return out
+
+
+def _merge_runs(groups, runs) -> dict:
+    """One notebook's runs, one per exercise group, as one run (cells and status of the first)."""
+    if len(runs) == 1:
+        return runs[0]
+    merged = dict(runs[0], verdicts={}, calls={}, group_status={})
+    for group, run in zip(groups, runs):
+        for c in group:
+            if c in run.get("verdicts", {}):
+                merged["verdicts"][c] = run["verdicts"][c]
+            if c in run.get("calls", {}):
+                merged["calls"][c] = run["calls"][c]
+            merged["group_status"][c] = (run["status"], run["message"])
+    return merged
+
 
 def notebook_grades(layout: Layout, run) -> dict:
     """The status and message of every exercise of one notebook.
@@ -789,8 +859,9 @@ def notebook_grades(layout: Layout, run) -> dict:
             out[ex.checker] = {"status": "missing",
                                "message": f"no cell calls {ex.checker}: the checker cell was deleted or changed"}
             continue
-        status = "timed out" if run["status"] == "stopped" else "error"
-        out[ex.checker] = {"status": status, "message": f"not run: {run['message']}"}
+        run_status, run_message = run.get("group_status", {}).get(ex.checker, (run["status"], run["message"]))
+        status = "timed out" if run_status == "stopped" else "error"
+        out[ex.checker] = {"status": status, "message": f"not run: {run_message}"}
     return out
 
 
@@ -899,7 +970,7 @@ def serve():
             run = run_notebook(job["path"], Layout.from_json(job["layout"]), job["lib"], spec=specs[key],
                                checkers=checkers, cell_timeout=job["cell_timeout"],
                                notebook_timeout=job["notebook_timeout"], check_time_limit=job["check_time_limit"],
-                               seed=job["seed"])
+                               seed=job["seed"], exercises=job.get("exercises"))
         except Exception as exc:  # noqa: BLE001 - keep serving; this notebook is graded from what is known
             run = {"status": "no kernel", "message": f"the grader failed on this notebook ({type(exc).__name__}: "
                                                      f"{exc})", "cells": [], "verdicts": {}, "calls": {}}
@@ -1055,19 +1126,19 @@ def grade(submissions, out_dir="build/grades", *, source="notebooks", notebooks=
         student.student_library(Path(__file__).resolve().parents[1], base / "kinlab")
     else:
         base = Path(lib)
-    lib_of, refused = {}, {}
-    for n in names:
-        forbid = notebook_forbid(layouts[n], checkers)
-        info = sandbox_library(base, libs_dir / Path(n).stem, forbid)
-        lib_of[n] = str(libs_dir / Path(n).stem)
-        refused[n] = info["refused"]
-        if info["unknown"]:
-            log(f"  {n}: refused names that are not library functions: {', '.join(info['unknown'])}")
-    todo = [(s, n, found[s].notebooks[n]) for s in found for n in names if n in found[s].notebooks]
     jobs = max(1, int(jobs or os.cpu_count() or 1))
     limits = limits or sb.Limits()
+    spec = sb.SandboxSpec(bool(sandbox), limits)
+    groups, refused = {}, {}
+    for n in names:
+        src = None if source is None else source / n
+        groups[n] = exercise_groups(layouts[n], checkers, base, libs_dir / Path(n).stem,
+                                    src if src is not None and src.is_file() else None, spec=spec, log=log)
+        refused[n] = sorted({q for _, _, info in groups[n] for q in info["refused"]})
+    todo = [(s, n, found[s].notebooks[n], k) for s in found for n in names if n in found[s].notebooks
+            for k in range(len(groups[n]))]
     log(f"grading {len(found)} students, {len(names)} notebook(s), {len(columns)} exercise(s): "
-        f"{len(todo)} notebooks to run, {jobs} at a time, " + ("each in a sandbox" if sandbox else "WITHOUT a sandbox"))
+        f"{len(todo)} notebook runs, {jobs} at a time, " + ("each in a sandbox" if sandbox else "WITHOUT a sandbox"))
     t0 = time.perf_counter()
     workers = queue.Queue()
     for k in range(min(jobs, max(1, len(todo)))):
@@ -1075,25 +1146,31 @@ def grade(submissions, out_dir="build/grades", *, source="notebooks", notebooks=
     limits_json = {k: getattr(limits, k) for k in ("memory_mb", "cpu_seconds", "file_mb", "tmp_mb", "processes")}
 
     def job(item):
-        s, n, path = item
+        s, n, path, k = item
+        exercises, group_lib, _ = groups[n][k]
         worker = workers.get()
-        spec = {"path": str(path), "job": str(out_dir / "work" / s / Path(n).stem), "layout": layouts[n].to_json(),
-                "lib": lib_of[n], "cell_timeout": cell_timeout, "notebook_timeout": notebook_timeout,
-                "check_time_limit": check_time_limit, "seed": seed, "sandbox": bool(sandbox), "limits": limits_json}
+        where = out_dir / "work" / s / Path(n).stem / (str(k + 1) if len(groups[n]) > 1 else "")
+        spec = {"path": str(path), "job": str(where), "layout": layouts[n].to_json(), "lib": str(group_lib),
+                "cell_timeout": cell_timeout, "notebook_timeout": notebook_timeout,
+                "check_time_limit": check_time_limit, "seed": seed, "sandbox": bool(sandbox), "limits": limits_json,
+                "exercises": exercises if len(groups[n]) > 1 else None}
         try:
             return item, _run_job(worker, spec, notebook_timeout + 240)
         finally:
             workers.put(worker)
 
-    runs = {}
+    parts = {}
     try:
         with ThreadPoolExecutor(max_workers=jobs) as pool:
-            for k, ((s, n, _), run) in enumerate(pool.map(job, todo), 1):
-                runs[s, n] = run
-                log(f"  [{k}/{len(todo)}] {s}/{n}: {run['status']}")
+            for k, ((s, n, _, g), run) in enumerate(pool.map(job, todo), 1):
+                parts.setdefault((s, n), {})[g] = run
+                log(f"  [{k}/{len(todo)}] {s}/{n}" + (f" (part {g + 1})" if len(groups[n]) > 1 else "")
+                    + f": {run['status']}")
     finally:
         while not workers.empty():
             workers.get().stop()
+    runs = {key: _merge_runs([groups[key[1]][g][0] for g in sorted(got)], [got[g] for g in sorted(got)])
+            for key, got in parts.items()}
     elapsed = time.perf_counter() - t0
     clean = _sanitiser([Path(__file__).resolve().parents[3], out_dir, source, Path(submissions), sys.prefix,
                         sys.base_prefix, Path.home()])
