@@ -244,6 +244,17 @@ def test_wash_mistakes(sol):
     _fails(Y.check_wash_clip(lambda m: m), "return a kinlab.heading.WashedMotion")
 
 
+def moonwalk(sol):
+    """A re-animation that turns the body to the new heading but keeps its steps in the world's frame."""
+    def reanimate(W, y, p):
+        pos, G = sol["reanimate_root"](W, W.start_yaw, W.start_xz)
+        pos = pos.copy()
+        pos[:, [0, 2]] += np.asarray(p) - pos[0, [0, 2]]
+        return pos, rotation_y(y - W.start_yaw) @ G
+
+    return reanimate
+
+
 def test_reanimate_mistakes(sol):
     def original(W, y, p):
         return mocap.root_transform(W.motion.skeleton, W.motion)
@@ -257,13 +268,7 @@ def test_reanimate_mistakes(sol):
 
     _fails(Y.check_reanimate_root(stash, sol["wash_clip"]), "does not follow the deltas")
 
-    def moonwalk(W, y, p):
-        pos, G = sol["reanimate_root"](W, W.start_yaw, W.start_xz)
-        pos = pos.copy()
-        pos[:, [0, 2]] += np.asarray(p) - pos[0, [0, 2]]
-        return pos, rotation_y(y - W.start_yaw) @ G
-
-    _fails(Y.check_reanimate_root(moonwalk, sol["wash_clip"]), "moonwalk")
+    _fails(Y.check_reanimate_root(moonwalk(sol), sol["wash_clip"]), "moonwalk")
     res = Y.check_reanimate_root(sol["reanimate_root"])
     assert res.status == "error" and "pass your wash_clip" in repr(res)
     res = Y.check_reanimate_root(sol["reanimate_root"], _world_steps(sol))

@@ -29,8 +29,7 @@ from kinlab import rotations as R
 from kinlab.exercises import _core
 from kinlab.exercises import yaw as Y
 from kinlab.tools import student
-from kinlab.transforms import rotation_y
-from test_assignment import _world_steps, notebook_solutions
+from test_assignment import _world_steps, moonwalk, notebook_solutions
 
 try:
     import tomllib
@@ -102,13 +101,7 @@ def test_an_answer_that_changes_its_clip_fails_and_the_checkers_data_stays_as_it
         assert not m.skeleton.root.position.flags.writeable
     _fails(Y.check_wash_clip(_world_steps(sol)), "world-frame steps")
 
-    def moonwalk(W, y, p):
-        pos, G = sol["reanimate_root"](W, W.start_yaw, W.start_xz)
-        pos = pos.copy()
-        pos[:, [0, 2]] += np.asarray(p) - pos[0, [0, 2]]
-        return pos, rotation_y(y - W.start_yaw) @ G
-
-    _fails(Y.check_reanimate_root(moonwalk, sol["wash_clip"]), "moonwalk")
+    _fails(Y.check_reanimate_root(moonwalk(sol), sol["wash_clip"]), "moonwalk")
 
 
 def test_the_student_never_gets_the_checkers_own_objects(sol):

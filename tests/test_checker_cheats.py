@@ -43,7 +43,7 @@ from kinlab import metrics as M
 from kinlab import quaternions as Q
 from kinlab import rotations as R
 from kinlab import transforms as tf
-from kinlab._assignment import qualified_name
+from kinlab._assignment import qualified_name, resolve
 from kinlab.exercises import _core
 from kinlab.exercises import hierarchies as ex01
 from kinlab.mocap import fk as MFK
@@ -100,17 +100,7 @@ def solutions():
 
 def _resolve(name):
     """The object a qualified name names (a module's function, a class's method)."""
-    module, _, attr = name.rpartition(".")
-    while module:
-        try:
-            obj = importlib.import_module(module)
-            break
-        except ImportError:
-            module, _, head = module.rpartition(".")
-            attr = f"{head}.{attr}"
-    for part in attr.split("."):
-        obj = getattr(obj, part)
-    return obj
+    return resolve(name)
 
 
 @contextlib.contextmanager

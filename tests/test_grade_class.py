@@ -452,18 +452,25 @@ def test_the_class_is_big_enough(graded_class):
     assert len(expected) >= 40
 
 
-def test_every_student_gets_exactly_the_expected_grade(graded_class):
-    tmp, expected, report = graded_class
-    assert report["columns"] == COLUMNS
+def _not_as_expected(expected, report, columns):
+    """Every student whose statuses differ from ``expected``, or whose message lacks an expected text."""
+    stem = columns[0].split(":")[0]
     wrong = []
     for name, (grades, texts) in expected.items():
-        got = [report["students"][name][c]["status"] for c in COLUMNS]
+        got = [report["students"][name][c]["status"] for c in columns]
         if got != grades:
             wrong.append(f"{name}: got {got}, expected {grades}")
         for ex, text in texts.items():
-            message = report["students"][name][f"90_problem_sheet:{ex}"]["message"]
+            message = report["students"][name][f"{stem}:{ex}"]["message"]
             if text not in message:
                 wrong.append(f"{name}, {ex}: {text!r} not in {message!r}")
+    return wrong
+
+
+def test_every_student_gets_exactly_the_expected_grade(graded_class):
+    tmp, expected, report = graded_class
+    assert report["columns"] == COLUMNS
+    wrong = _not_as_expected(expected, report, COLUMNS)
     assert not wrong, "\n".join(wrong)
 
 
@@ -763,13 +770,5 @@ def graded_yaw_class(tmp_path_factory):
 def test_assignment_cheats_score_nothing_and_honest_work_everything(graded_yaw_class):
     _, expected, report = graded_yaw_class
     assert report["columns"] == YAW_COLUMNS
-    wrong = []
-    for name, (grades, texts) in expected.items():
-        got = [report["students"][name][c]["status"] for c in YAW_COLUMNS]
-        if got != grades:
-            wrong.append(f"{name}: got {got}, expected {grades}")
-        for ex, text in texts.items():
-            message = report["students"][name][f"91_yaw_sheet:{ex}"]["message"]
-            if text not in message:
-                wrong.append(f"{name}, {ex}: {text!r} not in {message!r}")
+    wrong = _not_as_expected(expected, report, YAW_COLUMNS)
     assert not wrong, "\n".join(wrong)

@@ -30,7 +30,7 @@ from contextvars import ContextVar
 from typing import Callable, Dict, FrozenSet, Iterable, Tuple
 
 __all__ = ["OwnCodeRequired", "assignment", "instructor_only", "refusable", "ASSIGNMENT_FUNCTIONS", "forbidden",
-           "qualified_name"]
+           "qualified_name", "resolve"]
 
 
 class OwnCodeRequired(RuntimeError):
@@ -75,6 +75,47 @@ def qualified_name(fn) -> str:
         ``"?"`` stands in for a missing module or name.
     """
     return f"{getattr(fn, '__module__', '?')}.{getattr(fn, '__qualname__', getattr(fn, '__name__', '?'))}"
+
+
+def resolve(qualname: str):
+    """The object a qualified name names: a module's function, a class's method, a module itself.
+
+    The longest importable prefix is imported, the rest looked up attribute by attribute
+    without running descriptors (``staticmethod``/``classmethod`` give their function), so
+    ``"kinlab.symbolic.quaternion.Quat.__mul__"`` and ``"numpy.linalg.inv"`` both resolve.
+
+    Parameters
+    ----------
+    qualname : str
+        ``package.module.name`` or ``package.module.Class.method``.
+
+    Returns
+    -------
+    object or None
+        The object, or None when nothing has that name.
+    """
+    import importlib  # optional: only the checkers and the grader ask
+    import inspect  # optional: as above
+
+    module, _, attr = qualname.rpartition(".")
+    obj = None
+    while module:
+        try:
+            obj = importlib.import_module(module)
+            break
+        except ImportError:
+            module, _, head = module.rpartition(".")
+            attr = f"{head}.{attr}"
+    if obj is None:
+        return None
+    for part in attr.split("."):
+        try:
+            obj = inspect.getattr_static(obj, part)
+        except AttributeError:
+            return None
+        if isinstance(obj, (staticmethod, classmethod)):
+            obj = obj.__func__
+    return obj
 
 
 def _guarded(fn, where: str):

@@ -6,7 +6,6 @@ import contextlib
 import copy
 import functools
 import html
-import importlib
 import inspect
 import os
 import signal
@@ -22,7 +21,7 @@ from typing import Any, Callable, Optional, Sequence
 
 import numpy as np
 
-from .._assignment import ASSIGNMENT_FUNCTIONS, OwnCodeRequired, forbidden, qualified_name
+from .._assignment import ASSIGNMENT_FUNCTIONS, OwnCodeRequired, forbidden, qualified_name, resolve
 
 SEED = 20261212  # one fixed seed: a checker gives the same verdict every run
 #: Seconds a student's function may run on one case before the checker stops it.
@@ -526,23 +525,9 @@ _LRU_WRAPPER = type(functools.lru_cache(maxsize=None)(len))
 @functools.lru_cache(maxsize=None)
 def _code_of(qualname: str):
     """The code object behind the qualified name of a function (None if it does not resolve)."""
-    module, _, attr = qualname.rpartition(".")
-    obj = None
-    while module:
-        try:
-            obj = importlib.import_module(module)
-            break
-        except ImportError:
-            module, _, head = module.rpartition(".")
-            attr = f"{head}.{attr}"
-    if obj is None:
-        return None
-    for part in attr.split("."):
-        obj = getattr(obj, part, None)
-        if obj is None:
-            return None
+    obj = resolve(qualname)
     try:
-        obj = inspect.unwrap(obj)
+        obj = inspect.unwrap(obj) if obj is not None else None
     except ValueError:
         return None
     return getattr(obj, "__code__", None)

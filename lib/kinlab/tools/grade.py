@@ -253,26 +253,11 @@ def find_submissions(root) -> tuple[dict, list]:
 
 def _resolve(qualname: str):
     """The function behind a qualified name (imported as the grader has it), unwrapped; None if there is none."""
-    module, _, attr = qualname.rpartition(".")
-    obj = None
-    while module:
-        try:
-            obj = importlib.import_module(module)
-            break
-        except ImportError:
-            module, _, head = module.rpartition(".")
-            attr = f"{head}.{attr}"
-    if obj is None:
-        return None
-    for part in attr.split("."):
-        try:
-            obj = inspect.getattr_static(obj, part)
-        except AttributeError:
-            return None
-        if isinstance(obj, (staticmethod, classmethod)):
-            obj = obj.__func__
+    from kinlab._assignment import resolve
+
+    obj = resolve(qualname)
     try:
-        obj = inspect.unwrap(obj)
+        obj = inspect.unwrap(obj) if obj is not None else None
     except ValueError:
         return None
     return obj if inspect.isfunction(obj) else None

@@ -121,20 +121,30 @@ def _float(v: float):
     return {"$": "float", "v": "nan" if math.isnan(v) else ("inf" if v > 0 else "-inf")}
 
 
-class _Encoder:
+class _Budget:
+    """What one message may hold: :data:`MAX_ITEMS` values, :data:`MAX_DEPTH` levels."""
+
     def __init__(self):
         self.items = 0
-        self.active = set()
 
     def count(self, n=1):
         self.items += n
         if self.items > MAX_ITEMS:
             raise WireError(f"more than {MAX_ITEMS} values in one message")
 
-    def __call__(self, x, depth=0):
+    def enter(self, depth):
         if depth > MAX_DEPTH:
             raise WireError(f"nested deeper than {MAX_DEPTH} levels")
         self.count()
+
+
+class _Encoder(_Budget):
+    def __init__(self):
+        super().__init__()
+        self.active = set()
+
+    def __call__(self, x, depth=0):
+        self.enter(depth)
         if x is None or isinstance(x, (bool, str)):
             if isinstance(x, str) and len(x) > MAX_BYTES // 4:
                 raise WireError("a text too long to send")
@@ -239,21 +249,14 @@ def encode(value: Any) -> Any:
     return _Encoder()(value)
 
 
-class _Decoder:
+class _Decoder(_Budget):
     def __init__(self, build_kinlab=True):
-        self.items = 0
+        super().__init__()
         self.build_kinlab = build_kinlab
         self._asf_cache = {}
 
-    def count(self, n=1):
-        self.items += n
-        if self.items > MAX_ITEMS:
-            raise WireError(f"more than {MAX_ITEMS} values in one message")
-
     def __call__(self, x, depth=0):
-        if depth > MAX_DEPTH:
-            raise WireError(f"nested deeper than {MAX_DEPTH} levels")
-        self.count()
+        self.enter(depth)
         if x is None or isinstance(x, (bool, int, float, str)):
             return x
         if isinstance(x, list):
