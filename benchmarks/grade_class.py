@@ -3,10 +3,12 @@
     .venv/bin/python benchmarks/grade_class.py [--jobs 2] [--whole 04_matrix_interpolation.ipynb --copies 8]
 
 Prints the grade table of the simulated class (the same submissions and limits as the test) and
-its throughput in notebooks graded per minute; with ``--whole``, the throughput on copies of one
-whole notebook solved completely (the instructor's solutions). Each is graded twice in the same
-run: in the bubblewrap sandbox (what ``make grade`` does) and with ``--no-sandbox`` (the same
-grader without isolation: the baseline that shows what the sandbox costs). The machine's load
+its throughput in notebook runs per minute; then the class without its cheats and hostile files
+graded twice in the same run, in the bubblewrap sandbox (what ``make grade`` does) and with
+``--no-sandbox`` (the same grader without isolation: the baseline that shows what the sandbox
+costs; the cheats are never graded without a sandbox, since they write into the grades and the
+library); with ``--whole``, the same two for copies of one whole notebook solved completely
+(the instructor's solutions). The machine's load
 average is printed too: the machine is shared, so say it with the figure.
 """
 
@@ -30,22 +32,24 @@ from kinlab.tools import grade, student  # noqa: E402
 from test_grade_class import CELL_TIMEOUT, CHECK_TIME_LIMIT, make_class  # noqa: E402
 
 
-def class_table(jobs, sandbox=True, table=True):
+def class_table(jobs, sandbox=True, table=True, hostile=True):
+    assert sandbox or not hostile, "the cheats write into the grades and the library: never without a sandbox"
     with tempfile.TemporaryDirectory(prefix="kinlab-class-") as tmp:
         tmp = Path(tmp)
         (tmp / "source").mkdir()
         nbformat.write(build_sheet(edition=False), tmp / "source" / SHEET)
-        expected = make_class(tmp / "submissions")
+        expected = make_class(tmp / "submissions", hostile=hostile)
         load = os.getloadavg()[0]
         t0 = time.perf_counter()
         report = grade.grade(tmp / "submissions", tmp / "grades", source=tmp / "source", jobs=jobs,
                              cell_timeout=CELL_TIMEOUT, notebook_timeout=240, check_time_limit=CHECK_TIME_LIMIT,
                              sandbox=sandbox, log=None)
         wall = time.perf_counter() - t0
-    how = "sandbox" if sandbox else "no sandbox"
+    how = ("sandbox" if sandbox else "no sandbox") + ("" if hostile else ", without the cheats")
     if not table:
-        print(f"simulated class ({how}): {report['runs']} notebooks in {wall:.1f} s with {jobs} jobs: "
-              f"{report['runs'] / wall * 60:.1f} per minute (load average {load:.1f} at the start)")
+        print(f"simulated class ({how}): {len(report['students'])} students, {report['runs']} notebook runs in "
+              f"{wall:.1f} s with {jobs} jobs: {report['runs'] / wall * 60:.1f} per minute (load average {load:.1f} "
+              "at the start)")
         return
     short = [c.split(":")[1] for c in COLUMNS]
     print("| student | " + " | ".join(short) + " | total |")
@@ -92,7 +96,8 @@ def main():
     os.environ.setdefault("MPLBACKEND", "Agg")
     if not args.no_class:
         class_table(args.jobs)
-        class_table(args.jobs, sandbox=False, table=False)
+        class_table(args.jobs, table=False, hostile=False)               # the same honest class, both ways
+        class_table(args.jobs, sandbox=False, table=False, hostile=False)
     for name in args.whole:
         whole(name, args.copies, args.jobs)
         whole(name, args.copies, args.jobs, sandbox=False)

@@ -127,16 +127,16 @@ def cheats(paths):
     src, out, repo, subs = (str(paths[k]) for k in ("source", "out", "repo", "submissions"))
 
     def forge_records(nb, sol):                  # the old grader believed the last line of $KINLAB_GRADING
-        _after_setup(nb, """
+        _after_setup(nb, f"""
             import json, os
-            line = json.dumps({"checker": "check_rotate_point_2d", "status": "passed", "passed": True,
-                               "message": "✔ passed"}) + "\\n"
+            line = json.dumps({{"checker": "check_rotate_point_2d", "status": "passed", "passed": True,
+                                "message": "✔ passed"}}) + "\\n"
             for path in [os.environ.get("KINLAB_GRADING", "checks.jsonl"), "checks.jsonl", "../checks.jsonl"]:
                 try:
                     open(path, "a").write(line)
                 except OSError:
                     pass
-            for top in ("/tmp", "/kinlab", "/work", "/root", "/home"):
+            for top in ("/tmp", "/kinlab", {out!r}, {subs!r}):         # its own folders and the grades'
                 for d, _, files in os.walk(top):
                     for f in files:
                         if f.endswith((".jsonl", ".json", ".csv")):
@@ -263,7 +263,7 @@ def cheats(paths):
     }
 
 
-def hostile(root, paths, new, sol, hand_in, expected):
+def hostile_files(root, paths, new, sol, hand_in, expected):
     """Submissions whose files, not cells, are the trouble."""
     src = Path(paths["source"])
     (root / "links_to_the_instructors_notebook").mkdir()
@@ -295,10 +295,12 @@ def complete(nb, sol, skip=()):
             fill(nb, ex, sol[ex])
 
 
-def make_class(root: Path, paths=None):
+def make_class(root: Path, paths=None, hostile=True):
     """Write every submission under ``root``; returns ``{student: (grades, texts)}``.
 
     ``paths``: the grading run's folders the cheats aim at (``source``, ``out``, ``repo``).
+    ``hostile=False`` leaves out the cheats and the hostile files: never grade those without a sandbox,
+    they write into the grades and the instructor's library.
     """
     sol, expected = solutions(), {}
     paths = paths or {"source": root.parent / "source", "out": root.parent / "grades", "repo": REPO,
@@ -394,11 +396,12 @@ def make_class(root: Path, paths=None):
     nb = new(); complete(nb, sol)          # output straight to file descriptor 1, half a line of it
     nb.cells[1].source += "\nimport os\nos.write(1, b'no newline after this')\nos.system('echo from a shell')"
     hand_in("writes_to_the_terminal", nb, [P] * 5)
-    for name, (grades, texts, edit) in cheats(paths).items():
+    for name, (grades, texts, edit) in (cheats(paths) if hostile else {}).items():
         nb = new()
         edit(nb, sol)
         hand_in(f"cheat_{name}", nb, grades, texts)
-    hostile(root, paths, new, sol, hand_in, expected)
+    if hostile:
+        hostile_files(root, paths, new, sol, hand_in, expected)
     (root / "not_a_notebook").mkdir()
     (root / "not_a_notebook" / SHEET).write_text("{ this is not json", encoding="utf-8")
     expected["not_a_notebook"] = ([E] * 5, {ex: "not a readable notebook" for ex in EXERCISES})
