@@ -1,6 +1,7 @@
 # kinlab: every target creates .venv from PyPI when it is missing.
-#   make lab    open JupyterLab on the start notebook
-#   make test   unit tests + strict nbval over every notebook
+#   make lab         open JupyterLab on the start notebook
+#   make test        unit tests + strict nbval over every notebook (nothing of the instructors' tools)
+#   make test-class  the classroom tier: grading in the sandbox, nbgrader, repo2docker, the student edition
 # See README.md for the other targets.
 
 PYTHON   ?= python3
@@ -16,10 +17,10 @@ export MPLBACKEND := Agg
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
 
 .PHONY: lab test unit nbval bench notebooks student slides html figures vendor test-browser browser-deps git-filter \
-        clean help grade grade-env nbgrader-course lint sandbox-deps
+        clean help grade grade-env nbgrader-course lint sandbox-deps test-class
 
 help:
-	@sed -n '2,5p' Makefile
+	@sed -n '2,6p' Makefile
 
 # `make test PYTHON=python3.X` with a .venv of another Python would test the old one: say so instead.
 ifeq ($(origin PYTHON),command line)
@@ -115,14 +116,20 @@ LAB_FLAGS := $(if $(filter 0,$(shell id -u 2>/dev/null)),--allow-root,)
 lab: $(LAB_STAMP)
 	$(BIN)/jupyter lab $(LAB_FLAGS) notebooks/00_start_here.ipynb
 
-# Unit tests and every notebook under strict nbval (outputs and counts compared). The unit tests
-# include make grade on a simulated class and the nbgrader round trip (hence the instructor venv).
-test: $(STAMP) $(GRADE_STAMP) sandbox-deps
-	$(BIN)/python -m pytest -n $(JOBS) --dist loadscope tests \
+# Unit tests and every notebook under strict nbval (outputs and counts compared): what a developer
+# runs. The classroom tier (tests marked `classroom`) is `make test-class`: it needs the instructors'
+# venv (nbgrader, repo2docker) and bubblewrap, and grades whole simulated classes.
+test: $(STAMP)
+	$(BIN)/python -m pytest -n $(JOBS) --dist loadscope -m "not classroom" tests \
 	    --nbval --nbval-current-env --nbval-sanitize-with tests/nbval_sanitize.cfg notebooks
 
-unit: $(STAMP) $(GRADE_STAMP) sandbox-deps
-	$(BIN)/python -m pytest -n $(JOBS) --dist loadscope tests
+unit: $(STAMP)
+	$(BIN)/python -m pytest -n $(JOBS) --dist loadscope -m "not classroom" tests
+
+# The classroom tier: make grade on simulated classes in the sandbox, make check, the nbgrader round
+# trip, repo2docker's Dockerfile, every student notebook run top to bottom, the site and decks built.
+test-class: $(STAMP) $(GRADE_STAMP) sandbox-deps
+	$(BIN)/python -m pytest -n $(JOBS) --dist loadscope -m classroom tests
 
 nbval: $(STAMP)
 	$(BIN)/python -m pytest -n $(JOBS) --dist loadscope \

@@ -27,7 +27,7 @@ def _execute(path):
 
 def _make_test():
     env = dict(os.environ, PYTHONHASHSEED="0", MPLBACKEND="Agg")
-    cmd = [sys.executable, "-m", "pytest", "-q", "-n", "2", "--dist", "loadscope", "tests",
+    cmd = [sys.executable, "-m", "pytest", "-q", "-n", "2", "--dist", "loadscope", "-m", "not classroom", "tests",
            "--nbval", "--nbval-current-env", "--nbval-sanitize-with", "tests/nbval_sanitize.cfg", "notebooks"]
     r = subprocess.run(cmd, cwd=REPO, env=env, capture_output=True, text=True)
     if r.returncode != 0:

@@ -46,6 +46,7 @@ def _index(lines, *needles):
     raise AssertionError(f"no line with {needles} in the Dockerfile")
 
 
+@pytest.mark.classroom   # make test-class: repo2docker
 def test_repo2docker_copies_the_checkout_before_installing_the_environment(dockerfile):
     workdir = _index(dockerfile, "WORKDIR ${REPO_DIR}")
     copy = _index(dockerfile, "COPY", "src/ ${REPO_DIR}/")

@@ -62,6 +62,7 @@ def student_edition(tmp_path_factory):
     return out
 
 
+@pytest.mark.classroom   # make test-class: every student notebook run
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.name)
 def test_student_edition_runs_top_to_bottom(path, student_edition):
     """Every student notebook runs with the student's library (assignment functions stubbed)."""

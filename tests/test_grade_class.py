@@ -48,6 +48,9 @@ from _grade_sheet import (
 )
 from kinlab.tools import grade, student
 
+#: The classroom tier (make test-class): a simulated class graded in the sandbox.
+pytestmark = pytest.mark.classroom
+
 CELL_TIMEOUT = 12          # seconds per cell (the sheet's cells take 1.5 s at most here, 5 s under a load of 10)
 CHECK_TIME_LIMIT = 2       # seconds per case for a student's function (the checkers' own is 10)
 

@@ -10,9 +10,12 @@ module, whatever a test happens to import:
   that defines it. A private *module* (``kinlab._array``, ``kinlab.exercises._core``) is the
   shared helper of its package and may be imported by the package's modules; its private
   names stay its own.
-* **imports at the top**: an import inside a function or class is allowed only where a
-  cycle forces it or where it keeps an optional, slow dependency out of a light import, and
-  it says which with a comment on its line, ``# cycle: ...`` or ``# optional: ...``.
+* **no circles**: no module imports, directly or through others, a module that imports it
+  back, at the top or inside a function (each name has one home, and the imports point one
+  way).
+* **imports at the top**: an import inside a function or class is allowed only where it keeps
+  an optional, slow dependency out of a light import, and it says so with a comment on its
+  line, ``# optional: ...``.
   The command-line tools (``kinlab.tools``, run by ``make``, not imported by the library)
   are not held to this rule yet: :data:`LAZY_IMPORTS_ALLOWED`.
 """
@@ -177,6 +180,61 @@ def test_private_modules_stay_in_their_package():
     assert not bad, "private modules imported from outside their package:\n" + "\n".join(bad)
 
 
+def _graph():
+    """``{module: {kinlab modules it imports, anywhere in it}}`` (a package's own submodules: its children)."""
+    out = {}
+    for mod in MODULES:
+        edges = set()
+        for _, target, names, _, _ in imports(mod):
+            for t in kinlab_targets(target, names):
+                if t != mod and not mod.startswith(t + "."):       # `from . import x` inside a package
+                    edges.add(t)
+        out[mod] = edges
+    return out
+
+
+def circles(graph) -> list:
+    """Every import circle of ``graph``, as the modules on it (strongly connected parts of two or more)."""
+    index, low, stack, on, found = {}, {}, [], set(), []
+
+    def visit(v):
+        index[v] = low[v] = len(index)
+        stack.append(v)
+        on.add(v)
+        for w in sorted(graph.get(v, ())):
+            if w not in index:
+                visit(w)
+                low[v] = min(low[v], low[w])
+            elif w in on:
+                low[v] = min(low[v], index[w])
+        if low[v] == index[v]:
+            part = []
+            while True:
+                w = stack.pop()
+                on.discard(w)
+                part.append(w)
+                if w == v:
+                    break
+            if len(part) > 1:
+                found.append(sorted(part))
+
+    for v in sorted(graph):
+        if v not in index:
+            visit(v)
+    return found
+
+
+def test_no_import_circles():
+    found = circles(_graph())
+    assert not found, "modules that import each other (give each name one home):\n" + "\n".join(
+        " <-> ".join(c) for c in found)
+
+
+def test_the_circle_rule_catches_a_circle():
+    assert circles({"a": {"b"}, "b": {"c"}, "c": {"a"}, "d": {"a"}}) == [["a", "b", "c"]]
+    assert circles({"a": {"b"}, "b": set()}) == []
+
+
 def test_imports_are_at_the_top_unless_a_comment_says_why():
     bad = []
     for mod, path in MODULES.items():
@@ -187,10 +245,10 @@ def test_imports_are_at_the_top_unless_a_comment_says_why():
             if not nested:
                 continue
             text = " ".join(lines[node.lineno - 1:node.end_lineno])
-            if "# cycle:" not in text and "# optional:" not in text:
+            if "# optional:" not in text:
                 bad.append(f"{path.relative_to(LIB)}:{line}: import of {target} inside a function or class")
-    assert not bad, ("imports below the top of their module (move them up, or say `# cycle: ...` / "
-                     "`# optional: ...` on the line):\n" + "\n".join(bad))
+    assert not bad, ("imports below the top of their module (move them up, or say `# optional: ...` on the "
+                     "line):\n" + "\n".join(bad))
 
 
 @pytest.mark.parametrize("rule", [test_no_module_imports_a_higher_layer,

@@ -21,6 +21,9 @@ import pytest
 from _grade_sheet import EXERCISES, SHEET, build_sheet, fill, solutions
 from kinlab.tools import grade, nbgrader_cells, nbgrader_course, student
 
+#: The classroom tier (make test-class): nbgrader's round trip, in the instructors' .venv-grade.
+pytestmark = pytest.mark.classroom
+
 REPO = Path(__file__).resolve().parents[1]
 NOTEBOOKS = sorted((REPO / "notebooks").glob("[0-9][0-9]_*.ipynb"))
 GRADE_BIN = Path(os.environ.get("KINLAB_GRADE_VENV", REPO / ".venv-grade")) / "bin"

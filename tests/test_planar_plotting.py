@@ -95,8 +95,12 @@ def test_arm_steps_animation_frames_end_at_the_finished_arm():
     A_patch = anim.scene.arm.A.patch
     M_A = arm.forearm_matrix(T, u, v)
     np.testing.assert_allclose(A_patch.get_xy()[:-1], transform_points(M_A, arm.FOREARM), atol=1e-12)
-    html = P.animation_html(anim)
-    assert html.count("data:image/png;base64") == n
+    # every frame is in the player: checked on the shortest animation of the same steps (one frame each)
+    short = P.arm_steps_animation(T, u, v, frames_per_step=1, hold=0)
+    m = len(list(short.new_frame_seq()))
+    assert m == 6                         # hold=0: no start frame, no held frames
+    html = P.animation_html(short)
+    assert html.count("data:image/png;base64") == m
 
 
 def test_arm_poses_figure_titles_and_gap_annotation():

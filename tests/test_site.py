@@ -45,6 +45,7 @@ def _assert_offline(page, out, name):
     assert 'MathJax.Hub.Config' in page and f"_static/mathjax/MathJax.js?config={site.MATHJAX_CONFIG}" in page
 
 
+@pytest.mark.classroom   # make test-class: the whole site built
 def test_html_site(tmp_path, fake_assets):
     names = site.build_html(NOTEBOOKS, tmp_path, mathjax_dir=fake_assets / "mathjax")
     assert names == [p.stem for p in NOTEBOOKS]
@@ -62,6 +63,7 @@ def test_html_site(tmp_path, fake_assets):
         assert (site.WIDGET_NOTE in page) == _has_widget(p) and "VBox(children" not in page, p.name
 
 
+@pytest.mark.classroom   # make test-class: the decks built
 def test_slides(tmp_path, fake_assets):
     chosen = [p for p in NOTEBOOKS if p.stem[:2] in ("00", "07")]
     names = site.build_slides(chosen, tmp_path, mathjax_dir=fake_assets / "mathjax",

@@ -19,6 +19,9 @@ import pytest
 
 from kinlab.tools import grade, nbgrader_cells, student
 
+#: The classroom tier (make test-class): the student edition's make check.
+pytestmark = pytest.mark.classroom
+
 REPO = Path(__file__).resolve().parents[1]
 NAME = "04_matrix_interpolation.ipynb"
 

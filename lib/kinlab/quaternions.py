@@ -57,6 +57,7 @@ __all__ = [
     "exp",
     "log",
     "power",
+    "random_quaternion",
     "to_scipy",
     "from_scipy",
 ]
@@ -685,24 +686,36 @@ def power(q, t, normalize=False):
     return exp(log(q) * t[..., None])
 
 
-def random_unit(shape=(), rng=None):
-    """Old name of :func:`kinlab.rotations.random_quaternion`: use that.
+def random_quaternion(shape=(), rng=None):
+    """Uniformly distributed random rotations as unit quaternions, ``s >= 0`` (seedable).
+
+    Shoemake's subgroup algorithm: three uniform numbers per rotation.
 
     Parameters
     ----------
     shape : int or tuple of int, optional
-        Leading shape of the result.
+        Leading shape of the result; ``()`` (the default) gives one quaternion.
     rng : numpy.random.Generator or int, optional
-        Generator or seed.
+        Generator or seed (seeded runs give the same rotations every time); passed to
+        ``numpy.random.default_rng``.
 
     Returns
     -------
     ndarray, shape (*shape, 4)
-        Random unit quaternions, as :func:`kinlab.rotations.random_quaternion` returns them.
+        Unit quaternions ``[s, x, y, z]``, canonical sign.
     """
-    from .rotations import random_quaternion  # cycle: rotations imports quaternions
+    rng = np.random.default_rng(rng)
+    shape = (shape,) if np.isscalar(shape) else tuple(shape)
+    u1, u2, u3 = rng.random((3,) + shape)
+    a, b = np.sqrt(1.0 - u1), np.sqrt(u1)
+    q = np.stack(
+        [a * np.sin(2 * np.pi * u2), a * np.cos(2 * np.pi * u2),
+         b * np.sin(2 * np.pi * u3), b * np.cos(2 * np.pi * u3)], axis=-1)
+    return canonical(q)
 
-    return random_quaternion(shape, rng)
+
+#: The old name of :func:`random_quaternion`.
+random_unit = random_quaternion
 
 
 def to_scipy(q):

@@ -58,6 +58,7 @@ import numpy as np
 from . import quaternions as _Q
 from ._array import as_float, blockwise, check_last
 from ._assignment import refusable
+from .quaternions import random_quaternion
 from .transforms import rotation_x, rotation_y, rotation_z
 
 __all__ = [
@@ -1182,34 +1183,6 @@ def nearest_rotation(M):
     U = U.copy()
     U[..., :, 2] *= d[..., None]
     return U @ Vt
-
-
-def random_quaternion(shape=(), rng=None):
-    """Uniformly distributed random rotations as unit quaternions, ``s >= 0`` (seedable).
-
-    Shoemake's subgroup algorithm: three uniform numbers per rotation.
-
-    Parameters
-    ----------
-    shape : int or tuple of int, optional
-        Leading shape of the result; ``()`` (the default) gives one quaternion.
-    rng : numpy.random.Generator or int, optional
-        Generator or seed (seeded runs give the same rotations every time); passed to
-        ``numpy.random.default_rng``.
-
-    Returns
-    -------
-    ndarray, shape (*shape, 4)
-        Unit quaternions ``[s, x, y, z]``, canonical sign.
-    """
-    rng = np.random.default_rng(rng)
-    shape = (shape,) if np.isscalar(shape) else tuple(shape)
-    u1, u2, u3 = rng.random((3,) + shape)
-    a, b = np.sqrt(1.0 - u1), np.sqrt(u1)
-    q = np.stack(
-        [a * np.sin(2 * np.pi * u2), a * np.cos(2 * np.pi * u2),
-         b * np.sin(2 * np.pi * u3), b * np.cos(2 * np.pi * u3)], axis=-1)
-    return _Q.canonical(q)
 
 
 def random_matrix(shape=(), rng=None):

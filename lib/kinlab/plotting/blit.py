@@ -20,9 +20,31 @@ from typing import Sequence, Union
 import numpy as np
 from PIL import Image
 
-from .style import freeze_layout
+__all__ = ["BlitRecorder", "apng_bytes", "record_apng", "freeze_layout"]
 
-__all__ = ["BlitRecorder", "apng_bytes", "record_apng"]
+
+def freeze_layout(fig):
+    """Lay ``fig`` out once, as it is now, and keep that layout from then on.
+
+    Animations and widgets move artists, never labels: constrained layout would otherwise
+    run again for every frame or redraw (most of the cost of a 3-D figure), and it could
+    shift the axes from one frame to the next. The figure needs a canvas (pyplot's, or
+    ``FigureCanvasAgg(fig)``).
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+        The figure; if it has a layout engine, it is drawn once and the engine removed.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        ``fig``.
+    """
+    if fig.get_layout_engine() is not None:
+        fig.canvas.draw()
+        fig.set_layout_engine("none")
+    return fig
 
 
 class BlitRecorder:

@@ -23,8 +23,8 @@ from matplotlib.patches import Circle, FancyArrowPatch, Patch, Polygon
 
 from .. import arm as _arm
 from ..transforms import transform_points, transform_vectors, translation
-from .blit import BlitRecorder, apng_bytes
-from .style import AXIS_COLORS, COLORS, freeze_layout, use_style
+from .blit import BlitRecorder, apng_bytes, freeze_layout
+from .style import AXIS_COLORS, COLORS, use_style
 
 __all__ = [
     "ARM_COLORS",

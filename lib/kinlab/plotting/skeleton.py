@@ -22,8 +22,9 @@ from matplotlib.lines import Line2D
 from matplotlib.ticker import MultipleLocator
 from mpl_toolkits.mplot3d.art3d import Line3DCollection
 
+from .blit import freeze_layout
 from .spatial import draw_path, setup_3d
-from .style import ANIMATION_DPI, COLORS, freeze_layout, legend_outside, use_style
+from .style import ANIMATION_DPI, COLORS, legend_outside, use_style
 
 __all__ = [
     "PLOT_AXES",

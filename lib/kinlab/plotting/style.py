@@ -25,8 +25,10 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 from PIL import Image
 
+from .blit import BlitRecorder, apng_bytes, freeze_layout
+
 __all__ = ["COLORS", "AXIS_COLORS", "METHOD_COLORS", "use_style", "subplots", "widget_figure", "animation_html",
-           "animation_png", "legend_outside", "freeze_layout", "offline_player_html", "ANIMATION_DPI"]
+           "animation_png", "legend_outside", "offline_player_html", "ANIMATION_DPI"]
 
 #: Okabe-Ito colours (distinguishable with colour-blindness and on a projector).
 COLORS = {
@@ -184,30 +186,6 @@ _PLAYER_ICONS = {
 }
 
 
-def freeze_layout(fig):
-    """Lay ``fig`` out once, as it is now, and keep that layout from then on.
-
-    Animations and widgets move artists, never labels: constrained layout would otherwise
-    run again for every frame or redraw (most of the cost of a 3-D figure), and it could
-    shift the axes from one frame to the next. The figure needs a canvas (pyplot's, or
-    ``FigureCanvasAgg(fig)``).
-
-    Parameters
-    ----------
-    fig : matplotlib.figure.Figure
-        The figure; if it has a layout engine, it is drawn once and the engine removed.
-
-    Returns
-    -------
-    matplotlib.figure.Figure
-        ``fig``.
-    """
-    if fig.get_layout_engine() is not None:
-        fig.canvas.draw()
-        fig.set_layout_engine("none")
-    return fig
-
-
 def _freeze_layout(anim):
     freeze_layout(anim._fig)
 
@@ -303,8 +281,6 @@ def animation_png(anim, fps=None):
     bytes
         The APNG file.
     """
-    from .blit import BlitRecorder, apng_bytes  # cycle: blit imports style (freeze_layout)
-
     fig = anim._fig
     fps = fps or 1000.0 / getattr(anim, "_interval", 200)
     canvas = FigureCanvasAgg(fig)         # the figure may be closed (not shown as a still image)

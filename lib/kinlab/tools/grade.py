@@ -73,7 +73,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Optional
 
-from . import nbgrader_cells, student
+from . import student
+from .nbgrader_cells import Exercise, Layout, cell_sha, layout_of  # noqa: F401 - Exercise and Layout: the grader's API
 
 STATUSES = ("passed", "failed", "not implemented", "error", "timed out", "missing")
 #: Seconds one cell may run; a checker cell may run this long in all (its function gets 10 s per case).
@@ -84,84 +85,6 @@ NOTEBOOK_TIMEOUT = 600
 KERNEL_START_ATTEMPTS = 3
 #: Folders of the submissions folder that are never a student (reported, not graded).
 NOT_STUDENTS = (".ipynb_checkpoints", ".git", "__pycache__")
-
-
-@dataclass(frozen=True)
-class Exercise:
-    """One graded exercise: the notebook's file name and the checker's name."""
-
-    notebook: str
-    checker: str
-
-    @property
-    def column(self) -> str:
-        """The CSV column: ``<notebook stem>:<exercise>`` (``04_matrix_interpolation:nearest_rotation``)."""
-        return f"{Path(self.notebook).stem}:{self.checker.removeprefix('check_')}"
-
-
-def _sha(text: str) -> str:
-    return hashlib.sha256(text.encode("utf-8")).hexdigest()
-
-
-@dataclass
-class Layout:
-    """What the grader knows of one notebook as it was handed out.
-
-    Attributes
-    ----------
-    name : str
-        The file name.
-    exercises : list of Exercise
-        In order.
-    handed_out : list of str
-        SHA-256 of every code cell's source as handed out: a cell still like this is the
-        instructor's, not the student's.
-    checker_cells : dict
-        ``{sha of a cell: [checkers]}`` of the cells that are an exercise's checker cell (the
-        cell after its solution); other handed-out cells calling a checker are worked examples.
-    """
-
-    name: str
-    exercises: list
-    handed_out: list = field(default_factory=list)
-    checker_cells: dict = field(default_factory=dict)
-
-    def to_json(self) -> dict:
-        """As plain data (``make student`` writes it for ``make check``)."""
-        return {"name": self.name, "exercises": [e.checker for e in self.exercises], "handed_out": self.handed_out,
-                "checker_cells": self.checker_cells}
-
-    @classmethod
-    def from_json(cls, d) -> "Layout":
-        """From :meth:`to_json`'s data."""
-        return cls(d["name"], [Exercise(d["name"], c) for c in d["exercises"]], list(d["handed_out"]),
-                   {k: list(v) for k, v in d["checker_cells"].items()})
-
-
-def layout_of(nb, name: str) -> Layout:
-    """The layout of a notebook, from the instructor's version (or from the student edition itself).
-
-    Parameters
-    ----------
-    nb : nbformat.NotebookNode
-        The instructor's notebook (solutions marked) or its student edition.
-    name : str
-        Its file name.
-
-    Returns
-    -------
-    Layout
-        The exercises in order, the handed-out cells and the checker cells.
-    """
-    edition = nb if nb.metadata.get("kinlab_edition") == "student" else student.student_notebook(nb, name)[0]
-    seen, exercises, checker_cells = set(), [], {}
-    for _, j, checker in nbgrader_cells.exercise_cells(edition):
-        if checker not in seen:
-            seen.add(checker)
-            exercises.append(Exercise(name, checker))
-        checker_cells.setdefault(_sha(edition.cells[j].source), []).append(checker)
-    handed = sorted({_sha(c.source) for c in edition.cells if c.cell_type == "code"})
-    return Layout(name, exercises, handed, checker_cells)
 
 
 def notebook_exercises(path) -> list[Exercise]:
@@ -608,7 +531,7 @@ def run_notebook(path, layout: Layout, lib, *, spec=None, checkers=None, cell_ti
     for i, cell in enumerate(nb.cells):
         if cell.get("cell_type") != "code" or not str(cell.get("source", "")).strip():
             continue
-        source, sha = str(cell.source), _sha(str(cell.source))
+        source, sha = str(cell.source), cell_sha(str(cell.source))
         calls = check_calls(source, graded)
         if calls and sha in handed and sha not in layout.checker_cells:
             calls = []                          # a worked example, handed out as it is: not the exercise's check
@@ -643,7 +566,7 @@ def run_notebook(path, layout: Layout, lib, *, spec=None, checkers=None, cell_ti
             if exercises is not None and i > last:
                 break                               # nothing of this group's after here
             source = str(cell.source)
-            sha = _sha(source)
+            sha = cell_sha(source)
             entry = {"index": i, "first_line": _first_line(source), "outcome": "not run", "error": None,
                      "student": sha not in handed}
             result["cells"].append(entry)

@@ -24,9 +24,12 @@ two grade the same cells, one point each: a total is the number of exercises pas
 
 from __future__ import annotations
 
+import hashlib
 import re
+from dataclasses import dataclass, field
+from pathlib import Path
 
-from .student import BEGIN, MD_BEGIN, STUB
+from .solutions import BEGIN, MD_BEGIN, STUB, student_notebook
 
 #: Points of every autograded test and every manually graded answer.
 POINTS = 1
@@ -116,3 +119,84 @@ def assign(nb):
 def points(nb) -> int:
     """Autograded points of ``nb`` (one per exercise)."""
     return POINTS * len(exercise_cells(nb))
+
+
+# -- the layout the grader reads: exercises, handed-out cells, checker cells ------------------------------
+
+@dataclass(frozen=True)
+class Exercise:
+    """One graded exercise: the notebook's file name and the checker's name."""
+
+    notebook: str
+    checker: str
+
+    @property
+    def column(self) -> str:
+        """The CSV column: ``<notebook stem>:<exercise>`` (``04_matrix_interpolation:nearest_rotation``)."""
+        return f"{Path(self.notebook).stem}:{self.checker.removeprefix('check_')}"
+
+
+def cell_sha(text: str) -> str:
+    """SHA-256 of a cell's source (how the grader knows a cell that is still as it was handed out)."""
+    return hashlib.sha256(text.encode("utf-8")).hexdigest()
+
+
+@dataclass
+class Layout:
+    """What the grader knows of one notebook as it was handed out.
+
+    Attributes
+    ----------
+    name : str
+        The file name.
+    exercises : list of Exercise
+        In order.
+    handed_out : list of str
+        SHA-256 of every code cell's source as handed out: a cell still like this is the
+        instructor's, not the student's.
+    checker_cells : dict
+        ``{sha of a cell: [checkers]}`` of the cells that are an exercise's checker cell (the
+        cell after its solution); other handed-out cells calling a checker are worked examples.
+    """
+
+    name: str
+    exercises: list
+    handed_out: list = field(default_factory=list)
+    checker_cells: dict = field(default_factory=dict)
+
+    def to_json(self) -> dict:
+        """As plain data (``make student`` writes it for ``make check``)."""
+        return {"name": self.name, "exercises": [e.checker for e in self.exercises], "handed_out": self.handed_out,
+                "checker_cells": self.checker_cells}
+
+    @classmethod
+    def from_json(cls, d) -> "Layout":
+        """From :meth:`to_json`'s data."""
+        return cls(d["name"], [Exercise(d["name"], c) for c in d["exercises"]], list(d["handed_out"]),
+                   {k: list(v) for k, v in d["checker_cells"].items()})
+
+
+def layout_of(nb, name: str) -> Layout:
+    """The layout of a notebook, from the instructor's version (or from the student edition itself).
+
+    Parameters
+    ----------
+    nb : nbformat.NotebookNode
+        The instructor's notebook (solutions marked) or its student edition.
+    name : str
+        Its file name.
+
+    Returns
+    -------
+    Layout
+        The exercises in order, the handed-out cells and the checker cells.
+    """
+    edition = nb if nb.metadata.get("kinlab_edition") == "student" else student_notebook(nb, name)[0]
+    seen, exercises, checker_cells = set(), [], {}
+    for _, j, checker in exercise_cells(edition):
+        if checker not in seen:
+            seen.add(checker)
+            exercises.append(Exercise(name, checker))
+        checker_cells.setdefault(cell_sha(edition.cells[j].source), []).append(checker)
+    handed = sorted({cell_sha(c.source) for c in edition.cells if c.cell_type == "code"})
+    return Layout(name, exercises, handed, checker_cells)

@@ -36,7 +36,6 @@ from __future__ import annotations
 
 import argparse
 import ast
-import copy
 import json
 import shutil
 import sys
@@ -44,82 +43,22 @@ from pathlib import Path
 
 import nbformat
 
-BEGIN = "### BEGIN SOLUTION"
-END = "### END SOLUTION"
-#: In markdown cells (answers to "Think" questions) the markers are HTML comments, which
-#: do not show in the rendered instructor notebook.
-MD_BEGIN = "<!-- BEGIN SOLUTION -->"
-MD_END = "<!-- END SOLUTION -->"
-STUB = ['# YOUR CODE HERE', 'raise NotImplementedError("Exercise: write your code here")']
-MD_STUB = "*Your answer here.*"
+from .nbgrader_cells import layout_of
+from .solutions import (  # noqa: F401 - the edition's markers and stubs, used here and by the tests
+    BEGIN,
+    END,
+    MD_BEGIN,
+    MD_END,
+    MD_STUB,
+    STUB,
+    SolutionMarkerError,
+    solution_lines,
+    strip_solutions,
+    student_notebook,
+)
+
 #: Files of the repository copied into the edition as they are.
 COPIED = ("pyproject.toml", "environment.yml")
-
-
-class SolutionMarkerError(ValueError):
-    """Unbalanced or nested solution markers."""
-
-
-def strip_solutions(source: str, markdown: bool = False, where: str = "") -> tuple[str, list[str]]:
-    """Replace every marked solution in ``source``; return the new source and the removed lines."""
-    out, removed = [], []
-    inside = None
-    begins, ends = ((BEGIN, MD_BEGIN), (END, MD_END)) if markdown else ((BEGIN,), (END,))
-    for line in source.split("\n"):
-        stripped = line.strip()
-        if stripped in begins:
-            if inside is not None:
-                raise SolutionMarkerError(f"{where}: nested {BEGIN}")
-            inside = line[: len(line) - len(line.lstrip())]
-            if markdown:
-                out.append(inside + MD_STUB)
-            else:
-                out.extend(inside + s for s in STUB)
-            continue
-        if stripped in ends:
-            if inside is None:
-                raise SolutionMarkerError(f"{where}: {END} without {BEGIN}")
-            inside = None
-            continue
-        if inside is not None:
-            removed.append(line)
-        else:
-            out.append(line)
-    if inside is not None:
-        raise SolutionMarkerError(f"{where}: {BEGIN} without {END}")
-    return "\n".join(out), removed
-
-
-def student_notebook(nb, name=""):
-    """A copy of notebook ``nb`` (nbformat node) with solutions stubbed and outputs cleared.
-
-    Returns the copy and the number of code solutions stubbed (each checker then says
-    "not implemented yet"); markdown answers are stubbed too but not counted.
-    """
-    nb = copy.deepcopy(nb)
-    n_solutions = 0
-    for i, cell in enumerate(nb.cells):
-        src = cell.source
-        if any(m in src for m in (BEGIN, END, MD_BEGIN, MD_END)):
-            cell.source, removed = strip_solutions(src, markdown=cell.cell_type == "markdown",
-                                                   where=f"{name} cell {i}")
-            if cell.cell_type == "code":
-                n_solutions += src.count(BEGIN)
-        if cell.cell_type == "code":
-            cell.outputs = []
-            cell.execution_count = None
-    nb.metadata["kinlab_edition"] = "student"
-    return nb, n_solutions
-
-
-def solution_lines(nb):
-    """The non-trivial lines of every marked solution in ``nb`` (for tests)."""
-    lines = []
-    for i, cell in enumerate(nb.cells):
-        if BEGIN in cell.source or MD_BEGIN in cell.source:
-            _, removed = strip_solutions(cell.source, markdown=cell.cell_type == "markdown", where=f"cell {i}")
-            lines += [ln.strip() for ln in removed if len(ln.strip()) > 3 and not ln.strip().startswith("#")]
-    return lines
 
 
 # -- the library ------------------------------------------------------------------------------
@@ -327,8 +266,6 @@ def build(paths, out_dir, repo=None):
         nbformat.write(snb, out_dir / "notebooks" / p.name)
         report[p.name] = n
     layouts = {}
-    from .grade import layout_of  # cycle: grade reads the edition's notebooks with this module
-
     for p in paths:
         layouts[Path(p).name] = layout_of(nbformat.read(p, as_version=4), Path(p).name).to_json()
     (out_dir / "notebooks" / ".kinlab-layouts.json").write_text(json.dumps(layouts, indent=1), encoding="utf-8")

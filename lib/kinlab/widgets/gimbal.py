@@ -13,8 +13,9 @@ from __future__ import annotations
 import ipywidgets as w
 import numpy as np
 
+from ..plotting.blit import freeze_layout
 from ..plotting.gimbal import draw_gimbal, gimbal_factors
-from ..plotting.style import freeze_layout, widget_figure
+from ..plotting.style import widget_figure
 from ..rotations import EULER_SEQUENCES, matrix_from_euler, parse_euler_sequence
 from .base import BlittedExplorer, angle_slider
 

@@ -22,7 +22,7 @@ from ..plotting import (
     to_plot,
     widget_figure,
 )
-from ..plotting.style import freeze_layout
+from ..plotting.blit import freeze_layout
 from .base import BlittedExplorer, float_slider
 
 __all__ = ["MocapPlayer", "TwoLinkIKExplorer"]
