@@ -198,7 +198,7 @@ def test_garbage_on_the_graders_channel_is_the_end_of_the_submission_not_a_verdi
         assert "not an answer" in str(exc) or "kernel died" in str(exc)
     else:
         assert value == 0.0                       # its own answer, not one of the forged ones
-    r = check_function(lambda x: x, lambda x: x, [Case(1.0)])
+    r = check_function(lambda x: 2 * x, lambda x: x + x, [Case(1.0)])    # the grader's own checks go on
     assert r.passed
 
 

@@ -543,25 +543,26 @@ def _checker_code(frame) -> Optional[str]:
 @contextlib.contextmanager
 def _watching(names: Sequence[str], functions: Sequence[Callable] = ()):
     """Within the block, record the first call into the code of ``names``, ``functions`` or the checker modules."""
-    codes = {}
+    codes = {}                        # by identity: a student's code equal to a reference's is not the reference's
     for q in names:
         code = _code_of(q)
         if code is not None:
-            codes[code] = q
+            codes[id(code)] = (code, q)
     for fn in functions:
         try:
             code = getattr(inspect.unwrap(fn), "__code__", None)
         except ValueError:
             code = None
         if code is not None:
-            codes.setdefault(code, qualified_name(inspect.unwrap(fn)))
+            codes.setdefault(id(code), (code, qualified_name(inspect.unwrap(fn))))
     seen: list = []
 
     def hook(frame, event, arg):
         if seen:
             return
         if event == "call":
-            q = codes.get(frame.f_code) or _checker_code(frame)
+            entry = codes.get(id(frame.f_code))
+            q = entry[1] if entry is not None and entry[0] is frame.f_code else _checker_code(frame)
             if q is not None:
                 seen.append(q)
         elif event == "c_call" and type(arg) is _LRU_WRAPPER:      # a cached checker helper runs no Python code
